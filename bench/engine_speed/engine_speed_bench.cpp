@@ -1,6 +1,8 @@
 // Emulated MHz of the paper's firmware over 10 simulated seconds in the full
 // co-simulation (cosim::Engine: parts, plant, recorder in memory; the hand
-// holds the pendulum near upright and lets go at 2 s) against the same ELF
+// holds the pendulum near upright and lets go at 2 s, and the firmware
+// balances it until the undamped position loop lets it fall at about 8 s:
+// scenarios/firmware/release_table3_gains.yaml) against the same ELF
 // in the same patched simavr with nothing attached (cosim::Avr::RunUntil),
 // in one run, per CPU second of this process.
 //
@@ -10,7 +12,7 @@
 // `--slice-ms` of simulated time and times that part alone; load then hits
 // both cases alike. `--sequential` runs them one after the other instead
 // (best of `--repeats`), `--only` runs one case (for a profiler).
-//   engine_speed_bench [--seconds S] [--slice-ms MS] [--quantum CYCLES] [--held]
+//   engine_speed_bench [--seconds S] [--slice-ms MS] [--quantum CYCLES] [--plan-ahead QUANTA] [--held]
 //                      [--bare-echo] [--bare-walk] [--bare-load timer|advance|plant] [--max-substep-us US]
 //                      [--sequential [--repeats N]] [--only bare|engine [--sample]]
 // --sample prints a statistical profile (SIGPROF, 1 per ms of CPU time) of
@@ -65,6 +67,7 @@ struct Options {
   bool sample = false;                 // with --only: a statistical profile of the run (PcSampler)
   std::string bare_load;               // diagnostic: "timer", "advance" or "plant" on the bare MCU (QuantumLoad)
   std::uint32_t quantum_cycles = 160;  // the scenario default; larger ones show the per-quantum cost
+  std::uint32_t plan_ahead_quanta = 0;  // diagnostic: EngineOptions::plan_ahead_quanta (0: its default)
   std::string only;
 };
 
@@ -77,30 +80,37 @@ cosim::Scenario PendulumScenario(const Options& o) {
   s.wall_clock_limit_s = 3600;
   s.quantum_cycles = o.quantum_cycles;
   if (o.max_substep_us > 0.0) s.plant_overrides["integrator.max_substep_s"] = o.max_substep_us * 1e-6;
-  cosim::TimedStep hold;
-  hold.time_s = 0.0;
-  hold.action = cosim::HoldStep{3.0 * kDegToRad};
-  s.steps.push_back(hold);
-  if (!o.held) {
-    cosim::TimedStep release;
-    release.time_s = 2.0;
-    release.action = cosim::ReleaseStep{};
-    s.steps.push_back(release);
-  }
+  // As scenarios/firmware/release_table3_gains.yaml: the rig, lifted from
+  // hanging, held on the side from which the firmware's loops engage, let go.
+  s.plant_preset = "rig";
+  s.seed = 1;
+  const auto at = [&](double time_s, cosim::StepAction action) {
+    cosim::TimedStep step;
+    step.time_s = time_s;
+    step.action = std::move(action);
+    s.steps.push_back(std::move(step));
+  };
+  at(0.0, cosim::HoldStep{-10.0 * kDegToRad});
+  at(1.75, cosim::HoldStep{-3.0 * kDegToRad});
+  if (!o.held) at(2.0, cosim::ReleaseStep{});
   return s;
 }
 
 std::string Summary(const cosim::RunResult& r) {
   char text[256];
-  std::snprintf(text, sizeof text, "outcome %s, max |angle| %.2f deg after release, final x %.3f m, edges sent %llu",
+  std::snprintf(text, sizeof text,
+                "outcome %s, max |angle| %.2f deg after release, final x %.3f m, edges sent %llu, "
+                "%.0f wakes/s of which %.0f cut the plan",
                 std::string(cosim::OutcomeName(r.outcome)).c_str(), r.max_abs_theta_deg, r.final_cart_position_m,
-                static_cast<unsigned long long>(r.encoder_edges_sent));
+                static_cast<unsigned long long>(r.encoder_edges_sent), double(r.engine_wakes) / r.simulated_s,
+                double(r.plan_cuts) / r.simulated_s);
   return text;
 }
 
-cosim::EngineOptions RunOptions() {
+cosim::EngineOptions RunOptions(const Options& o) {
   cosim::EngineOptions options;
   options.keep_samples = true;  // as `cosim run` does: the verdict reads them
+  if (o.plan_ahead_quanta > 0) options.plan_ahead_quanta = o.plan_ahead_quanta;
   return options;
 }
 
@@ -247,7 +257,7 @@ struct Figures {
 };
 
 Figures Interleaved(const Options& o) {
-  cosim::Engine engine(PendulumScenario(o), RunOptions());
+  cosim::Engine engine(PendulumScenario(o), RunOptions(o));
   BareAlongside bare(std::uint64_t(o.slice_ms * 1e-3 * kFcpuHz), o.bare_echo, o.bare_walk, o.bare_load,
                      o.quantum_cycles);
   engine.AddHook(&bare);
@@ -272,7 +282,7 @@ double BareMhz(const Options& o) {
 }
 
 double EngineMhz(const Options& o, std::string& summary) {
-  cosim::Engine engine(PendulumScenario(o), RunOptions());
+  cosim::Engine engine(PendulumScenario(o), RunOptions(o));
   engine_speed::PcSampler sampler;
   if (o.sample) sampler.Start();
   const double start = ProcessCpuSeconds();
@@ -305,6 +315,8 @@ int main(int argc, char** argv) {
       o.slice_ms = std::max(1.0, std::atof(argv[++i]));
     } else if (std::strcmp(argv[i], "--repeats") == 0 && has_value) {
       o.repeats = std::max(1, std::atoi(argv[++i]));
+    } else if (std::strcmp(argv[i], "--plan-ahead") == 0 && has_value) {
+      o.plan_ahead_quanta = std::uint32_t(std::atoi(argv[++i]));
     } else if (std::strcmp(argv[i], "--quantum") == 0 && has_value) {
       o.quantum_cycles = std::uint32_t(std::max(1, std::atoi(argv[++i])));
     } else if (std::strcmp(argv[i], "--sequential") == 0) {
@@ -331,7 +343,7 @@ int main(int argc, char** argv) {
       o.sequential = true;
     } else {
       std::fprintf(stderr,
-                   "usage: %s [--seconds S] [--slice-ms MS] [--quantum CYCLES] [--held] [--bare-echo] [--bare-walk]\n"
+                   "usage: %s [--seconds S] [--slice-ms MS] [--quantum CYCLES] [--plan-ahead QUANTA] [--held] [--bare-echo] [--bare-walk]\n"
                    "          [--bare-load timer|advance|plant] [--max-substep-us US] [--sequential [--repeats N]]\n"
                    "          [--only bare|engine [--sample]]\n",
                    argv[0]);

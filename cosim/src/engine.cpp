@@ -114,7 +114,9 @@ Engine::Engine(const Scenario& scenario, EngineOptions options)
   Hcsr04Config sonar_config{w.sonar_trig, w.sonar_echo, sensor_params_.sonar.min_trigger_high_s};
   SonarEchoSource& echo_source = *this;
   sonar_ = std::make_unique<Hcsr04>(*avr_, *pins_, echo_source, sonar_config);
-  motor_ = std::make_unique<MotorDriver>(*avr_, MotorDriverConfig{w.motor_ena, w.motor_in1, w.motor_in2, w.ena_connected});
+  motor_ = std::make_unique<MotorDriver>(*avr_, MotorDriverConfig{w.motor_ena, w.motor_in1, w.motor_in2, w.ena_connected},
+                                         quantum_);
+  motor_->Listen(&Engine::OnBridgeChange, this);
   serial_ = std::make_unique<SerialPort>(*avr_);
 
   FaultMonitorConfig monitor;
@@ -173,7 +175,7 @@ Engine::Engine(const Scenario& scenario, EngineOptions options)
 }
 
 Engine::~Engine() {
-  if (avr_) avr_cycle_timer_cancel(avr_->raw(), &Engine::OnQuantumTimer, this);
+  if (avr_) avr_cycle_timer_cancel(avr_->raw(), &Engine::OnWakeTimer, this);
 }
 
 // ---------------------------------------------------------------------------
@@ -186,7 +188,7 @@ RunResult Engine::Run() {
 
   encoder_->Attach();
   sonar_->Attach();
-  motor_->Attach(Cycles{0}, quantum_);
+  motor_->Attach();
   serial_->Attach();
   for (EngineHook* hook : hooks_) hook->OnAttach(*this);
   OpenRecording();
@@ -195,9 +197,13 @@ RunResult Engine::Run() {
   }
 
   normal_run_ = avr->run;
-  quanta_to_yield_ = yield_quanta_;
-  Boundary(Cycles{0});
-  if (!stop_) avr_cycle_timer_register(avr, quantum_.count - avr->cycle, &Engine::OnQuantumTimer, this);
+  if (options_.plan_ahead_quanta == 0) throw std::invalid_argument("plan_ahead_quanta must be > 0");
+  monitor_->ArmStackFloor(&Engine::OnStackAlarm, this);
+  yield_due_ = Cycles{100 * quantum_.count};
+  in_wake_ = true;
+  Wake(Cycles{0});
+  in_wake_ = false;
+  if (!stop_) avr_cycle_timer_register(avr, next_wake_.count - avr->cycle, &Engine::OnWakeTimer, this);
 
   const auto wall_start = std::chrono::steady_clock::now();
   double last_progress_s = 0.0;
@@ -247,7 +253,7 @@ RunResult Engine::Run() {
                             last_sample_[kColTheta_deg], last_sample_[kColCartPosition_m]});
     }
   }
-  avr_cycle_timer_cancel(avr, &Engine::OnQuantumTimer, this);
+  avr_cycle_timer_cancel(avr, &Engine::OnWakeTimer, this);
   if (error_) std::rethrow_exception(error_);
 
   const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
@@ -278,28 +284,60 @@ RunResult Engine::Run() {
   return std::move(result_);
 }
 
-avr_cycle_count_t Engine::OnQuantumTimer(avr_t*, avr_cycle_count_t when, void* self) noexcept {
+avr_cycle_count_t Engine::OnWakeTimer(avr_t*, avr_cycle_count_t when, void* self) noexcept {
   auto* engine = static_cast<Engine*>(self);
+  engine->in_wake_ = true;
   try {
-    engine->Boundary(Cycles{when});
+    engine->Wake(Cycles{when});
   } catch (...) {
     engine->error_ = std::current_exception();
     engine->stop_ = true;
   }
+  engine->in_wake_ = false;
   if (engine->stop_) {
     engine->yield_ = true;
     return 0;
   }
-  if (--engine->quanta_to_yield_ == 0) {
-    engine->quanta_to_yield_ = engine->yield_quanta_;
-    engine->yield_ = true;
-  }
-  return when + engine->quantum_.count;
+  return engine->next_wake_.count;
 }
 
-void Engine::Boundary(Cycles now) {
-  const Cycles next = now + quantum_;
-  if (now.count > 0) last_bridge_ = motor_->EndQuantum(now, next);
+// From inside simavr: a bridge pin changed in the quantum ending at
+// quantum_end, so the plan is wrong after it.
+void Engine::OnBridgeChange(void* self, Cycles quantum_end) noexcept {
+  auto* engine = static_cast<Engine*>(self);
+  if (quantum_end >= engine->next_wake_) {
+    // Past the wake already set (an instruction ran over it): that wake plans
+    // past it and then wakes here.
+    if (quantum_end > engine->next_wake_) engine->changed_quantum_end_ = quantum_end;
+    return;
+  }
+  engine->next_wake_ = quantum_end;
+  if (engine->in_wake_) return;  // the timer returns next_wake_
+  avr_t* avr = engine->avr_->raw();
+  avr_cycle_timer_register(avr, quantum_end.count > avr->cycle ? quantum_end.count - avr->cycle : 0,
+                           &Engine::OnWakeTimer, engine);
+}
+
+void Engine::OnStackAlarm(void* self, const DetectedFault& fault) noexcept {
+  auto* engine = static_cast<Engine*>(self);
+  std::optional<FirmwareSite> site;
+  try {
+    site = FirmwareSite{fault.cycle, fault.pc_byte_address, engine->Describe(fault.pc_byte_address)};
+  } catch (...) {
+  }
+  engine->Stop(fault.outcome, fault.what, std::move(site));
+}
+
+Cycles Engine::CeilToQuantum(Cycles c) const noexcept {
+  const std::uint64_t q = quantum_.count;
+  if (c.count > ~std::uint64_t{0} - q) return Cycles{~std::uint64_t{0} / q * q};
+  return Cycles{(c.count + q - 1) / q * q};
+}
+
+void Engine::Wake(Cycles now) {
+  ++result_.engine_wakes;
+  CutPlan(now);
+  if (now.count > 0) last_bridge_ = motor_->Quantum(now.count / quantum_.count - 1);
   if (now >= end_) {
     TakeSample(now);
     result_.simulated = now;
@@ -315,15 +353,58 @@ void Engine::Boundary(Cycles now) {
   if (now >= next_effect_end_) UpdateTimedEffects(now);
   if (holding_) UpdateHand(now);
 
-  plant_->Advance(quantum_s_, plant::AverageBridge{last_bridge_.ena_duty, last_bridge_.in1, last_bridge_.in2});
-  step_start_ = now;
-  result_.end_stop_hits += plant_->end_stop_events().size();
-  QueueEncoderEdges(now);
+  Plan(now);
 
   if (auto fault = monitor_->Check(now)) {
     FirmwareSite site{fault->cycle, fault->pc_byte_address, Describe(fault->pc_byte_address)};
     Stop(fault->outcome, fault->what, site);
   }
+  if (now >= yield_due_) {
+    yield_due_ = now + Cycles{100 * quantum_.count};
+    yield_ = true;
+  }
+}
+
+void Engine::CutPlan(Cycles at) {
+  if (at < plan_end_) {
+    ++result_.plan_cuts;
+    plant_->RewindTo(double((at - step_start_).count) / double(f_cpu_hz_));
+    encoder_->DropAfter(at);
+  }
+  result_.end_stop_hits += plant_->end_stop_events().size();
+}
+
+void Engine::Plan(Cycles now) {
+  Cycles horizon = now + Cycles{std::uint64_t(options_.plan_ahead_quanta) * quantum_.count};
+  horizon = std::min(horizon, CeilToQuantum(next_sample_));
+  horizon = std::min(horizon, CeilToQuantum(sequencer_->next_due()));
+  horizon = std::min(horizon, CeilToQuantum(next_effect_end_));
+  horizon = std::min(horizon, CeilToQuantum(end_));
+  // Half the plant's trace for sub-steps, the rest for splits at end-stop impacts.
+  const double max_plan_s = double(plant::StepTrace::kMaxPieces / 2) * plant_->substep_s();
+  const std::uint64_t max_plan_quanta = std::uint64_t(max_plan_s / quantum_s_);
+  horizon = std::min(horizon, now + Cycles{max_plan_quanta * quantum_.count});
+  horizon = std::max(horizon, now + quantum_);
+
+  const auto input = [](const BridgeQuantum& b) { return plant::AverageBridge{b.ena_duty, b.in1, b.in2}; };
+  const BridgeQuantum held = motor_->Held();
+  const double span_s = double((horizon - now).count) / double(f_cpu_hz_);
+  if (last_bridge_ == held || horizon == now + quantum_) {
+    plant_->Advance(span_s, input(last_bridge_));
+  } else {
+    plant_->Advance(quantum_s_, input(last_bridge_));
+    plant_->Continue(span_s - quantum_s_, input(held));
+  }
+  step_start_ = now;
+  plan_end_ = horizon;
+  QueueEncoderEdges(now);
+
+  next_wake_ = horizon;
+  if (changed_quantum_end_ > now) {
+    next_wake_ = std::min(next_wake_, changed_quantum_end_);
+  }
+  // A pin already changed in the quantum starting now.
+  if (motor_->changed_in(now.count / quantum_.count)) next_wake_ = std::min(next_wake_, now + quantum_);
 }
 
 void Engine::QueueEncoderEdges(Cycles step_start) {
@@ -440,7 +521,7 @@ FirmwareSite Engine::SiteHere(Cycles cycle) const {
 }
 
 plant::State Engine::StateAtCycle(Cycles cycle) const noexcept {
-  const Cycles end = step_start_ + quantum_;
+  const Cycles end = plan_end_;
   const Cycles c = cycle < step_start_ ? step_start_ : (cycle > end ? end : cycle);
   return plant_->StateAt(double((c - step_start_).count) / double(f_cpu_hz_));
 }
@@ -474,8 +555,8 @@ void Engine::HandleMcuReset() {
     return;
   }
   avr_run(avr);  // performs the reset, which empties every cycle timer
-  const Cycles next = step_start_ + quantum_;
-  avr_cycle_timer_register(avr, next.count > avr->cycle ? next.count - avr->cycle : 0, &Engine::OnQuantumTimer, this);
+  const Cycles next = next_wake_;
+  avr_cycle_timer_register(avr, next.count > avr->cycle ? next.count - avr->cycle : 0, &Engine::OnWakeTimer, this);
   encoder_->RearmAfterReset();
   sonar_->RearmAfterReset();
   serial_->RearmAfterReset();
@@ -532,18 +613,23 @@ void Engine::Pace(Cycles now, double wall_s) {
 // ---------------------------------------------------------------------------
 // Steps.
 
-void Engine::Hold(double angle_rad, Cycles) {
+void Engine::Hold(double angle_rad, Cycles now) {
   const double theta = plant_->state().theta_rad;
   hand_goal_rad_ = angle_rad + 2.0 * std::numbers::pi * std::round((theta - angle_rad) / (2.0 * std::numbers::pi));
-  if (!holding_) hand_target_rad_ = theta;
+  if (!holding_) {
+    hand_target_rad_ = theta;
+    hand_moved_ = now;
+  }
   holding_ = true;
   was_up_ = false;
   plant_->Grab(hand_target_rad_);
 }
 
-void Engine::UpdateHand(Cycles) {
+void Engine::UpdateHand(Cycles now) {
+  const double elapsed_s = double((now - hand_moved_).count) / double(f_cpu_hz_);
+  hand_moved_ = now;
   if (hand_target_rad_ == hand_goal_rad_) return;
-  const double step = sensor_params_.hand_max_rate_rad_per_s * quantum_s_;
+  const double step = sensor_params_.hand_max_rate_rad_per_s * elapsed_s;
   const double gap = hand_goal_rad_ - hand_target_rad_;
   hand_target_rad_ = std::fabs(gap) <= step ? hand_goal_rad_ : hand_target_rad_ + std::copysign(step, gap);
   plant_->Grab(hand_target_rad_);

@@ -6,9 +6,36 @@ extern "C" {
 
 namespace cosim {
 
-FaultMonitor::FaultMonitor(const avr_t* avr, const FaultMonitorConfig& config) : avr_(avr), config_(config) {}
+FaultMonitor::FaultMonitor(avr_t* avr, const FaultMonitorConfig& config) : avr_(avr), config_(config) {}
+
+FaultMonitor::~FaultMonitor() {
+  if (alarm_ != nullptr) {
+    avr_->stack_floor = 0;
+    avr_irq_unregister_notify(&avr_->stack_floor_irq, &FaultMonitor::OnStackFloor, this);
+  }
+}
+
+void FaultMonitor::ArmStackFloor(StackAlarm alarm, void* context) noexcept {
+  if (alarm_ == nullptr) avr_irq_register_notify(&avr_->stack_floor_irq, &FaultMonitor::OnStackFloor, this);
+  alarm_ = alarm;
+  alarm_context_ = context;
+  avr_->stack_floor = config_.static_data_end > config_.sram_start ? config_.static_data_end : config_.sram_start;
+}
+
+void FaultMonitor::OnStackFloor(avr_irq_t*, std::uint32_t sp, void* self) noexcept {
+  auto* monitor = static_cast<FaultMonitor*>(self);
+  monitor->avr_->stack_floor = 0;  // once is enough
+  const bool into_data = monitor->config_.static_data_end > monitor->config_.sram_start &&
+                         sp >= monitor->config_.sram_start;
+  const DetectedFault fault{Outcome::kCrashed,
+                            into_data ? "stack overflowed into the static data (.data/.bss)"
+                                      : "stack pointer outside SRAM",
+                            monitor->avr_->pc, Cycles{monitor->avr_->cycle}};
+  if (monitor->alarm_ != nullptr) monitor->alarm_(monitor->alarm_context_, fault);
+}
 
 void FaultMonitor::Restart(Cycles now) noexcept {
+  if (alarm_ != nullptr) ArmStackFloor(alarm_, alarm_context_);
   window_open_ = false;
   in_isr_ = false;
   window_start_ = now;

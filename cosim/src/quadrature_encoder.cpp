@@ -27,6 +27,14 @@ bool QuadratureEncoder::QueueCount(Cycles when, std::int64_t count) noexcept {
   return true;
 }
 
+void QuadratureEncoder::DropAfter(Cycles when) noexcept {
+  while (!queue_.empty() && queue_.back().when > when) queue_.pop_back();
+  if (queue_.empty() && armed_) {
+    avr_cycle_timer_cancel(avr_, &QuadratureEncoder::OnTimer, this);
+    armed_ = false;
+  }
+}
+
 void QuadratureEncoder::Arm(Cycles when) noexcept {
   const avr_cycle_count_t now = avr_->cycle;
   avr_cycle_timer_register(avr_, when.count > now ? when.count - now : 0, &QuadratureEncoder::OnTimer, this);

@@ -93,17 +93,53 @@ void Plant::Advance(double dt_s, const ActuatorInput& input) {
   if (!(dt_s > 0.0)) throw std::invalid_argument("Plant::Advance: dt_s must be > 0, got " + std::to_string(dt_s));
   trace_.Reset(y_);
   event_count_ = 0;
+  Continue(dt_s, input);
+}
+
+void Plant::RewindTo(double t_s) {
+  constexpr double kSlack_s = 1e-9;
+  const double duration = trace_.duration_s();
+  if (t_s < -kSlack_s || t_s > duration + kSlack_s) {
+    throw std::out_of_range("Plant::RewindTo: t_s = " + std::to_string(t_s) + " outside the last step [0, " +
+                            std::to_string(duration) + "]");
+  }
+  if (t_s >= duration) return;
+  std::size_t i = 0;
+  while (i + 1 < trace_.size() && t_s >= trace_[i].t1_s) ++i;
+  const TracePiece piece = trace_[i];
+  const PieceStart start = piece_starts_[i];
+  trace_.Truncate(i);
+  y_ = piece.y0;
+  contact_ = start.contact;
+  Invalidate();
+  while (event_count_ > 0 && events_[event_count_ - 1].t_s > t_s) --event_count_;
+  if (t_s > piece.t0_s) {
+    Substep(piece.t0_s, t_s - piece.t0_s, start.drive);
+  } else {
+    EvaluateHere(start.drive);
+  }
+  actuator_force_n_ = cached_eval_.actuator_force_n;
+}
+
+void Plant::AppendPiece(const TracePiece& piece, const Drive& u) {
+  piece_starts_[trace_.size()] = {u, contact_};
+  trace_.Append(piece);
+}
+
+void Plant::Continue(double dt_s, const ActuatorInput& input) {
+  if (!(dt_s > 0.0)) throw std::invalid_argument("Plant::Continue: dt_s must be > 0, got " + std::to_string(dt_s));
+  const double t0 = trace_.duration_s();
   std::visit(Overloaded{
-                 [&](const AverageBridge& a) { Integrate(0.0, dt_s, FromAverage(a)); },
+                 [&](const AverageBridge& a) { Integrate(t0, t0 + dt_s, FromAverage(a)); },
                  [&](const IdealForce& f) {
                    Drive d;
                    d.kind = Drive::Kind::kIdealForce;
                    const double limit = params().ideal.max_force_n;
                    d.force_n = std::clamp(f.force_n, -limit, limit);
-                   Integrate(0.0, dt_s, d);
+                   Integrate(t0, t0 + dt_s, d);
                  },
                  [&](const PinSequence& seq) {
-                   double t = 0.0;
+                   double t = 0.0;  // since this input's start
                    BridgePins pins = seq.initial();
                    for (std::size_t i = 0; i < seq.size(); ++i) {
                      const PinSequence::Change& change = seq[i];
@@ -112,12 +148,12 @@ void Plant::Advance(double dt_s, const ActuatorInput& input) {
                                                    " outside the step [0, " + std::to_string(dt_s) + "]");
                      }
                      if (change.t_s > t) {
-                       Integrate(t, change.t_s, FromPins(pins));
+                       Integrate(t0 + t, t0 + change.t_s, FromPins(pins));
                        t = change.t_s;
                      }
                      pins = change.pins;
                    }
-                   if (dt_s > t) Integrate(t, dt_s, FromPins(pins));
+                   if (dt_s > t) Integrate(t0 + t, t0 + dt_s, FromPins(pins));
                  },
              },
              input);
@@ -215,6 +251,8 @@ void Plant::Substep(double t0_s, double h_s, const Drive& u) {
     const StateVector& f0 = e0.dydt;
     const double h = t_end - t;
     StateVector y1 = Rk4(y_, e0, h, u);
+    const double current_end_a = y1[4];  // before AfterStep clamps it
+    const bool flyback_ends = u.kind == Drive::Kind::kBridgeCoast && !dyn_.quasi_static() && y_[4] * current_end_a < 0.0;
     AfterStep(y1, y_, u);
     const bool past_max = y1[0] > track.max_cart_pos_m;
     const bool past_min = y1[0] < track.min_cart_pos_m;
@@ -232,14 +270,50 @@ void Plant::Substep(double t0_s, double h_s, const Drive& u) {
       }
       if (hc <= 0.0) yc = y_;
       yc[0] = limit;
-      if (hc > 0.0) trace_.Append({t, t + hc, y_, f0, yc, dyn_.Evaluate(yc, u, contact_).dydt});
+      if (hc > 0.0) AppendPiece({t, t + hc, y_, f0, yc, dyn_.Evaluate(yc, u, contact_).dydt}, u);
       y_ = yc;
       t += hc;
       Impact(y_, past_max ? EndStop::kMax : EndStop::kMin, t, split >= kMaxSplits / 4);
       continue;
     }
+    if (flyback_ends && split + 1 < kMaxSplits) {
+      // The freewheel current reaches zero inside the step and the diodes
+      // block from there. Clamping it at the step's end would carry its slope
+      // past that instant: an error of first order in h, which at a 490 Hz
+      // PWM is a few per cent of the force at a 36 us step. So the step is
+      // split there (regula falsi on the RK4 step length, Illinois variant).
+      double lo = 0.0, hi = h, i_lo = y_[4], i_hi = current_end_a;
+      StateVector yc = y1;
+      double hc = h * i_lo / (i_lo - i_hi);
+      int side = 0;
+      // The decay is nearly linear (the clamp dominates R i), so one or two
+      // iterations leave a residue far below anything the force would show.
+      for (int iter = 0; iter < 6; ++iter) {
+        yc = Rk4(y_, e0, hc, u);
+        if (std::abs(yc[4]) <= 1e-7 * std::abs(y_[4])) break;
+        if (yc[4] * i_lo > 0.0) {
+          lo = hc;
+          i_lo = yc[4];
+          if (side == -1) i_hi *= 0.5;
+          side = -1;
+        } else {
+          hi = hc;
+          i_hi = yc[4];
+          if (side == 1) i_lo *= 0.5;
+          side = 1;
+        }
+        hc = lo + (hi - lo) * i_lo / (i_lo - i_hi);
+      }
+      yc[4] = 0.0;
+      AfterStep(yc, y_, u);
+      AppendPiece({t, t + hc, y_, f0, yc, dyn_.Evaluate(yc, u, contact_).dydt}, u);
+      y_ = yc;
+      t += hc;
+      Invalidate();
+      continue;
+    }
     const Evaluation e1 = dyn_.Evaluate(y1, u, contact_);
-    trace_.Append({t, t_end, y_, f0, y1, e1.dydt});
+    AppendPiece({t, t_end, y_, f0, y1, e1.dydt}, u);
     y_ = y1;
     cached_eval_ = e1;
     cached_drive_ = u;

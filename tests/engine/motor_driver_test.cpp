@@ -3,6 +3,8 @@
 
 #include <gtest/gtest.h>
 
+#include <vector>
+
 #include "engine_test_util.h"
 #include "fixture_path.h"
 
@@ -15,14 +17,13 @@ constexpr Cycles kQuantum{160};
 
 // Average duty over `seconds` after a settling time, quantum by quantum.
 double AverageDuty(Avr& avr, MotorDriver& driver, double seconds, BridgeQuantum* last = nullptr) {
-  Cycles t = avr.cycle();
-  driver.Attach(t, t + kQuantum);
+  driver.Attach();
+  const std::uint64_t first = avr.cycle().count / kQuantum.count;
   const auto quanta = std::uint64_t(seconds * test::kFcpuHz / double(kQuantum.count));
   double sum = 0.0;
-  for (std::uint64_t i = 0; i < quanta; ++i) {
-    t += kQuantum;
-    avr.RunUntil(t);
-    const BridgeQuantum q = driver.EndQuantum(t, t + kQuantum);
+  for (std::uint64_t k = first; k < first + quanta; ++k) {
+    avr.RunUntil(Cycles{(k + 1) * kQuantum.count});
+    const BridgeQuantum q = driver.Quantum(k);
     EXPECT_GE(q.ena_duty, 0.0);
     EXPECT_LE(q.ena_duty, 1.0);
     sum += q.ena_duty;
@@ -33,7 +34,7 @@ double AverageDuty(Avr& avr, MotorDriver& driver, double seconds, BridgeQuantum*
 
 TEST(MotorDriver, FastPwmDutyIsOcrPlusOneOver256) {
   Avr avr(test::FixtureElf("pwm_readback"));
-  MotorDriver driver(avr, {PinRef{'B', 7, 13}, kIn1, kIn2, true});
+  MotorDriver driver(avr, {PinRef{'B', 7, 13}, kIn1, kIn2, true}, kQuantum);
   avr.RunUntil(Cycles{test::kFcpuHz / 50});
   BridgeQuantum last;
   // 100 periods of 976.6 Hz: whole periods, so the average is the duty.
@@ -46,7 +47,7 @@ TEST(MotorDriver, FastPwmDutyIsOcrPlusOneOver256) {
 
 TEST(MotorDriver, BitBangedEnableIsMeasuredFromItsEdges) {
   Avr avr(test::FixtureElf("pwm_readback"));
-  MotorDriver driver(avr, {PinRef{'H', 3, 6}, kIn1, kIn2, true});
+  MotorDriver driver(avr, {PinRef{'H', 3, 6}, kIn1, kIn2, true}, kQuantum);
   avr.RunUntil(Cycles{test::kFcpuHz / 50});
   // 300 us high in a period of 1000 us plus the loop's own few cycles.
   EXPECT_NEAR(AverageDuty(avr, driver, 0.2), 0.300, 0.003);
@@ -54,10 +55,44 @@ TEST(MotorDriver, BitBangedEnableIsMeasuredFromItsEdges) {
 
 TEST(MotorDriver, CutEnableWireMeansBridgeOff) {
   Avr avr(test::FixtureElf("pwm_readback"));
-  MotorDriver driver(avr, {PinRef{'B', 7, 13}, kIn1, kIn2, false});
+  MotorDriver driver(avr, {PinRef{'B', 7, 13}, kIn1, kIn2, false}, kQuantum);
   avr.RunUntil(Cycles{test::kFcpuHz / 50});
   EXPECT_EQ(AverageDuty(avr, driver, 0.05), 0.0);
   EXPECT_EQ(driver.ena_rises(), 0u);
+}
+
+// The engine plans on "the pins stay as they are" and needs to hear once per
+// quantum in which they did not.
+TEST(MotorDriver, TellsOncePerQuantumWithAChangeAndAnswersForItAfterwards) {
+  Avr avr(test::FixtureElf("pwm_readback"));
+  MotorDriver driver(avr, {PinRef{'H', 3, 6}, kIn1, kIn2, true}, kQuantum);
+  struct Heard {
+    std::vector<Cycles> ends;
+  } heard;
+  driver.Listen([](void* context, Cycles end) noexcept { static_cast<Heard*>(context)->ends.push_back(end); }, &heard);
+  avr.RunUntil(Cycles{test::kFcpuHz / 50});
+  driver.Attach();
+  const Cycles start = avr.cycle();
+  avr.RunUntil(start + Cycles{test::kFcpuHz / 100});  // 10 ms: 10 periods of the bit-banged pin
+  // A rise and a fall per period, each in its own quantum (they are 300 us apart).
+  ASSERT_GE(heard.ends.size(), 19u);
+  ASSERT_LE(heard.ends.size(), 21u);
+  for (std::size_t i = 0; i < heard.ends.size(); ++i) {
+    EXPECT_EQ(heard.ends[i].count % kQuantum.count, 0u);
+    if (i > 0) EXPECT_GT(heard.ends[i], heard.ends[i - 1]);
+  }
+  // The quantum of the last change, now over: a fraction of it high; the
+  // quanta around it whole.
+  const std::uint64_t k = heard.ends.back().count / kQuantum.count - 1;
+  avr.RunUntil(heard.ends.back() + kQuantum);
+  const BridgeQuantum changed = driver.Quantum(k);
+  EXPECT_GT(changed.ena_duty, 0.0);
+  EXPECT_LT(changed.ena_duty, 1.0);
+  EXPECT_TRUE(changed.in1);
+  EXPECT_FALSE(changed.in2);
+  const BridgeQuantum after = driver.Quantum(k + 1);
+  EXPECT_EQ(after.ena_duty, driver.ena() ? 1.0 : 0.0);
+  EXPECT_EQ(after, driver.Held());
 }
 
 }  // namespace

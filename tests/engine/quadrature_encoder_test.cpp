@@ -100,5 +100,26 @@ TEST(QuadratureEncoder, StuckChannelLosesTheCount) {
   EXPECT_EQ(rig.encoder.count_sent(), 400);
 }
 
+TEST(QuadratureEncoder, DroppedChangesAreNeverSentAndTheRestAre) {
+  Rig rig({kPinA, kPinB, 0});
+  rig.avr.RunUntil(Cycles{test::kFcpuHz / 20});
+  const Cycles start = rig.avr.cycle();
+  for (int i = 1; i <= 6; ++i) ASSERT_TRUE(rig.encoder.QueueCount(start + Cycles{1000u * i}, i));
+  // A plan cut at start + 3500: the changes at 4000, 5000, 6000 go.
+  rig.encoder.DropAfter(start + Cycles{3500});
+  EXPECT_EQ(rig.encoder.queued_count(), 3);
+  rig.avr.RunUntil(start + Cycles{10000});
+  EXPECT_EQ(rig.encoder.count_sent(), 3);
+  EXPECT_EQ(rig.encoder.edges_sent(), 3u);
+  // Dropping everything disarms the timer; queueing again re-arms it.
+  ASSERT_TRUE(rig.encoder.QueueCount(rig.avr.cycle() + Cycles{500}, 4));
+  rig.encoder.DropAfter(rig.avr.cycle());
+  rig.avr.RunUntil(rig.avr.cycle() + Cycles{2000});
+  EXPECT_EQ(rig.encoder.count_sent(), 3);
+  ASSERT_TRUE(rig.encoder.QueueCount(rig.avr.cycle() + Cycles{500}, 2));
+  rig.avr.RunUntil(rig.avr.cycle() + Cycles{2000});
+  EXPECT_EQ(rig.encoder.count_sent(), 2);
+}
+
 }  // namespace
 }  // namespace cosim

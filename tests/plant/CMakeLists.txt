@@ -9,6 +9,7 @@ add_executable(plant_tests
   l298n_test.cpp
   linearize_test.cpp
   plant_params_test.cpp
+  plant_rewind_test.cpp
   plant_test.cpp
   rng_test.cpp
   step_trace_test.cpp

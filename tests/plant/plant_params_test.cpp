@@ -6,6 +6,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "plant/l298n.h"
 #include "plant/plant.h"
 
 namespace {
@@ -54,10 +55,13 @@ TEST(PlantParams, StateOutsideTheStopsIsRejected) {
   EXPECT_THROW(plant::Plant(plant::Table1(), plant::HangingAtRest(1.0)), std::invalid_argument);
 }
 
-TEST(PlantParams, DefaultMotorIsDynamicAtTheTenMicrosecondStep) {
-  const plant::Plant p(plant::Table1());
+TEST(PlantParams, DefaultMotorIsDynamicAtHalfItsElectricalTimeConstant) {
+  const plant::PlantParams params = plant::Table1();
+  const plant::Plant p(params);
   EXPECT_FALSE(p.quasi_static_current());
-  EXPECT_DOUBLE_EQ(p.substep_s(), 10e-6);
+  const double tau_s = params.motor.inductance_h / (params.motor.resistance_ohm + plant::BridgeDropMaxSlope_ohm(params.bridge));
+  EXPECT_NEAR(tau_s, 72e-6, 1e-6);
+  EXPECT_DOUBLE_EQ(p.substep_s(), 0.5 * tau_s);
 }
 
 }  // namespace

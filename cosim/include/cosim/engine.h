@@ -1,18 +1,27 @@
 #pragma once
 // The lockstep engine: the firmware runs in simavr, wired through the parts
-// to the plant, which runs one quantum ahead of the CPU with the actuator
-// inputs of the quantum just ended held over the next (zero-order hold).
+// to the plant, which runs ahead of the CPU with the actuator inputs of each
+// quantum held over the next (zero-order hold): the plant over quantum k+1
+// sees the ENA duty and IN1/IN2 levels measured over quantum k.
 //
-// At each quantum boundary T (one engine cycle timer; plant time is the
-// timer's scheduled cycle, never avr->cycle):
-//   1. the motor driver closes the quantum that ended at T (ENA high time, IN1/IN2);
+// Nothing runs per quantum. The plant is planned ahead, on the guess that
+// the bridge pins keep their levels, up to a horizon (EngineOptions::
+// plan_ahead_quanta, the next sample, the next scenario step or effect end),
+// and the encoder's count changes in the plan are queued as edges at their
+// exact cycles. The engine wakes (one cycle timer; plant time is the timer's
+// scheduled cycle, never avr->cycle) at the horizon, or earlier at the end of
+// a quantum in which the motor driver saw a pin change: the guess was wrong
+// from there, so the plan is cut at that boundary (the plant rewound exactly,
+// the edges queued after it dropped) before anything else. At a wake T:
+//   1. the plan is cut at T; the quantum that ended at T is read back;
 //   2. a sample is recorded when due (the plant's state at T);
 //   3. scenario steps due at T run (hand, disturbances, serial input, faults);
-//   4. the plant advances to T + quantum;
-//   5. the encoder's count changes inside (T, T + quantum] are queued as edges
-//      at their exact cycles; the sonar answers triggers on its own timer, from
-//      the plant's state interpolated at the trigger's cycle;
-//   6. the fault monitor looks at PC and SP.
+//   4. the plant is planned from T: one quantum on what was measured, then
+//      on the pins as they are; its encoder edges are queued; the sonar
+//      answers triggers on its own timer, from the plan at the trigger's cycle;
+//   5. the fault monitor looks at PC and SP.
+// The outputs are those of advancing the plant every quantum, to the RK4
+// sub-step (integrator.max_substep_s) the plan takes.
 // About every millisecond of simulated time the engine leaves simavr's loop
 // to check the wall clock, pace to real time (--realtime only), report
 // progress and let hooks run. No threads, no sleeping unless pacing.
@@ -92,6 +101,10 @@ struct EngineOptions {
   // the firmware's counter must then equal the count sent (the ISR has run).
   std::uint64_t encoder_settle_cycles = 1000;
   bool keep_samples = true;  // RunResult::samples
+  // How far the plant is planned ahead of the CPU when nothing else is due
+  // [quanta]. Longer: fewer wakes; shorter: less work thrown away when the
+  // pins change. Outputs depend on it only through the RK4 sub-steps' ends.
+  std::uint32_t plan_ahead_quanta = 16;
   std::function<void(const Progress&)> on_progress;  // about once per wall second
 };
 
@@ -133,8 +146,13 @@ class Engine final : private StepTarget, private SonarEchoSource {
   // SonarEchoSource
   EchoTiming Ping(Cycles trigger_fall) noexcept override;
 
-  static avr_cycle_count_t OnQuantumTimer(avr_t* avr, avr_cycle_count_t when, void* self) noexcept;
-  void Boundary(Cycles now);
+  static avr_cycle_count_t OnWakeTimer(avr_t* avr, avr_cycle_count_t when, void* self) noexcept;
+  static void OnBridgeChange(void* self, Cycles quantum_end) noexcept;
+  static void OnStackAlarm(void* self, const DetectedFault& fault) noexcept;
+  void Wake(Cycles now);
+  void CutPlan(Cycles at);
+  void Plan(Cycles now);
+  Cycles CeilToQuantum(Cycles c) const noexcept;
   void TakeSample(Cycles now);
   void QueueEncoderEdges(Cycles step_start);
   void UpdateHand(Cycles now);
@@ -190,12 +208,15 @@ class Engine final : private StepTarget, private SonarEchoSource {
   Sample last_sample_;
   bool have_sample_ = false;
   BridgeQuantum last_bridge_;
-  Cycles step_start_{0};
+  Cycles step_start_{0};  // the plan's start: the plant's last step begins here
+  Cycles plan_end_{0};
+  Cycles next_wake_{0};
+  Cycles changed_quantum_end_{0};  // a pin change the wake does not cover yet
+  bool in_wake_ = false;
+  Cycles yield_due_{0};
   bool yield_ = false;
   bool stop_ = false;
   bool ran_ = false;
-  std::uint32_t quanta_to_yield_ = 0;
-  std::uint32_t yield_quanta_ = 100;
   std::exception_ptr error_;
   void (*normal_run_)(avr_t*) = nullptr;
   std::size_t log_seen_ = 0;
@@ -205,6 +226,7 @@ class Engine final : private StepTarget, private SonarEchoSource {
   bool holding_ = false;
   double hand_goal_rad_ = 0.0;    // continuous angle the hand is moving to
   double hand_target_rad_ = 0.0;  // where it holds now
+  Cycles hand_moved_{0};          // when hand_target_rad_ was last moved
   bool was_up_ = false;           // eligible to fall
   bool ever_released_ = false;
 

@@ -1,8 +1,12 @@
 #pragma once
-// Watches the CPU at quantum boundaries for the ways a firmware dies without
-// simavr stopping: the PC leaving the code, the stack pointer leaving SRAM
-// or running into the static data, and a hang (the main program's PC stuck
-// in a small loop for a configured time). Costs a few compares per quantum.
+// Watches the CPU for the ways a firmware dies without simavr stopping: the
+// PC leaving the code, the stack pointer leaving SRAM or running into the
+// static data, and a hang (the main program's PC stuck in a small loop for a
+// configured time). PC and SP are sampled at the engine's wakes (a few
+// compares each); a stack that runs down past the static data is also
+// caught at the push or call that does it, by the patched simavr's stack
+// floor (patch 0043), since a runaway recursion gets through .bss and the
+// I/O space between two samples.
 #include <cstdint>
 #include <optional>
 
@@ -32,14 +36,27 @@ struct DetectedFault {
 
 class FaultMonitor {
  public:
-  FaultMonitor(const avr_t* avr, const FaultMonitorConfig& config);
+  // Called from inside simavr, once, when the stack floor is crossed.
+  using StackAlarm = void (*)(void* context, const DetectedFault& fault) noexcept;
+
+  FaultMonitor(avr_t* avr, const FaultMonitorConfig& config);
+  ~FaultMonitor();
+  FaultMonitor(const FaultMonitor&) = delete;
+  FaultMonitor& operator=(const FaultMonitor&) = delete;
+
+  // Sets simavr's stack floor at the static data's end (or SRAM's start).
+  void ArmStackFloor(StackAlarm alarm, void* context) noexcept;
   std::optional<DetectedFault> Check(Cycles now) noexcept;
   // After an MCU reset: the program restarts, the hang window with it.
   void Restart(Cycles now) noexcept;
 
  private:
-  const avr_t* avr_;
+  static void OnStackFloor(avr_irq_t* irq, std::uint32_t sp, void* self) noexcept;
+
+  avr_t* avr_;
   FaultMonitorConfig config_;
+  StackAlarm alarm_ = nullptr;
+  void* alarm_context_ = nullptr;
   std::uint32_t low_pc_ = 0, high_pc_ = 0;
   Cycles window_start_{0};
   bool window_open_ = false;

@@ -3,6 +3,11 @@
 // actually seen on ENA over each quantum and the IN1/IN2 levels. It measures
 // pin edges, so it is indifferent to how the firmware makes the waveform
 // (hardware PWM, bit-banging, digitalWrite).
+//
+// Quanta are the cycle ranges [k q, (k+1) q). Nothing runs per quantum: the
+// driver accounts the edges as they come, tells a listener the first time
+// the pins change inside a quantum (the engine's plan assumed they would
+// not), and answers for a quantum once it is over.
 #include <cstdint>
 
 #include "cosim/avr.h"
@@ -24,19 +29,33 @@ struct BridgeQuantum {
   double ena_duty = 0.0;  // ENA high time / quantum length, [0, 1]
   bool in1 = false;       // levels at the end of the quantum
   bool in2 = false;
+  friend bool operator==(const BridgeQuantum&, const BridgeQuantum&) = default;
 };
 
 class MotorDriver {
  public:
-  MotorDriver(Avr& avr, const MotorDriverConfig& config);
+  // Called from inside simavr, once per quantum in which a pin changed, with
+  // that quantum's end: from there on the plant sees something new.
+  using ChangeListener = void (*)(void* context, Cycles quantum_end) noexcept;
+
+  MotorDriver(Avr& avr, const MotorDriverConfig& config, Cycles quantum);
   ~MotorDriver();
   MotorDriver(const MotorDriver&) = delete;
   MotorDriver& operator=(const MotorDriver&) = delete;
 
-  // Subscribes to the pins; the first quantum starts at `start`.
-  void Attach(Cycles start, Cycles first_end);
-  // Closes the quantum ending at `end` (the next one ends at `next_end`).
-  BridgeQuantum EndQuantum(Cycles end, Cycles next_end) noexcept;
+  void Listen(ChangeListener listener, void* context) noexcept {
+    listener_ = listener;
+    listener_context_ = context;
+  }
+  // Subscribes to the pins.
+  void Attach();
+  // Quantum k, once it is over: the latest quantum that is over, or the one
+  // before it if the pins have changed since.
+  BridgeQuantum Quantum(std::uint64_t k) const noexcept;
+  // Whether a pin has changed in quantum k (the one now running, or later).
+  bool changed_in(std::uint64_t k) const noexcept { return k == accounted_ && accounted_changed_; }
+  // The pins now, as a quantum with no change would see them.
+  BridgeQuantum Held() const noexcept { return Uniform(ena_, in1_, in2_); }
 
   bool ena() const noexcept { return ena_; }
   bool in1() const noexcept { return in1_; }
@@ -47,21 +66,32 @@ class MotorDriver {
   static void OnEna(avr_irq_t* irq, std::uint32_t value, void* self) noexcept;
   static void OnIn1(avr_irq_t* irq, std::uint32_t value, void* self) noexcept;
   static void OnIn2(avr_irq_t* irq, std::uint32_t value, void* self) noexcept;
-  // A change seen after the boundary's timer was due but before it ran
-  // belongs to the quantum still open.
-  Cycles Now() const noexcept;
+  // Moves the accounting to the quantum holding `now` and marks it changed.
+  void Changing(Cycles now) noexcept;
+  BridgeQuantum Measured() const noexcept;  // the accounted quantum, to its end
+  BridgeQuantum Uniform(bool ena, bool in1, bool in2) const noexcept;
 
   avr_t* avr_;
   MotorDriverConfig config_;
+  std::uint64_t quantum_cycles_;
+  ChangeListener listener_ = nullptr;
+  void* listener_context_ = nullptr;
   avr_irq_t* ena_irq_ = nullptr;
   avr_irq_t* in1_irq_ = nullptr;
   avr_irq_t* in2_irq_ = nullptr;
   bool ena_ = false, in1_ = false, in2_ = false;
-  Cycles quantum_start_{0};
-  Cycles quantum_end_{0};
-  Cycles high_since_{0};
-  std::uint64_t high_cycles_ = 0;
   std::uint64_t ena_rises_ = 0;
+
+  // The quantum edges were last seen in.
+  std::uint64_t accounted_ = 0;
+  bool accounted_changed_ = false;
+  bool start_ena_ = false, start_in1_ = false, start_in2_ = false;  // levels at its start
+  std::uint64_t high_cycles_ = 0;
+  Cycles high_since_{0};
+  // The changed quantum before it.
+  bool have_closed_ = false;
+  std::uint64_t closed_index_ = 0;
+  BridgeQuantum closed_;
 };
 
 }  // namespace cosim

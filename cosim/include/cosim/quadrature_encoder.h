@@ -41,6 +41,10 @@ class QuadratureEncoder {
   // Returns false if the queue is full (the change is lost and counted).
   bool QueueCount(Cycles when, std::int64_t count) noexcept;
 
+  // Forgets the queued changes after `when` (they came from a plan that
+  // turned out wrong); those at or before it still go out.
+  void DropAfter(Cycles when) noexcept;
+
   // Fault: the channel's output sticks at `level` (it still counts what it
   // would have sent); Unstick() returns it to the current phase.
   void Stick(char channel, bool level) noexcept;

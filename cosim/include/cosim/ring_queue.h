@@ -26,6 +26,7 @@ class RingQueue {
   const T& front() const noexcept { return items_[head_ & (kCapacity - 1)]; }
   const T& back() const noexcept { return items_[(tail_ - 1) & (kCapacity - 1)]; }
   void pop() noexcept { ++head_; }
+  void pop_back() noexcept { --tail_; }
   void clear() noexcept { head_ = tail_ = 0; }
 
  private:

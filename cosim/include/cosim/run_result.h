@@ -63,6 +63,10 @@ struct RunResult {
   double final_theta_deg = 0.0;
   std::optional<double> fell_at_s;
   std::uint64_t end_stop_hits = 0;
+  // How often the engine woke up, and how many of those cut a plan short
+  // because the bridge pins changed (see engine.h).
+  std::uint64_t engine_wakes = 0;
+  std::uint64_t plan_cuts = 0;
 
   // The parts.
   std::uint64_t encoder_edges_sent = 0;

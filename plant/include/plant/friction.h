@@ -35,11 +35,17 @@ constexpr FrictionParams RigFriction() {
   return f;
 }
 
+/// tanh, without calling it where it is +-1 in double precision anyway
+/// (|x| >= 22, glibc's own cut-off): the rig's cart and pendulum move at tens
+/// of regularisation speeds almost all the time, and tanh is most of the
+/// plant's cost there.
+inline double CoulombShape(double x) { return std::abs(x) >= 22.0 ? std::copysign(1.0, x) : std::tanh(x); }
+
 /// Friction force on the cart [N], opposing its velocity.
 inline double CartFriction_n(const FrictionParams& f, double cart_vel_m_per_s) {
   double force = -f.cart_viscous_n_s_per_m * cart_vel_m_per_s;
   if (f.cart_coulomb_n != 0.0) {
-    force -= f.cart_coulomb_n * std::tanh(cart_vel_m_per_s / f.cart_coulomb_speed_m_per_s);
+    force -= f.cart_coulomb_n * CoulombShape(cart_vel_m_per_s / f.cart_coulomb_speed_m_per_s);
   }
   return force;
 }
@@ -48,7 +54,7 @@ inline double CartFriction_n(const FrictionParams& f, double cart_vel_m_per_s) {
 inline double PivotFriction_n_m(const FrictionParams& f, double theta_dot_rad_per_s) {
   double torque = -f.pivot_viscous_n_m_s_per_rad * theta_dot_rad_per_s;
   if (f.pivot_coulomb_n_m != 0.0) {
-    torque -= f.pivot_coulomb_n_m * std::tanh(theta_dot_rad_per_s / f.pivot_coulomb_rate_rad_per_s);
+    torque -= f.pivot_coulomb_n_m * CoulombShape(theta_dot_rad_per_s / f.pivot_coulomb_rate_rad_per_s);
   }
   return torque;
 }

@@ -31,6 +31,15 @@ class Plant {
 
   /// Integrates dt_s [s] ahead with the input held; keeps the step in last_step().
   void Advance(double dt_s, const ActuatorInput& input);
+  /// Like Advance, but the step goes on: last_step() gets dt_s [s] more, with
+  /// this input, and keeps its earlier pieces and end-stop events.
+  void Continue(double dt_s, const ActuatorInput& input);
+  /// Takes the plant back to t_s [s] since the last step's start, exactly: the
+  /// piece holding t_s is integrated again from its start to t_s with the input
+  /// and stop contact it had. The step then ends at t_s; events after it are gone.
+  /// Lets a caller plan ahead on a guessed input and cut the plan where the
+  /// guess turned out wrong. Throws std::out_of_range outside the step.
+  void RewindTo(double t_s);
 
   State state() const { return FromVector(y_); }
   const StateVector& state_vector() const { return y_; }
@@ -73,6 +82,13 @@ class Plant {
   StateVector y_;
   Contact contact_ = Contact::kNone;
   StepTrace trace_;
+  // The input and contact each piece of trace_ was integrated with (RewindTo).
+  struct PieceStart {
+    Drive drive;
+    Contact contact = Contact::kNone;
+  };
+  std::array<PieceStart, StepTrace::kMaxPieces> piece_starts_{};
+  void AppendPiece(const TracePiece& piece, const Drive& u);
   std::array<EndStopEvent, kMaxEventsPerStep> events_{};
   std::size_t event_count_ = 0;
   double actuator_force_n_ = 0.0;

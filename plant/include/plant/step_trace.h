@@ -28,6 +28,8 @@ class StepTrace {
   void Reset(const StateVector& y);
   /// Throws std::length_error when full (a step needing > 64 sub-steps: call Advance more often).
   void Append(const TracePiece& piece);
+  /// Keeps the first n pieces (n <= size()).
+  void Truncate(std::size_t n) { count_ = n < count_ ? n : count_; }
 
   double duration_s() const { return count_ == 0 ? 0.0 : pieces_[count_ - 1].t1_s; }
   const StateVector& start() const { return start_; }

@@ -1,0 +1,66 @@
+// The engine plans the plant ahead and cuts the plan at the end of every
+// quantum in which a bridge pin changed (engine.h). Driving the motor open
+// loop with a fixed PWM, hardware and bit-banged, the cart must move as it
+// does when the engine wakes every quantum.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "cosim/engine.h"
+#include "plant/plant_params.h"
+#include "engine_test_util.h"
+#include "fixture_path.h"
+
+namespace cosim {
+namespace {
+
+// pwm_readback: pin 13 fast PWM 65/256 at 976.6 Hz, pin 6 bit-banged 300 us
+// of every 1000 us, IN1 high, IN2 low.
+Scenario OpenLoopDrive(PinRef ena) {
+  Scenario s = test::FirmwareScenario(test::FixtureElf("pwm_readback"), 0.4);
+  s.wiring.motor_ena = ena;
+  return s;
+}
+
+RunResult Run(Scenario s, std::uint32_t plan_ahead_quanta, double max_substep_s) {
+  s.plant_overrides["integrator.max_substep_s"] = max_substep_s;
+  EngineOptions options;
+  options.plan_ahead_quanta = plan_ahead_quanta;
+  return Engine(s, options).Run();
+}
+
+void ExpectSameMotion(PinRef ena, double pwm_hz) {
+  const Scenario s = OpenLoopDrive(ena);
+  // Same 10 us sub-steps: waking every quantum, or planning 16 ahead and
+  // cutting at the pin changes, is the same integration.
+  const RunResult every = Run(s, 1, 10e-6);
+  const RunResult ahead = Run(s, 16, 10e-6);
+  ASSERT_EQ(every.samples.size(), ahead.samples.size());
+  EXPECT_EQ(every.plan_cuts, 0u);
+  EXPECT_LT(ahead.engine_wakes, every.engine_wakes / 4);
+  // Two edges per PWM period, each in its own quantum.
+  EXPECT_NEAR(double(ahead.plan_cuts), 2.0 * 0.4 * pwm_hz, 0.1 * 0.4 * pwm_hz);
+  const Sample& a = every.samples.back();
+  const Sample& b = ahead.samples.back();
+  ASSERT_GT(a[kColCartVelocity_m_per_s], 0.1) << "the motor drives the cart";
+  EXPECT_NEAR(b[kColCartVelocity_m_per_s], a[kColCartVelocity_m_per_s], 1e-9 * a[kColCartVelocity_m_per_s]);
+  EXPECT_NEAR(b[kColCartPosition_m], a[kColCartPosition_m], 1e-9 * a[kColCartPosition_m]);
+  EXPECT_NEAR(b[kColMotorCurrent_a], a[kColMotorCurrent_a], 1e-6);
+
+  // The default sub-step (half the electrical time constant, 36 us) against
+  // a 1 us reference: RK4 through the current's transients after each edge
+  // costs 0.6 % of the speed at 976 Hz, 0.3 % at 1 kHz with the longer
+  // on-time of the bit-banged pin (10 us sub-steps: 0.02 %).
+  const RunResult fine = Run(s, 16, 1e-6);
+  const RunResult preset = Run(s, 16, plant::IntegratorParams{}.max_substep_s);
+  const double v_ref = fine.samples.back()[kColCartVelocity_m_per_s];
+  EXPECT_NEAR(preset.samples.back()[kColCartVelocity_m_per_s], v_ref, 0.01 * v_ref);
+  EXPECT_NEAR(a[kColCartVelocity_m_per_s], v_ref, 0.001 * v_ref);
+}
+
+TEST(PlanAhead, HardwarePwmMovesTheCartAsSteppingEveryQuantumDoes) { ExpectSameMotion(PinRef{'B', 7, 13}, 976.5625); }
+
+TEST(PlanAhead, BitBangedEnableMovesTheCartAsSteppingEveryQuantumDoes) { ExpectSameMotion(PinRef{'H', 3, 6}, 1000.0); }
+
+}  // namespace
+}  // namespace cosim
