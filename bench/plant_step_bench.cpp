@@ -1,6 +1,8 @@
 // What one 10 us cosim quantum costs in the plant: Advance() with each input
-// mode, plus the encoder's edge search and one interpolation, as the engine
-// calls them every quantum. Compare with the emulator's cost of 160 cycles.
+// mode, plus the encoder's edge search and one interpolation, as an engine
+// stepping every quantum would call them; and, amortised per quantum, the
+// plant as the engine really drives it (planned ahead, cut at PWM edges).
+// Compare with the emulator's cost of 160 cycles.
 #include <benchmark/benchmark.h>
 
 #include "cosim/avr.h"
@@ -71,19 +73,76 @@ void BM_Quantum_AdvanceEncoderStateAt(benchmark::State& state) {
 }
 BENCHMARK(BM_Quantum_AdvanceEncoderStateAt);
 
+// The plant as the cosim engine drives it (engine.h): planned 16 quanta ahead
+// on the pins' present levels, cut and re-planned at the end of each quantum
+// in which the firmware's 490 Hz ENA PWM (Timer3 phase-correct, 204 quanta a
+// period) changed, with the encoder's edges searched over every new plan.
+// One iteration is one PWM period at duty 0.4, reversing every 20 ms; the
+// counter is the cost per 10 us of simulated time.
+void BM_PlannedQuanta_PaperPwm(benchmark::State& state) {
+  constexpr int kPeriodQuanta = 204;
+  constexpr int kHighQuanta = 82;  // duty 0.4
+  constexpr int kPlanQuanta = 16;
+  plant::PlantParams params = plant::Table1();
+  params.friction = plant::RigFriction();
+  plant::Plant p(params, Swinging());
+  plant::Encoder enc(plant::EncoderParams{});
+  plant::EncoderEdges edges;
+  long period = 0;
+  long plan_start = 0, plan_end = 0;  // in quanta
+  long total_edges = 0;
+  const auto duty_of = [&](long q) {
+    const long phase = q % kPeriodQuanta;
+    // The edge quanta carry a fraction, the rest a whole level.
+    if (phase == 0 || phase == kHighQuanta) return 0.5;
+    return phase < kHighQuanta ? 1.0 : 0.0;
+  };
+  for (auto _ : state) {
+    const long first = period * kPeriodQuanta;
+    const bool forward = (period++ * kPeriodQuanta / 2000) % 2 == 0;
+    for (long q = first; q < first + kPeriodQuanta; ++q) {
+      const bool changed_before = duty_of(q - 1) != 0.0 && duty_of(q - 1) != 1.0;
+      if (q != plan_end && !changed_before) continue;  // no wake here
+      if (q < plan_end) p.RewindTo(double(q - plan_start) * kQuantum_s);
+      const double measured = duty_of(q - 1);
+      const double held = (q % kPeriodQuanta) < kHighQuanta ? 1.0 : 0.0;
+      if (measured == held) {
+        p.Advance(kPlanQuanta * kQuantum_s, plant::AverageBridge{held, forward, !forward});
+      } else {
+        p.Advance(kQuantum_s, plant::AverageBridge{measured, forward, !forward});
+        p.Continue((kPlanQuanta - 1) * kQuantum_s, plant::AverageBridge{held, forward, !forward});
+      }
+      enc.CountChangesInStep(p.last_step(), edges);
+      total_edges += long(edges.size);
+      plan_start = q;
+      plan_end = q + kPlanQuanta;
+    }
+    benchmark::DoNotOptimize(p.state_vector());
+  }
+  benchmark::DoNotOptimize(total_edges);
+  state.counters["per_10us_quantum"] = benchmark::Counter(double(kPeriodQuanta) * double(state.iterations()),
+                                                          benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+}
+BENCHMARK(BM_PlannedQuanta_PaperPwm);
+
 // The other side of the ratio, in the same run: what the patched emulator
-// spends on the same 10 us (160 cycles) running the paper's firmware with no
-// parts attached. The plant's share of a quantum is BM_Quantum_... / this.
-void BM_Emulator_Quantum_PaperFirmware(benchmark::State& state) {
+// spends on 10 us (160 cycles) of the paper's firmware with no parts
+// attached. Run a millisecond per iteration, as simavr runs between the
+// engine's wakes, and counted per quantum (a RunUntil per 160 cycles would
+// add its own timer to every quantum). The plant's share of a simulated
+// second is BM_PlannedQuanta_... / this, both per_10us_quantum.
+void BM_Emulator_PaperFirmware(benchmark::State& state) {
   cosim::Avr avr(cosim::test::FirmwareFile("pendulum/pendulum_firmware.elf"));
   avr.RunUntil(cosim::Cycles{16'000'000 / 10});  // past setup()
   for (auto _ : state) {
-    avr.RunUntil(avr.cycle() + cosim::Cycles{160});
+    avr.RunUntil(avr.cycle() + cosim::Cycles{16'000});
   }
   state.counters["emulated_MHz"] =
-      benchmark::Counter(160.0 * double(state.iterations()) / 1e6, benchmark::Counter::kIsRate);
+      benchmark::Counter(16'000.0 * double(state.iterations()) / 1e6, benchmark::Counter::kIsRate);
+  state.counters["per_10us_quantum"] = benchmark::Counter(100.0 * double(state.iterations()),
+                                                          benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
 }
-BENCHMARK(BM_Emulator_Quantum_PaperFirmware);
+BENCHMARK(BM_Emulator_PaperFirmware);
 
 }  // namespace
 

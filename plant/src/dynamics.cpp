@@ -11,8 +11,11 @@ namespace plant {
 namespace {
 // Sub-step and current model from the electrical time constant at its fastest
 // (the bridge drop is steepest at i = 0). RK4 is stable to h/tau = 2.78 and
-// accurate at 0.5; past an 8x shortening the current is taken as quasi-static.
+// accurate at 0.5. kAuto takes the current as quasi-static when that would
+// mean sub-steps 8x shorter than the cosim's 10 us quantum: L/R below 0.6 us,
+// too fast to matter to anything the firmware sees.
 void ChooseElectrical(const PlantParams& p, bool& quasi_static, double& substep_s) {
+  constexpr double kQuantum_s = 10e-6;
   const double h = p.integrator.max_substep_s;
   const double r_max = p.motor.resistance_ohm + BridgeDropMaxSlope_ohm(p.bridge);
   const double tau_s = p.motor.inductance_h / r_max;
@@ -26,7 +29,7 @@ void ChooseElectrical(const PlantParams& p, bool& quasi_static, double& substep_
       substep_s = std::min(h, 0.5 * tau_s);
       return;
     case ElectricalModel::kAuto:
-      quasi_static = tau_s < 0.5 * h / 8.0;
+      quasi_static = tau_s < 0.5 * std::min(h, kQuantum_s) / 8.0;
       substep_s = quasi_static ? h : std::min(h, 0.5 * tau_s);
       return;
   }
@@ -45,6 +48,31 @@ Dynamics::Dynamics(const PlantParams& p) : p_(p) {
   const double omega = 2.0 * std::numbers::pi * p_.hand.natural_frequency_hz;
   hand_stiffness_n_m_per_rad_ = pivot_inertia_kg_m2_ * omega * omega;
   hand_damping_n_m_s_per_rad_ = 2.0 * p_.hand.damping_ratio * pivot_inertia_kg_m2_ * omega;
+}
+
+double Dynamics::StepLimit_s(const StateVector& y, double di_dt, const Drive& u) const {
+  const double h_max = p_.integrator.max_substep_s;
+  if (quasi_static_ || u.kind == Drive::Kind::kIdealForce) return h_max;
+  const MotorParams& m = p_.motor;
+  const BridgeParams& b = p_.bridge;
+  const double i = y[4];
+  double r_ohm = m.resistance_ohm;
+  if (u.kind == Drive::Kind::kBridgeCoast) {
+    // Freewheeling through the diodes the terminal voltage is the clamp, not
+    // a function of the current: only R damps it. At zero with the back-EMF
+    // inside the clamp, the diodes block and the current stays zero.
+    const double emf = BackEmf_v(m, motor_rate_per_cart_vel_ * y[1]);
+    if (i == 0.0 && std::abs(emf) <= CoastClamp_v(b)) return h_max;
+  } else if (u.kind == Drive::Kind::kBridgeDriven) {
+    // Past five knee currents the drop is nearly linear; nearer zero, or on
+    // the way there within a step, it is the steep part of the knee.
+    const double near_a = 5.0 * b.drop_knee_current_a;
+    const double h_far = 0.5 * m.inductance_h / (m.resistance_ohm + BridgeDropSlope_ohm(b, i));
+    const double i_end = i + std::min(h_far, h_max) * di_dt;
+    const bool through_knee = std::abs(i) < near_a || std::abs(i_end) < near_a || i * i_end < 0.0;
+    r_ohm += through_knee ? BridgeDropMaxSlope_ohm(b) : BridgeDropSlope_ohm(b, i);
+  }
+  return std::min(h_max, 0.5 * m.inductance_h / r_ohm);
 }
 
 double Dynamics::QuasiStaticCurrent_a(double cart_vel_m_per_s, const Drive& u) const {
@@ -131,7 +159,8 @@ Evaluation Dynamics::EvaluateWith(const StateVector& y, const Drive& u, Contact 
           terminal_v = DrivenTerminalVoltage_v(p_.bridge, u.mode, u.duty, current);
           break;
         case Drive::Kind::kBridgeCoast:
-          terminal_v = CoastTerminalVoltage_v(p_.bridge, current, emf);
+          terminal_v = u.freewheel_sign != 0 ? -u.freewheel_sign * CoastClamp_v(p_.bridge)
+                                             : CoastTerminalVoltage_v(p_.bridge, current, emf);
           break;
         default:
           terminal_v = u.voltage_v;

@@ -159,13 +159,18 @@ void Plant::Continue(double dt_s, const ActuatorInput& input) {
              input);
 }
 
+// Sub-steps as long as the electrical time constant at the present state
+// allows (Dynamics::StepLimit_s), the rest of the span split evenly so that
+// no sliver is left at its end.
 void Plant::Integrate(double t0_s, double t1_s, const Drive& u) {
-  const double span = t1_s - t0_s;
-  const int n = std::max(1, static_cast<int>(std::ceil(span / dyn_.substep_s() - 1e-9)));
-  for (int k = 0; k < n; ++k) {
-    const double ta = t0_s + span * k / n;
-    const double tb = k + 1 == n ? t1_s : t0_s + span * (k + 1) / n;
-    Substep(ta, tb - ta, u);
+  double t = t0_s;
+  while (t < t1_s) {
+    const double limit = dyn_.StepLimit_s(y_, EvaluateHere(u).dydt[4], u);
+    const double remaining = t1_s - t;
+    const int n = std::max(1, static_cast<int>(std::ceil(remaining / limit - 1e-9)));
+    const double tb = n == 1 ? t1_s : t + remaining / n;
+    Substep(t, tb - t, u);
+    t = tb;
   }
   if (!cache_valid_) {
     cached_eval_ = dyn_.Evaluate(y_, u, contact_);
@@ -250,7 +255,13 @@ void Plant::Substep(double t0_s, double h_s, const Drive& u) {
     const Evaluation e0 = EvaluateHere(u);
     const StateVector& f0 = e0.dydt;
     const double h = t_end - t;
-    StateVector y1 = Rk4(y_, e0, h, u);
+    // A freewheel current keeps its clamp through the step's stages; where it
+    // would cross zero the step is split below.
+    Drive stages = u;
+    if (u.kind == Drive::Kind::kBridgeCoast && !dyn_.quasi_static() && y_[4] != 0.0) {
+      stages.freewheel_sign = y_[4] > 0.0 ? 1 : -1;
+    }
+    StateVector y1 = Rk4(y_, e0, h, stages);
     const double current_end_a = y1[4];  // before AfterStep clamps it
     const bool flyback_ends = u.kind == Drive::Kind::kBridgeCoast && !dyn_.quasi_static() && y_[4] * current_end_a < 0.0;
     AfterStep(y1, y_, u);
@@ -262,7 +273,7 @@ void Plant::Substep(double t0_s, double h_s, const Drive& u) {
       // Newton on the RK4 step length: yc is always the state at hc.
       StateVector yc = y_;
       for (int iter = 0; hc > 0.0; ++iter) {
-        yc = Rk4(y_, e0, hc, u);
+        yc = Rk4(y_, e0, hc, stages);
         AfterStep(yc, y_, u);
         const double miss = yc[0] - limit;
         if (std::abs(miss) < 1e-13 || yc[1] == 0.0 || iter == 4) break;
@@ -289,7 +300,7 @@ void Plant::Substep(double t0_s, double h_s, const Drive& u) {
       // The decay is nearly linear (the clamp dominates R i), so one or two
       // iterations leave a residue far below anything the force would show.
       for (int iter = 0; iter < 6; ++iter) {
-        yc = Rk4(y_, e0, hc, u);
+        yc = Rk4(y_, e0, hc, stages);
         if (std::abs(yc[4]) <= 1e-7 * std::abs(y_[4])) break;
         if (yc[4] * i_lo > 0.0) {
           lo = hc;

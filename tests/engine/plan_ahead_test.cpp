@@ -47,15 +47,14 @@ void ExpectSameMotion(PinRef ena, double pwm_hz) {
   EXPECT_NEAR(b[kColCartPosition_m], a[kColCartPosition_m], 1e-9 * a[kColCartPosition_m]);
   EXPECT_NEAR(b[kColMotorCurrent_a], a[kColMotorCurrent_a], 1e-6);
 
-  // The default sub-step (half the electrical time constant, 36 us) against
-  // a 1 us reference: RK4 through the current's transients after each edge
-  // costs 0.6 % of the speed at 976 Hz, 0.3 % at 1 kHz with the longer
-  // on-time of the bit-banged pin (10 us sub-steps: 0.02 %).
+  // The default sub-steps (half the local electrical time constant, up to
+  // 200 us) against a 1 us reference: 0.13 % of the speed at 976 Hz, 0.10 %
+  // at the bit-banged 1 kHz (10 us sub-steps: 0.002 %).
   const RunResult fine = Run(s, 16, 1e-6);
   const RunResult preset = Run(s, 16, plant::IntegratorParams{}.max_substep_s);
   const double v_ref = fine.samples.back()[kColCartVelocity_m_per_s];
-  EXPECT_NEAR(preset.samples.back()[kColCartVelocity_m_per_s], v_ref, 0.01 * v_ref);
-  EXPECT_NEAR(a[kColCartVelocity_m_per_s], v_ref, 0.001 * v_ref);
+  EXPECT_NEAR(preset.samples.back()[kColCartVelocity_m_per_s], v_ref, 0.003 * v_ref);
+  EXPECT_NEAR(a[kColCartVelocity_m_per_s], v_ref, 1e-4 * v_ref);
 }
 
 TEST(PlanAhead, HardwarePwmMovesTheCartAsSteppingEveryQuantumDoes) { ExpectSameMotion(PinRef{'B', 7, 13}, 976.5625); }

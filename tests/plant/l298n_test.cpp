@@ -120,4 +120,23 @@ TEST(L298n, EnaPwmAtLightLoadRunsFasterThanTheDutyTimesSupplyAverage) {
   EXPECT_NEAR(averaged.state().cart_vel_m_per_s / full.state().cart_vel_m_per_s, 0.5, 0.05);
 }
 
+// The plant takes whole PWM phases in a few long sub-steps (up to 200 us):
+// the freewheel current after each on-phase must still die at its zero
+// crossing, not at the end of a sub-step, and the RK4 stages must not see
+// the diodes' clamp flip on the way (Drive::freewheel_sign).
+TEST(L298n, LongSubStepsThroughPwmPhasesMatchAFineReference) {
+  plant::PlantParams fine_params = LightPendulumLongRail();
+  fine_params.integrator.max_substep_s = 1e-6;
+  plant::Plant coarse(LightPendulumLongRail()), fine(fine_params);
+  for (int period = 0; period < 400; ++period) {  // 1 kHz, 30 % on, 0.4 s
+    coarse.Advance(300e-6, plant::AverageBridge{1.0, true, false});
+    coarse.Advance(700e-6, plant::AverageBridge{0.0, true, false});
+    for (int q = 0; q < 100; ++q) fine.Advance(10e-6, plant::AverageBridge{q < 30 ? 1.0 : 0.0, true, false});
+    ASSERT_EQ(coarse.state().motor_current_a, 0.0) << "period " << period << ": the current outlived the coast";
+  }
+  ASSERT_GT(fine.state().cart_vel_m_per_s, 0.1);
+  EXPECT_NEAR(coarse.state().cart_vel_m_per_s, fine.state().cart_vel_m_per_s, 2e-3 * fine.state().cart_vel_m_per_s);
+  EXPECT_NEAR(coarse.state().cart_pos_m, fine.state().cart_pos_m, 2e-3 * fine.state().cart_pos_m);
+}
+
 }  // namespace

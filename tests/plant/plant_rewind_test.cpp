@@ -33,23 +33,25 @@ TEST(PlantRewind, RewindingIsIntegratingOnlyThatFar) {
   const plant::AverageBridge drive{0.6, true, false};
   plant::Plant planned(Rig(), Swinging());
   planned.Advance(1e-3, drive);
-  const std::size_t pieces = planned.last_step().size();
-  ASSERT_GT(pieces, 20u);
-  const double piece_s = 1e-3 / double(pieces);
-  const int whole = int(0.37e-3 / piece_s);
+  const plant::StepTrace before = planned.last_step();
+  std::size_t i = 0;
+  while (before[i].t1_s <= 0.37e-3) ++i;
+  ASSERT_GT(i, 0u);
+  ASSERT_LT(before[i].t0_s, 0.37e-3);
   planned.RewindTo(0.37e-3);
   EXPECT_NEAR(planned.last_step().duration_s(), 0.37e-3, 1e-15);
-  // The same sub-steps taken directly: the whole pieces before 0.37 ms, then the rest.
-  plant::Plant direct(Rig(), Swinging());
-  direct.Advance(whole * piece_s, drive);
-  direct.Advance(0.37e-3 - whole * piece_s, drive);
+  EXPECT_EQ(planned.last_step().size(), i + 1);
+  // The piece holding 0.37 ms, taken again from its start: the same RK4 step.
+  plant::Plant direct(Rig(), plant::FromVector(before[i].y0));
+  direct.Advance(0.37e-3 - before[i].t0_s, drive);
   EXPECT_LT(Gap(planned.state(), direct.state()), 1e-12);
   EXPECT_NEAR(planned.actuator_force_n(), direct.actuator_force_n(), 1e-9);
-  // And the physics: against a 1 us reference, within RK4's error at half the electrical time constant.
+  // And the physics: against a 1 us reference, within RK4's error at half
+  // the electrical time constant.
   plant::PlantParams fine_params = Rig();
   fine_params.integrator.max_substep_s = 1e-6;
   plant::Plant fine(fine_params, Swinging());
-  for (int i = 0; i < 37; ++i) fine.Advance(10e-6, drive);
+  for (int k = 0; k < 37; ++k) fine.Advance(10e-6, drive);
   EXPECT_LT(Gap(planned.state(), fine.state()), 1e-5);
   EXPECT_NEAR(planned.state().motor_current_a, fine.state().motor_current_a, 2e-3 * std::abs(fine.state().motor_current_a));
 }

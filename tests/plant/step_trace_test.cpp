@@ -34,7 +34,9 @@ TEST(StepTrace, InterpolationInsideAStepMatchesAFineReference) {
   for (int i = 0; i < 200; ++i) warm.Advance(10e-6, drive);
   plant::PlantParams fine_params = plant::Table1();
   fine_params.integrator.max_substep_s = 1e-6;
-  plant::Plant coarse = warm;
+  plant::PlantParams coarse_params = plant::Table1();
+  coarse_params.integrator.max_substep_s = 10e-6;
+  plant::Plant coarse(coarse_params, warm.state());
   plant::Plant fine(fine_params, warm.state());
   coarse.Advance(100e-6, drive);
   fine.Advance(37e-6, drive);

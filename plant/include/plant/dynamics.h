@@ -18,6 +18,11 @@ struct Drive {
   BridgeMode mode = BridgeMode::kCoast;  ///< kBridgeDriven: forward/reverse/brake
   double duty = 0.0;                     ///< kBridgeDriven
   double voltage_v = 0.0;                ///< kTerminalVoltage: ideal source on the motor (linearisation)
+  /// kBridgeCoast: +1/-1 holds the diodes' clamp at the polarity of a current
+  /// of that sign whatever the current is (one RK4 step through the freewheel,
+  /// so its stages do not see the clamp flip where the current would cross
+  /// zero); 0: from the current, as the diodes do.
+  int freewheel_sign = 0;
   friend bool operator==(const Drive&, const Drive&) = default;
 };
 
@@ -55,7 +60,13 @@ class Dynamics {
   double QuasiStaticCurrent_a(double cart_vel_m_per_s, const Drive& u) const;
 
   bool quasi_static() const { return quasi_static_; }
+  /// The shortest sub-step the model ever takes [s] (at the bridge drop's knee).
   double substep_s() const { return substep_s_; }
+  /// The sub-step to take from y [s]: half the electrical time constant there
+  /// (the drop's slope at the current y[4], or at its knee if the current is
+  /// heading there within the step), integrator.max_substep_s where the
+  /// current is not a state or is held at zero by the diodes.
+  double StepLimit_s(const StateVector& y, double di_dt, const Drive& u) const;
   const PlantParams& params() const { return p_; }
 
   Disturbance disturbance;

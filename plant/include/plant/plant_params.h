@@ -14,20 +14,21 @@ namespace plant {
 
 /// How the armature current is integrated.
 enum class ElectricalModel {
-  /// Dynamic (a state, RK4) when the electrical time constant is at least twice
-  /// the sub-step, after shortening the sub-step up to 8x to get there; otherwise
-  /// quasi-static. With the default motor (L/R_max = 72 us) it is dynamic, at 36 us.
+  /// Dynamic (a state, RK4, sub-steps of at most half the electrical time
+  /// constant) unless that would mean sub-steps 8x shorter than the cosim's
+  /// 10 us quantum (or max_substep_s if shorter); then quasi-static. With the default motor (L/R_max = 72 us) it is dynamic.
   kAuto,
   kDynamic,      ///< always a state; sub-steps shortened as needed for stability
   kQuasiStatic,  ///< L taken as 0: the current solves v(i) = R i + emf at every instant
 };
 
 struct IntegratorParams {
-  /// Longest RK4 sub-step [s]; the electrical time constant may shorten it
-  /// (kAuto: to 36 us with the default motor). The cosim plans the plant ahead
-  /// over many 10 us quanta, so a sub-step spans several: the pendulum's
-  /// fastest motion (the 20 Hz hand) is sampled 1000 times per period there.
-  double max_substep_s = 40e-6;
+  /// Longest RK4 sub-step [s], taken where the current is not stiff (diodes
+  /// blocking, ideal force); elsewhere half the local electrical time constant
+  /// (Dynamics::StepLimit_s): with the default motor 36 us at the bridge
+  /// drop's knee, 128 us at amperes, 147 us freewheeling. The cosim plans the
+  /// plant ahead over many 10 us quanta, so a sub-step spans several.
+  double max_substep_s = 200e-6;
   ElectricalModel electrical = ElectricalModel::kAuto;
 };
 
