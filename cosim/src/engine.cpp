@@ -399,12 +399,8 @@ void Engine::Plan(Cycles now) {
   plan_end_ = horizon;
   QueueEncoderEdges(now);
 
-  next_wake_ = horizon;
-  if (changed_quantum_end_ > now) {
-    next_wake_ = std::min(next_wake_, changed_quantum_end_);
-  }
-  // A pin already changed in the quantum starting now.
-  if (motor_->changed_in(now.count / quantum_.count)) next_wake_ = std::min(next_wake_, now + quantum_);
+  // A pin that changed after `now` but before this wake ran (OnBridgeChange).
+  next_wake_ = changed_quantum_end_ > now ? std::min(horizon, changed_quantum_end_) : horizon;
 }
 
 void Engine::QueueEncoderEdges(Cycles step_start) {

@@ -52,8 +52,6 @@ class MotorDriver {
   // Quantum k, once it is over: the latest quantum that is over, or the one
   // before it if the pins have changed since.
   BridgeQuantum Quantum(std::uint64_t k) const noexcept;
-  // Whether a pin has changed in quantum k (the one now running, or later).
-  bool changed_in(std::uint64_t k) const noexcept { return k == accounted_ && accounted_changed_; }
   // The pins now, as a quantum with no change would see them.
   BridgeQuantum Held() const noexcept { return Uniform(ena_, in1_, in2_); }
 
