@@ -73,7 +73,7 @@ void BM_Quantum_AdvanceEncoderStateAt(benchmark::State& state) {
 }
 BENCHMARK(BM_Quantum_AdvanceEncoderStateAt);
 
-// The plant as the cosim engine drives it (engine.h): planned 16 quanta ahead
+// The plant as the cosim engine drives it (engine.h): planned 64 quanta ahead
 // on the pins' present levels, cut and re-planned at the end of each quantum
 // in which the firmware's 490 Hz ENA PWM (Timer3 phase-correct, 204 quanta a
 // period) changed, with the encoder's edges searched over every new plan.
@@ -82,7 +82,7 @@ BENCHMARK(BM_Quantum_AdvanceEncoderStateAt);
 void BM_PlannedQuanta_PaperPwm(benchmark::State& state) {
   constexpr int kPeriodQuanta = 204;
   constexpr int kHighQuanta = 82;  // duty 0.4
-  constexpr int kPlanQuanta = 16;
+  constexpr int kPlanQuanta = 64;
   plant::PlantParams params = plant::Table1();
   params.friction = plant::RigFriction();
   plant::Plant p(params, Swinging());

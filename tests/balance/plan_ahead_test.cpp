@@ -33,7 +33,7 @@ TEST(FirmwarePlanAhead, BalancesAsWakingEveryQuantumDoes) {
   // The release at 2 s, then 0.8 s of balancing: the motor busy both ways.
   const Scenario s = ReleaseScenario(2.8);
   const RunResult every = RunPlanningAhead(s, 1);
-  const RunResult ahead = RunPlanningAhead(s, 16);
+  const RunResult ahead = RunPlanningAhead(s, EngineOptions{}.plan_ahead_quanta);
 
   EXPECT_EQ(every.engine_wakes, std::uint64_t(2.8 * 100'000) + 1);
   EXPECT_LT(ahead.engine_wakes, every.engine_wakes / 10);

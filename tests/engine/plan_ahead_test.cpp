@@ -31,10 +31,12 @@ RunResult Run(Scenario s, std::uint32_t plan_ahead_quanta, double max_substep_s)
 
 void ExpectSameMotion(PinRef ena, double pwm_hz) {
   const Scenario s = OpenLoopDrive(ena);
-  // Same 10 us sub-steps: waking every quantum, or planning 16 ahead and
-  // cutting at the pin changes, is the same integration.
+  // Same 10 us sub-steps: waking every quantum, or planning ahead (the
+  // default) and cutting at the pin changes, is the same integration.
+  const std::uint32_t ahead_quanta = EngineOptions{}.plan_ahead_quanta;
+  ASSERT_GT(ahead_quanta, 8u);
   const RunResult every = Run(s, 1, 10e-6);
-  const RunResult ahead = Run(s, 16, 10e-6);
+  const RunResult ahead = Run(s, ahead_quanta, 10e-6);
   ASSERT_EQ(every.samples.size(), ahead.samples.size());
   EXPECT_EQ(every.plan_cuts, 0u);
   EXPECT_LT(ahead.engine_wakes, every.engine_wakes / 4);
@@ -50,8 +52,8 @@ void ExpectSameMotion(PinRef ena, double pwm_hz) {
   // The default sub-steps (half the local electrical time constant, up to
   // 200 us) against a 1 us reference: 0.13 % of the speed at 976 Hz, 0.10 %
   // at the bit-banged 1 kHz (10 us sub-steps: 0.002 %).
-  const RunResult fine = Run(s, 16, 1e-6);
-  const RunResult preset = Run(s, 16, plant::IntegratorParams{}.max_substep_s);
+  const RunResult fine = Run(s, ahead_quanta, 1e-6);
+  const RunResult preset = Run(s, ahead_quanta, plant::IntegratorParams{}.max_substep_s);
   const double v_ref = fine.samples.back()[kColCartVelocity_m_per_s];
   EXPECT_NEAR(preset.samples.back()[kColCartVelocity_m_per_s], v_ref, 0.003 * v_ref);
   EXPECT_NEAR(a[kColCartVelocity_m_per_s], v_ref, 1e-4 * v_ref);

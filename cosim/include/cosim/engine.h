@@ -104,7 +104,7 @@ struct EngineOptions {
   // How far the plant is planned ahead of the CPU when nothing else is due
   // [quanta]. Longer: fewer wakes; shorter: less work thrown away when the
   // pins change. Outputs depend on it only through the RK4 sub-steps' ends.
-  std::uint32_t plan_ahead_quanta = 16;
+  std::uint32_t plan_ahead_quanta = 64;
   std::function<void(const Progress&)> on_progress;  // about once per wall second
 };
 
