@@ -200,6 +200,7 @@ RunResult Engine::Run() {
   if (options_.plan_ahead_quanta == 0) throw std::invalid_argument("plan_ahead_quanta must be > 0");
   monitor_->ArmStackFloor(&Engine::OnStackAlarm, this);
   yield_due_ = Cycles{100 * quantum_.count};
+  plan_quanta_ = options_.plan_ahead_quanta;
   in_wake_ = true;
   Wake(Cycles{0});
   in_wake_ = false;
@@ -368,14 +369,18 @@ void Engine::Wake(Cycles now) {
 void Engine::CutPlan(Cycles at) {
   if (at < plan_end_) {
     ++result_.plan_cuts;
+    const std::uint64_t lasted = (at - step_start_).count / quantum_.count;
+    plan_quanta_ = std::max<std::uint64_t>(1, std::min(plan_quanta_, lasted));
     plant_->RewindTo(double((at - step_start_).count) / double(f_cpu_hz_));
     encoder_->DropAfter(at);
+  } else {
+    plan_quanta_ = std::min<std::uint64_t>(options_.plan_ahead_quanta, 2 * plan_quanta_);
   }
   result_.end_stop_hits += plant_->end_stop_events().size();
 }
 
 void Engine::Plan(Cycles now) {
-  Cycles horizon = now + Cycles{std::uint64_t(options_.plan_ahead_quanta) * quantum_.count};
+  Cycles horizon = now + Cycles{plan_quanta_ * quantum_.count};
   horizon = std::min(horizon, CeilToQuantum(next_sample_));
   horizon = std::min(horizon, CeilToQuantum(sequencer_->next_due()));
   horizon = std::min(horizon, CeilToQuantum(next_effect_end_));

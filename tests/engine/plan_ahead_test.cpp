@@ -40,8 +40,11 @@ void ExpectSameMotion(PinRef ena, double pwm_hz) {
   ASSERT_EQ(every.samples.size(), ahead.samples.size());
   EXPECT_EQ(every.plan_cuts, 0u);
   EXPECT_LT(ahead.engine_wakes, every.engine_wakes / 4);
-  // Two edges per PWM period, each in its own quantum.
-  EXPECT_NEAR(double(ahead.plan_cuts), 2.0 * 0.4 * pwm_hz, 0.1 * 0.4 * pwm_hz);
+  // Two edges per PWM period, each in its own quantum: each cuts a plan,
+  // unless it falls in a plan's last quantum (that wake comes anyway).
+  const double edges = 2.0 * 0.4 * pwm_hz;
+  EXPECT_GT(double(ahead.plan_cuts), 0.75 * edges);
+  EXPECT_LE(double(ahead.plan_cuts), edges + 2.0);
   const Sample& a = every.samples.back();
   const Sample& b = ahead.samples.back();
   ASSERT_GT(a[kColCartVelocity_m_per_s], 0.1) << "the motor drives the cart";

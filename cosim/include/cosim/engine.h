@@ -210,6 +210,11 @@ class Engine final : private StepTarget, private SonarEchoSource {
   BridgeQuantum last_bridge_;
   Cycles step_start_{0};  // the plan's start: the plant's last step begins here
   Cycles plan_end_{0};
+  // The next plan's length [quanta]: halved towards what the last cut plan
+  // lasted, doubled back after a plan that was not cut, at most
+  // plan_ahead_quanta. A fast PWM (a pin change every few quanta) would
+  // otherwise throw away nearly a whole plan at every edge.
+  std::uint64_t plan_quanta_ = 1;
   Cycles next_wake_{0};
   Cycles changed_quantum_end_{0};  // a pin change the wake does not cover yet
   bool in_wake_ = false;
