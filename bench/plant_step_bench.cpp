@@ -5,6 +5,8 @@
 // Compare with the emulator's cost of 160 cycles.
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
+
 #include "cosim/avr.h"
 #include "fixture_path.h"
 #include "plant/encoder.h"
@@ -73,16 +75,18 @@ void BM_Quantum_AdvanceEncoderStateAt(benchmark::State& state) {
 }
 BENCHMARK(BM_Quantum_AdvanceEncoderStateAt);
 
-// The plant as the cosim engine drives it (engine.h): planned 64 quanta ahead
-// on the pins' present levels, cut and re-planned at the end of each quantum
+// The plant as the cosim engine drives it (engine.h): planned up to 64 quanta
+// ahead on the pins' present levels, cut and re-planned at the end of each quantum
 // in which the firmware's 490 Hz ENA PWM (Timer3 phase-correct, 204 quanta a
 // period) changed, with the encoder's edges searched over every new plan.
 // One iteration is one PWM period at duty 0.4, reversing every 20 ms; the
-// counter is the cost per 10 us of simulated time.
+// counter is the cost per 10 us of simulated time. (The engine also ends a
+// plan at every 1 ms sample; this leaves that out, so it is a lower bound.)
 void BM_PlannedQuanta_PaperPwm(benchmark::State& state) {
   constexpr int kPeriodQuanta = 204;
   constexpr int kHighQuanta = 82;  // duty 0.4
-  constexpr int kPlanQuanta = 64;
+  constexpr long kPlanAheadQuanta = 64;  // EngineOptions::plan_ahead_quanta
+  long plan_quanta = kPlanAheadQuanta;  // shortened after a cut, as the engine does
   plant::PlantParams params = plant::Table1();
   params.friction = plant::RigFriction();
   plant::Plant p(params, Swinging());
@@ -103,19 +107,24 @@ void BM_PlannedQuanta_PaperPwm(benchmark::State& state) {
     for (long q = first; q < first + kPeriodQuanta; ++q) {
       const bool changed_before = duty_of(q - 1) != 0.0 && duty_of(q - 1) != 1.0;
       if (q != plan_end && !changed_before) continue;  // no wake here
-      if (q < plan_end) p.RewindTo(double(q - plan_start) * kQuantum_s);
+      if (q < plan_end) {
+        p.RewindTo(double(q - plan_start) * kQuantum_s);
+        plan_quanta = std::max(1L, std::min(plan_quanta, q - plan_start));
+      } else {
+        plan_quanta = std::min(kPlanAheadQuanta, 2 * plan_quanta);
+      }
       const double measured = duty_of(q - 1);
       const double held = (q % kPeriodQuanta) < kHighQuanta ? 1.0 : 0.0;
-      if (measured == held) {
-        p.Advance(kPlanQuanta * kQuantum_s, plant::AverageBridge{held, forward, !forward});
+      if (measured == held || plan_quanta == 1) {
+        p.Advance(double(plan_quanta) * kQuantum_s, plant::AverageBridge{measured, forward, !forward});
       } else {
         p.Advance(kQuantum_s, plant::AverageBridge{measured, forward, !forward});
-        p.Continue((kPlanQuanta - 1) * kQuantum_s, plant::AverageBridge{held, forward, !forward});
+        p.Continue(double(plan_quanta - 1) * kQuantum_s, plant::AverageBridge{held, forward, !forward});
       }
       enc.CountChangesInStep(p.last_step(), edges);
       total_edges += long(edges.size);
       plan_start = q;
-      plan_end = q + kPlanQuanta;
+      plan_end = q + plan_quanta;
     }
     benchmark::DoNotOptimize(p.state_vector());
   }
