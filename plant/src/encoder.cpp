@@ -83,13 +83,12 @@ void Encoder::LineLevels(std::int32_t count, bool& a, bool& b) const {
 
 void Encoder::Levels(double theta_rad, bool& a, bool& b) const { LineLevels(Count(theta_rad), a, b); }
 
-void Encoder::CountChangesInStep(const StepTrace& step, EncoderEdges& out, std::size_t first_piece) {
+void Encoder::CountChangesInStep(const StepTrace& step, EncoderEdges& out) {
   out.size = 0;
-  const StateVector& start = first_piece == 0 || first_piece >= step.size() ? step.start() : step[first_piece].y0;
-  const std::int32_t start_count = CountAtPosition(Position(start[2]));
+  const std::int32_t start_count = CountAtPosition(Position(step.start()[2]));
   bool a = false, b = false;
   LineLevels(start_count, a, b);
-  for (std::size_t i = first_piece; i < step.size(); ++i) {
+  for (std::size_t i = 0; i < step.size(); ++i) {
     const TracePiece& piece = step[i];
     const double h = piece.t1_s - piece.t0_s;
     if (!(h > 0.0)) continue;
@@ -123,7 +122,7 @@ void Encoder::CountChangesInStep(const StepTrace& step, EncoderEdges& out, std::
   }
   if (params_.edge_jitter_s > 0.0) {
     const double duration = step.duration_s();
-    double previous = first_piece < step.size() ? step[first_piece].t0_s : 0.0;
+    double previous = 0.0;
     for (std::size_t i = 0; i < out.size; ++i) {
       double t = out.edges[i].t_s + rng_.Normal(0.0, params_.edge_jitter_s);
       const double earliest = std::nextafter(previous, std::numeric_limits<double>::infinity());

@@ -68,9 +68,8 @@ class Encoder {
 
   /// Every line change inside the last step (root-finding on the step's Hermite
   /// cubic for theta), jittered if so configured. Throws std::length_error past
-  /// kCapacity changes (a step far too long for the shaft's speed). From piece
-  /// `first_piece` on only, when the earlier ones were already counted.
-  void CountChangesInStep(const StepTrace& step, EncoderEdges& out, std::size_t first_piece = 0);
+  /// kCapacity changes (a step far too long for the shaft's speed).
+  void CountChangesInStep(const StepTrace& step, EncoderEdges& out);
 
   const EncoderParams& params() const { return params_; }
 
