@@ -212,6 +212,36 @@ StateVector Plant::Rk4(const StateVector& y, const Evaluation& e0, double h_s, c
   return y + (h_s / 6.0) * (f0 + 2.0 * (k2 + k3) + k4);
 }
 
+// Clamping the current at the end of the step in which it crossed zero would
+// carry its slope past the crossing: an error of first order in h (1.2 % of an
+// open-loop PWM's speed at 36 us steps). Regula falsi on the RK4 step length,
+// Illinois variant; the decay is nearly linear (the clamp dominates R i), so
+// one or two iterations leave a residue far below anything the force shows.
+double Plant::FlybackEnd_s(const Evaluation& e0, double h_s, double current_end_a, const Drive& stages,
+                           StateVector& y_end) const {
+  double lo = 0.0, hi = h_s, i_lo = y_[4], i_hi = current_end_a;
+  double hc = h_s * i_lo / (i_lo - i_hi);
+  int side = 0;
+  for (int iter = 0;; ++iter) {
+    y_end = Rk4(y_, e0, hc, stages);
+    const double i = y_end[4];
+    if (std::abs(i) <= 1e-7 * std::abs(y_[4]) || iter == 5) break;
+    if (i * i_lo > 0.0) {
+      lo = hc;
+      i_lo = i;
+      if (side == -1) i_hi *= 0.5;
+      side = -1;
+    } else {
+      hi = hc;
+      i_hi = i;
+      if (side == 1) i_lo *= 0.5;
+      side = 1;
+    }
+    hc = lo + (hi - lo) * i_lo / (i_lo - i_hi);
+  }
+  return hc;
+}
+
 void Plant::AfterStep(StateVector& y, const StateVector& y_before, const Drive& u) const {
   if (u.kind != Drive::Kind::kIdealForce) {
     if (dyn_.quasi_static()) {
@@ -257,13 +287,12 @@ void Plant::Substep(double t0_s, double h_s, const Drive& u) {
     const double h = t_end - t;
     // A freewheel current keeps its clamp through the step's stages; where it
     // would cross zero the step is split below.
+    const bool freewheeling = u.kind == Drive::Kind::kBridgeCoast && !dyn_.quasi_static() && y_[4] != 0.0;
     Drive stages = u;
-    if (u.kind == Drive::Kind::kBridgeCoast && !dyn_.quasi_static() && y_[4] != 0.0) {
-      stages.freewheel_sign = y_[4] > 0.0 ? 1 : -1;
-    }
+    if (freewheeling) stages.freewheel_sign = y_[4] > 0.0 ? 1 : -1;
     StateVector y1 = Rk4(y_, e0, h, stages);
     const double current_end_a = y1[4];  // before AfterStep clamps it
-    const bool flyback_ends = u.kind == Drive::Kind::kBridgeCoast && !dyn_.quasi_static() && y_[4] * current_end_a < 0.0;
+    const bool flyback_ends = freewheeling && y_[4] * current_end_a < 0.0;
     AfterStep(y1, y_, u);
     const bool past_max = y1[0] > track.max_cart_pos_m;
     const bool past_min = y1[0] < track.min_cart_pos_m;
@@ -288,33 +317,9 @@ void Plant::Substep(double t0_s, double h_s, const Drive& u) {
       continue;
     }
     if (flyback_ends && split + 1 < kMaxSplits) {
-      // The freewheel current reaches zero inside the step and the diodes
-      // block from there. Clamping it at the step's end would carry its slope
-      // past that instant: an error of first order in h, which at a 490 Hz
-      // PWM is a few per cent of the force at a 36 us step. So the step is
-      // split there (regula falsi on the RK4 step length, Illinois variant).
-      double lo = 0.0, hi = h, i_lo = y_[4], i_hi = current_end_a;
-      StateVector yc = y1;
-      double hc = h * i_lo / (i_lo - i_hi);
-      int side = 0;
-      // The decay is nearly linear (the clamp dominates R i), so one or two
-      // iterations leave a residue far below anything the force would show.
-      for (int iter = 0; iter < 6; ++iter) {
-        yc = Rk4(y_, e0, hc, stages);
-        if (std::abs(yc[4]) <= 1e-7 * std::abs(y_[4])) break;
-        if (yc[4] * i_lo > 0.0) {
-          lo = hc;
-          i_lo = yc[4];
-          if (side == -1) i_hi *= 0.5;
-          side = -1;
-        } else {
-          hi = hc;
-          i_hi = yc[4];
-          if (side == 1) i_lo *= 0.5;
-          side = 1;
-        }
-        hc = lo + (hi - lo) * i_lo / (i_lo - i_hi);
-      }
+      // The diodes block from the zero crossing on: the step ends there.
+      StateVector yc;
+      const double hc = FlybackEnd_s(e0, h, current_end_a, stages, yc);
       yc[4] = 0.0;
       AfterStep(yc, y_, u);
       AppendPiece({t, t + hc, y_, f0, yc, dyn_.Evaluate(yc, u, contact_).dydt}, u);

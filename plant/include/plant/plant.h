@@ -72,6 +72,11 @@ class Plant {
   void Integrate(double t0_s, double t1_s, const Drive& u);
   void Substep(double t0_s, double h_s, const Drive& u);
   StateVector Rk4(const StateVector& y, const Evaluation& e0, double h_s, const Drive& u) const;
+  // The step length in (0, h_s) at which a freewheel current from y_ reaches
+  // zero, given the RK4 step over h_s that took it to current_end_a; y_end is
+  // the RK4 state there.
+  double FlybackEnd_s(const Evaluation& e0, double h_s, double current_end_a, const Drive& stages,
+                      StateVector& y_end) const;
   void AfterStep(StateVector& y, const StateVector& y_before, const Drive& u) const;
   void Impact(StateVector& y, EndStop stop, double t_s, bool force_inelastic);
   const Evaluation& EvaluateHere(const Drive& u);
