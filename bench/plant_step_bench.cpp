@@ -8,6 +8,7 @@
 #include <algorithm>
 
 #include "cosim/avr.h"
+#include "cosim/edge_predictor.h"
 #include "fixture_path.h"
 #include "plant/encoder.h"
 #include "plant/plant.h"
@@ -75,61 +76,87 @@ void BM_Quantum_AdvanceEncoderStateAt(benchmark::State& state) {
 }
 BENCHMARK(BM_Quantum_AdvanceEncoderStateAt);
 
-// The plant as the cosim engine drives it (engine.h): planned up to 64 quanta
-// ahead on the pins' present levels, cut and re-planned at the end of each quantum
-// in which the firmware's 490 Hz ENA PWM (Timer3 phase-correct, 204 quanta a
-// period) changed, with the encoder's edges searched over every new plan.
-// One iteration is one PWM period at duty 0.4, reversing every 20 ms; the
-// counter is the cost per 10 us of simulated time. (The engine also ends a
-// plan at every 1 ms sample; this leaves that out, so it is a lower bound.)
+// The plant as the cosim engine drives it (engine.cpp, Engine::Plan): planned
+// ahead on the pins' present levels up to 128 quanta, to the next 1 ms sample,
+// or to the end of the quantum the next PWM edge is expected in (the engine's
+// EdgePredictor, fed the edges at their cycles), with the encoder's edges
+// searched over every plan. A plan that an edge cuts short is rewound and
+// re-planned as in Engine::CutPlan; the 490 Hz ENA PWM here (Timer3
+// phase-correct, 32 640 cycles, 204 quanta a period) is a timer's, so its
+// edges come where predicted. One iteration is one PWM period at duty 0.4,
+// reversing every 20 ms; the counter is the cost per 10 us of simulated time.
 void BM_PlannedQuanta_PaperPwm(benchmark::State& state) {
-  constexpr int kPeriodQuanta = 204;
-  constexpr int kHighQuanta = 82;  // duty 0.4
-  constexpr long kPlanAheadQuanta = 64;  // EngineOptions::plan_ahead_quanta
-  long plan_quanta = kPlanAheadQuanta;  // shortened after a cut, as the engine does
+  constexpr long kQuantumCycles = 160;
+  constexpr long kPeriodCycles = 32'640;
+  constexpr long kHighCycles = 13'056;  // duty 0.4
+  constexpr long kEdgeOffsetCycles = 37;  // where the period starts inside its first quantum
+  constexpr long kPlanAheadQuanta = 128;  // EngineOptions::plan_ahead_quanta
+  constexpr long kSampleQuanta = 100;     // 1 ms
+  long plan_quanta = kPlanAheadQuanta;    // shortened after a cut, as the engine does
   plant::PlantParams params = plant::Table1();
   params.friction = plant::RigFriction();
   plant::Plant p(params, Swinging());
   plant::Encoder enc(plant::EncoderParams{});
   plant::EncoderEdges edges;
+  cosim::EdgePredictor predictor;
   long period = 0;
-  long plan_start = 0, plan_end = 0;  // in quanta
+  long q = 1;                         // the latest wake, a quantum boundary
+  long plan_start = 1, plan_end = 1;  // in quanta; the first wake plans
+  long edge = 0;                      // the next edge: rises even, falls odd
   long total_edges = 0;
-  const auto duty_of = [&](long q) {
-    const long phase = q % kPeriodQuanta;
-    // The edge quanta carry a fraction, the rest a whole level.
-    if (phase == 0 || phase == kHighQuanta) return 0.5;
-    return phase < kHighQuanta ? 1.0 : 0.0;
+  const auto edge_cycle = [&](long n) { return (n / 2) * kPeriodCycles + kEdgeOffsetCycles + (n % 2) * kHighCycles; };
+  const auto duty_in = [&](long quantum) {  // ENA high time over a quantum / its length
+    const long a = quantum * kQuantumCycles, b = a + kQuantumCycles;
+    const long k = (a - kEdgeOffsetCycles) / kPeriodCycles;
+    long high = 0;
+    for (long rise : {(k - 1) * kPeriodCycles, k * kPeriodCycles, (k + 1) * kPeriodCycles}) {
+      rise += kEdgeOffsetCycles;
+      high += std::max(0L, std::min(b, rise + kHighCycles) - std::max(a, rise));
+    }
+    return double(high) / double(kQuantumCycles);
   };
   for (auto _ : state) {
-    const long first = period * kPeriodQuanta;
-    const bool forward = (period++ * kPeriodQuanta / 2000) % 2 == 0;
-    for (long q = first; q < first + kPeriodQuanta; ++q) {
-      const bool changed_before = duty_of(q - 1) != 0.0 && duty_of(q - 1) != 1.0;
-      if (q != plan_end && !changed_before) continue;  // no wake here
+    const long period_end_quanta = (++period * kPeriodCycles) / kQuantumCycles;
+    while (q < period_end_quanta) {
+      // The emulator runs to the next wake: the plan's end, or the end of
+      // the quantum in which the next edge falls, if that is sooner.
+      const long edge_wake = edge_cycle(edge) / kQuantumCycles + 1;
+      q = std::min(plan_end, edge_wake);
+      for (; edge_cycle(edge) < q * kQuantumCycles; ++edge) predictor.Record(cosim::Cycles{std::uint64_t(edge_cycle(edge))});
       if (q < plan_end) {
         p.RewindTo(double(q - plan_start) * kQuantum_s);
         plan_quanta = std::max(1L, std::min(plan_quanta, q - plan_start));
       } else {
         plan_quanta = std::min(kPlanAheadQuanta, 2 * plan_quanta);
       }
-      const double measured = duty_of(q - 1);
-      const double held = (q % kPeriodQuanta) < kHighQuanta ? 1.0 : 0.0;
-      if (measured == held || plan_quanta == 1) {
-        p.Advance(double(plan_quanta) * kQuantum_s, plant::AverageBridge{measured, forward, !forward});
+      long horizon = q + plan_quanta;
+      if (const auto next = predictor.Next()) {
+        const long edge_quantum_end = long(next->count) / kQuantumCycles + 1;
+        if (edge_quantum_end > q) {
+          horizon = std::min(q + kPlanAheadQuanta, edge_quantum_end);
+        } else if (q - edge_quantum_end < 2) {
+          horizon = q + 1;
+        }
+      }
+      horizon = std::min(horizon, (q / kSampleQuanta + 1) * kSampleQuanta);
+      const bool forward = (q / 2000) % 2 == 0;
+      const double measured = duty_in(q - 1);
+      const double held = edge % 2 == 1 ? 1.0 : 0.0;  // high between a rise and the fall after it
+      if (measured == held || horizon == q + 1) {
+        p.Advance(double(horizon - q) * kQuantum_s, plant::AverageBridge{measured, forward, !forward});
       } else {
         p.Advance(kQuantum_s, plant::AverageBridge{measured, forward, !forward});
-        p.Continue(double(plan_quanta - 1) * kQuantum_s, plant::AverageBridge{held, forward, !forward});
+        p.Continue(double(horizon - q - 1) * kQuantum_s, plant::AverageBridge{held, forward, !forward});
       }
       enc.CountChangesInStep(p.last_step(), edges);
       total_edges += long(edges.size);
       plan_start = q;
-      plan_end = q + plan_quanta;
+      plan_end = horizon;
     }
     benchmark::DoNotOptimize(p.state_vector());
   }
   benchmark::DoNotOptimize(total_edges);
-  state.counters["per_10us_quantum"] = benchmark::Counter(double(kPeriodQuanta) * double(state.iterations()),
+  state.counters["per_10us_quantum"] = benchmark::Counter(double(kPeriodCycles / kQuantumCycles) * double(state.iterations()),
                                                           benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
 }
 BENCHMARK(BM_PlannedQuanta_PaperPwm);

@@ -381,6 +381,18 @@ void Engine::CutPlan(Cycles at) {
 
 void Engine::Plan(Cycles now) {
   Cycles horizon = now + Cycles{plan_quanta_ * quantum_.count};
+  if (const std::optional<Cycles> edge = motor_->PredictedEdge()) {
+    // End with the quantum the next edge is expected in: its wake then finds
+    // the edge measured, and nothing planned past it is thrown away. An edge
+    // late by up to two quanta is waited for a quantum at a time.
+    const Cycles edge_quantum_end = CeilToQuantum(*edge + Cycles{1});
+    const Cycles full = now + Cycles{options_.plan_ahead_quanta * quantum_.count};
+    if (edge_quantum_end > now) {
+      horizon = std::min(full, edge_quantum_end);
+    } else if ((now - edge_quantum_end).count < 2 * quantum_.count) {
+      horizon = now + quantum_;
+    }
+  }
   horizon = std::min(horizon, CeilToQuantum(next_sample_));
   horizon = std::min(horizon, CeilToQuantum(sequencer_->next_due()));
   horizon = std::min(horizon, CeilToQuantum(next_effect_end_));

@@ -43,6 +43,7 @@ void MotorDriver::Attach() {
 }
 
 void MotorDriver::Changing(Cycles now) noexcept {
+  predictor_.Record(now);
   const std::uint64_t k = now.count / quantum_cycles_;
   if (k != accounted_) {
     if (accounted_changed_) {

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <numbers>
 
 #include "plant/drivetrain.h"
@@ -19,6 +20,10 @@ void ChooseElectrical(const PlantParams& p, bool& quasi_static, double& substep_
   const double h = p.integrator.max_substep_s;
   const double r_max = p.motor.resistance_ohm + BridgeDropMaxSlope_ohm(p.bridge);
   const double tau_s = p.motor.inductance_h / r_max;
+  // The sub-step at the knee, where Lawson's RK4 (Plant::Rk4) leaves the
+  // knee's own slope to RK4.
+  const double knee_ohm = BridgeDropMaxSlope_ohm(p.bridge) - p.bridge.drop_resistance_ohm;
+  const double knee_step_s = knee_ohm > 0.0 ? std::min(h, 0.5 * p.motor.inductance_h / knee_ohm) : h;
   switch (p.integrator.electrical) {
     case ElectricalModel::kQuasiStatic:
       quasi_static = true;
@@ -26,11 +31,11 @@ void ChooseElectrical(const PlantParams& p, bool& quasi_static, double& substep_
       return;
     case ElectricalModel::kDynamic:
       quasi_static = false;
-      substep_s = std::min(h, 0.5 * tau_s);
+      substep_s = knee_step_s;
       return;
     case ElectricalModel::kAuto:
       quasi_static = tau_s < 0.5 * std::min(h, kQuantum_s) / 8.0;
-      substep_s = quasi_static ? h : std::min(h, 0.5 * tau_s);
+      substep_s = quasi_static ? h : knee_step_s;
       return;
   }
 }
@@ -50,29 +55,30 @@ Dynamics::Dynamics(const PlantParams& p) : p_(p) {
   hand_damping_n_m_s_per_rad_ = 2.0 * p_.hand.damping_ratio * pivot_inertia_kg_m2_ * omega;
 }
 
+double Dynamics::CurrentDecayRate_per_s(const Drive& u) const {
+  if (quasi_static_ || u.kind == Drive::Kind::kIdealForce) return 0.0;
+  const double r_ohm = p_.motor.resistance_ohm + (u.kind == Drive::Kind::kBridgeDriven ? p_.bridge.drop_resistance_ohm : 0.0);
+  return r_ohm * inv_inductance_;
+}
+
 double Dynamics::StepLimit_s(const StateVector& y, double di_dt, const Drive& u) const {
   const double h_max = p_.integrator.max_substep_s;
-  if (quasi_static_ || u.kind == Drive::Kind::kIdealForce) return h_max;
+  // The current's linear decay is exact in the step (CurrentDecayRate_per_s):
+  // only the knee of a driven bridge's drop is left to stiffen it. Coasting,
+  // the terminal voltage is the diodes' clamp or the floating back-EMF, not a
+  // function of the current.
+  if (u.kind != Drive::Kind::kBridgeDriven || quasi_static_) return h_max;
   const MotorParams& m = p_.motor;
   const BridgeParams& b = p_.bridge;
   const double i = y[4];
-  double r_ohm = m.resistance_ohm;
-  if (u.kind == Drive::Kind::kBridgeCoast) {
-    // Freewheeling through the diodes the terminal voltage is the clamp, not
-    // a function of the current: only R damps it. At zero with the back-EMF
-    // inside the clamp, the diodes block and the current stays zero.
-    const double emf = BackEmf_v(m, motor_rate_per_cart_vel_ * y[1]);
-    if (i == 0.0 && std::abs(emf) <= CoastClamp_v(b)) return h_max;
-  } else if (u.kind == Drive::Kind::kBridgeDriven) {
-    // Past five knee currents the drop is nearly linear; nearer zero, or on
-    // the way there within a step, it is the steep part of the knee.
-    const double near_a = 5.0 * b.drop_knee_current_a;
-    const double h_far = 0.5 * m.inductance_h / (m.resistance_ohm + BridgeDropSlope_ohm(b, i));
-    const double i_end = i + std::min(h_far, h_max) * di_dt;
-    const bool through_knee = std::abs(i) < near_a || std::abs(i_end) < near_a || i * i_end < 0.0;
-    r_ohm += through_knee ? BridgeDropMaxSlope_ohm(b) : BridgeDropSlope_ohm(b, i);
-  }
-  return std::min(h_max, 0.5 * m.inductance_h / r_ohm);
+  // Past five knee currents the knee is nearly flat; nearer zero, or on the
+  // way there within a step, it is at its steepest.
+  const double near_a = 5.0 * b.drop_knee_current_a;
+  const double i_end = i + h_max * di_dt;
+  const bool through_knee = std::abs(i) < near_a || std::abs(i_end) < near_a || i * i_end < 0.0;
+  const double knee_ohm =
+      (through_knee ? BridgeDropMaxSlope_ohm(b) : BridgeDropSlope_ohm(b, i)) - b.drop_resistance_ohm;
+  return knee_ohm > 0.0 ? std::min(h_max, 0.5 * m.inductance_h / knee_ohm) : h_max;
 }
 
 double Dynamics::QuasiStaticCurrent_a(double cart_vel_m_per_s, const Drive& u) const {
@@ -109,20 +115,31 @@ double Dynamics::QuasiStaticCurrent_a(double cart_vel_m_per_s, const Drive& u) c
 }
 
 Evaluation Dynamics::Evaluate(const StateVector& y, const Drive& u, Contact contact) const {
-  return EvaluateWith(y, u, contact, {y[2], std::sin(y[2]), std::cos(y[2])});
+  return EvaluateWith(y, u, contact, TrigAt(y[2]));
 }
 
-Evaluation Dynamics::Evaluate(const StateVector& y, const Drive& u, Contact contact, const Trig& near) const {
-  const double d = y[2] - near.theta_rad;
-  if (!(std::abs(d) < 1e-3)) return Evaluate(y, u, contact);
-  // Taylor terms up to d^6 / d^7: the next ones are below 2e-25.
+// sin and cos by angle addition from the nearest multiple of 1 mrad, whose
+// own sin and cos are kept from the last call: a sincos only when the angle
+// moves to another multiple, and the result a function of theta alone (not of
+// the evaluations before it), so that a re-integrated piece is bitwise the same.
+Trig Dynamics::TrigAt(double theta_rad) const {
+  constexpr double kGrid_rad = 1e-3;
+  // A truncating conversion rather than std::round, which is a libm call here.
+  const auto index = static_cast<std::int64_t>(theta_rad * (1.0 / kGrid_rad) + std::copysign(0.5, theta_rad));
+  if (index != anchor_index_ || !(anchor_.theta_rad == anchor_.theta_rad)) {
+    const double grid_rad = double(index) * kGrid_rad;
+    anchor_ = {grid_rad, std::sin(grid_rad), std::cos(grid_rad)};
+    anchor_index_ = index;
+  }
+  const double anchor_rad = anchor_.theta_rad;
+  // |d| <= 0.5 mrad: Taylor terms up to d^6 / d^7, the next ones are below 1e-27.
+  const double d = theta_rad - anchor_rad;
   const double d2 = d * d;
   constexpr double k6 = 1.0 / 6.0, k20 = 1.0 / 20.0, k42 = 1.0 / 42.0, k12 = 1.0 / 12.0, k30 = 1.0 / 30.0;
   const double sin_d = d * (1.0 - d2 * k6 * (1.0 - d2 * k20 * (1.0 - d2 * k42)));
   const double cos_d = 1.0 - 0.5 * d2 * (1.0 - d2 * k12 * (1.0 - d2 * k30));
-  return EvaluateWith(
-      y, u, contact,
-      {y[2], near.sin_theta * cos_d + near.cos_theta * sin_d, near.cos_theta * cos_d - near.sin_theta * sin_d});
+  return {theta_rad, anchor_.sin_theta * cos_d + anchor_.cos_theta * sin_d,
+          anchor_.cos_theta * cos_d - anchor_.sin_theta * sin_d};
 }
 
 Evaluation Dynamics::EvaluateWith(const StateVector& y, const Drive& u, Contact contact, const Trig& trig) const {

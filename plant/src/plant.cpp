@@ -201,15 +201,39 @@ void Plant::UpdateContact(const Drive& u) {
   }
 }
 
-// The stages take sin/cos from the first stage's by angle addition; the end
-// state's evaluation (the next step's first stage) calls sincos afresh, so
-// rounding does not accumulate from step to step.
+// Lawson's RK4 (RK4 on exp(lambda t) i): classical RK4 for the mechanical
+// states, while the current's linear decay at rate lambda = (R + the bridge's
+// linear drop) / L is applied exactly. RK4 then integrates only what is left
+// (the source, the back-EMF, the knee of the drop), so away from the knee a
+// step is not bounded by L/R; with lambda = 0 it is classical RK4.
 StateVector Plant::Rk4(const StateVector& y, const Evaluation& e0, double h_s, const Drive& u) const {
-  const StateVector& f0 = e0.dydt;
-  const StateVector k2 = dyn_.Evaluate(y + 0.5 * h_s * f0, u, contact_, e0.trig).dydt;
-  const StateVector k3 = dyn_.Evaluate(y + 0.5 * h_s * k2, u, contact_, e0.trig).dydt;
-  const StateVector k4 = dyn_.Evaluate(y + h_s * k3, u, contact_, e0.trig).dydt;
-  return y + (h_s / 6.0) * (f0 + 2.0 * (k2 + k3) + k4);
+  const double lambda = dyn_.CurrentDecayRate_per_s(u);
+  if (lambda == 0.0) {
+    const StateVector& f0 = e0.dydt;
+    const StateVector k2 = dyn_.Evaluate(y + 0.5 * h_s * f0, u, contact_).dydt;
+    const StateVector k3 = dyn_.Evaluate(y + 0.5 * h_s * k2, u, contact_).dydt;
+    const StateVector k4 = dyn_.Evaluate(y + h_s * k3, u, contact_).dydt;
+    return y + (h_s / 6.0) * (f0 + 2.0 * (k2 + k3) + k4);
+  }
+  const double e_half = std::exp(-0.5 * lambda * h_s);
+  const double e_full = e_half * e_half;
+  const auto residual = [&](StateVector f, const StateVector& at) {
+    f[4] += lambda * at[4];
+    return f;
+  };
+  const StateVector k1 = residual(e0.dydt, y);
+  StateVector y2 = y + 0.5 * h_s * k1;
+  y2[4] *= e_half;
+  const StateVector k2 = residual(dyn_.Evaluate(y2, u, contact_).dydt, y2);
+  StateVector y3 = y + 0.5 * h_s * k2;
+  y3[4] = e_half * y[4] + 0.5 * h_s * k2[4];
+  const StateVector k3 = residual(dyn_.Evaluate(y3, u, contact_).dydt, y3);
+  StateVector y4 = y + h_s * k3;
+  y4[4] = e_full * y[4] + h_s * e_half * k3[4];
+  const StateVector k4 = residual(dyn_.Evaluate(y4, u, contact_).dydt, y4);
+  StateVector y1 = y + (h_s / 6.0) * (k1 + 2.0 * (k2 + k3) + k4);
+  y1[4] = e_full * y[4] + (h_s / 6.0) * (e_full * k1[4] + 2.0 * e_half * (k2[4] + k3[4]) + k4[4]);
+  return y1;
 }
 
 // Clamping the current at the end of the step in which it crossed zero would

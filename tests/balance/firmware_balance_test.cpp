@@ -11,6 +11,7 @@
 
 #include "config.h"
 #include "cosim/engine.h"
+#include "cosim/plant_config.h"
 #include "cosim/scenario_loader.h"
 #include "fixture_path.h"
 #include "plant/plant_params.h"
@@ -199,11 +200,21 @@ TEST(MiswiredRig, DisconnectedEnableMakesThePendulumFall) {
   EXPECT_EQ(r.outcome, Outcome::kFell);
   ASSERT_TRUE(r.fell_at_s);
   EXPECT_TRUE(FirmwareSaid(r, "caught angle_pulses=-20"));
+  // An unpowered motor only drags: no current flows (the back-EMF stays
+  // inside the diodes' clamp), the belt force is the motor's viscous friction
+  // back-driven through the gearbox.
+  const plant::PlantParams rig = MakePlantParams("rig", {});
+  const double rate_per_m = rig.motor.gear_ratio / rig.belt.pulley_radius_m;
+  const double drag_n_per_m_per_s =
+      rig.motor.viscous_friction_n_m_s_per_rad * rate_per_m * rate_per_m / rig.motor.gear_efficiency;
+  double fastest_m_per_s = 0.0;
   for (const Sample& s : r.samples) {
     ASSERT_EQ(s[kColDuty], 0.0) << "at t = " << s[kColTime_s];
-    // An unpowered motor only drags (rotor inertia, back-EMF through nothing).
-    ASSERT_LT(std::fabs(s[kColForce_n]), 0.1) << "at t = " << s[kColTime_s];
+    ASSERT_EQ(s[kColMotorCurrent_a], 0.0) << "at t = " << s[kColTime_s];
+    ASSERT_NEAR(s[kColForce_n], -drag_n_per_m_per_s * s[kColCartVelocity_m_per_s], 1e-9) << "at t = " << s[kColTime_s];
+    fastest_m_per_s = std::max(fastest_m_per_s, std::fabs(s[kColCartVelocity_m_per_s]));
   }
+  EXPECT_GT(fastest_m_per_s, 0.01) << "the falling pendulum drags the cart";
 }
 
 }  // namespace

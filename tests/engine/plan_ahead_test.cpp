@@ -1,7 +1,8 @@
-// The engine plans the plant ahead and cuts the plan at the end of every
-// quantum in which a bridge pin changed (engine.h). Driving the motor open
-// loop with a fixed PWM, hardware and bit-banged, the cart must move as it
-// does when the engine wakes every quantum.
+// The engine plans the plant ahead, to the quantum in which it expects the
+// next bridge pin edge, and cuts the plan at the end of any quantum in which
+// a pin changed before it (engine.h). Driving the motor open loop with a
+// fixed PWM, hardware and bit-banged, the cart must move as it does when the
+// engine wakes every quantum.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -40,11 +41,12 @@ void ExpectSameMotion(PinRef ena, double pwm_hz) {
   ASSERT_EQ(every.samples.size(), ahead.samples.size());
   EXPECT_EQ(every.plan_cuts, 0u);
   EXPECT_LT(ahead.engine_wakes, every.engine_wakes / 4);
-  // Two edges per PWM period, each in its own quantum: each cuts a plan,
-  // unless it falls in a plan's last quantum (that wake comes anyway).
+  // Two edges per PWM period, each in its own quantum, and a wake at the end
+  // of each. A steady PWM's edges come where the engine expects them, at the
+  // end of a plan: hardly any cuts a plan short.
   const double edges = 2.0 * 0.4 * pwm_hz;
-  EXPECT_GT(double(ahead.plan_cuts), 0.75 * edges);
-  EXPECT_LE(double(ahead.plan_cuts), edges + 2.0);
+  EXPECT_GT(double(ahead.engine_wakes), edges);
+  EXPECT_LT(double(ahead.plan_cuts), 0.05 * edges);
   const Sample& a = every.samples.back();
   const Sample& b = ahead.samples.back();
   ASSERT_GT(a[kColCartVelocity_m_per_s], 0.1) << "the motor drives the cart";
@@ -52,9 +54,9 @@ void ExpectSameMotion(PinRef ena, double pwm_hz) {
   EXPECT_NEAR(b[kColCartPosition_m], a[kColCartPosition_m], 1e-9 * a[kColCartPosition_m]);
   EXPECT_NEAR(b[kColMotorCurrent_a], a[kColMotorCurrent_a], 1e-6);
 
-  // The default sub-steps (half the local electrical time constant, up to
-  // 200 us) against a 1 us reference: 0.13 % of the speed at 976 Hz, 0.10 %
-  // at the bit-banged 1 kHz (10 us sub-steps: 0.002 %).
+  // The default sub-steps (Lawson's RK4 up to 200 us, half the knee's time
+  // constant near zero current) against a 1 us reference: 0.11 % of the speed
+  // at 976 Hz, 0.07 % at the bit-banged 1 kHz (10 us sub-steps: 0.002 %).
   const RunResult fine = Run(s, ahead_quanta, 1e-6);
   const RunResult preset = Run(s, ahead_quanta, plant::IntegratorParams{}.max_substep_s);
   const double v_ref = fine.samples.back()[kColCartVelocity_m_per_s];

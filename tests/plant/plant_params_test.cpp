@@ -55,13 +55,17 @@ TEST(PlantParams, StateOutsideTheStopsIsRejected) {
   EXPECT_THROW(plant::Plant(plant::Table1(), plant::HangingAtRest(1.0)), std::invalid_argument);
 }
 
-TEST(PlantParams, DefaultMotorIsDynamicAtHalfItsElectricalTimeConstant) {
+// The current's linear decay is exact in a step (Lawson's RK4): its shortest
+// sub-step is half the time constant of the bridge drop's knee alone.
+TEST(PlantParams, DefaultMotorIsDynamicAtHalfItsKneeTimeConstant) {
   const plant::PlantParams params = plant::Table1();
   const plant::Plant p(params);
   EXPECT_FALSE(p.quasi_static_current());
   const double tau_s = params.motor.inductance_h / (params.motor.resistance_ohm + plant::BridgeDropMaxSlope_ohm(params.bridge));
   EXPECT_NEAR(tau_s, 72e-6, 1e-6);
-  EXPECT_DOUBLE_EQ(p.substep_s(), 0.5 * tau_s);
+  const double knee_ohm = params.bridge.drop_knee_v / params.bridge.drop_knee_current_a;
+  EXPECT_DOUBLE_EQ(p.substep_s(), 0.5 * params.motor.inductance_h / knee_ohm);
+  EXPECT_NEAR(p.substep_s(), 50e-6, 1e-9);
 }
 
 }  // namespace

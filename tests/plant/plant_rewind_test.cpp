@@ -46,13 +46,15 @@ TEST(PlantRewind, RewindingIsIntegratingOnlyThatFar) {
   direct.Advance(0.37e-3 - before[i].t0_s, drive);
   EXPECT_LT(Gap(planned.state(), direct.state()), 1e-12);
   EXPECT_NEAR(planned.actuator_force_n(), direct.actuator_force_n(), 1e-9);
-  // And the physics: against a 1 us reference, within RK4's error at half
-  // the electrical time constant.
+  // And the physics: against a 1 us reference. The pieces here are 50 us
+  // through the knee, then 180 us while the current rises at L/R = 256 us:
+  // the current's decay is exact, the mechanical states take it in by RK4's
+  // quadrature (measured: 1.8e-5 rad/s, 4.8e-6 m/s, 0.03 % of the current).
   plant::PlantParams fine_params = Rig();
   fine_params.integrator.max_substep_s = 1e-6;
   plant::Plant fine(fine_params, Swinging());
   for (int k = 0; k < 37; ++k) fine.Advance(10e-6, drive);
-  EXPECT_LT(Gap(planned.state(), fine.state()), 1e-5);
+  EXPECT_LT(Gap(planned.state(), fine.state()), 5e-5);
   EXPECT_NEAR(planned.state().motor_current_a, fine.state().motor_current_a, 2e-3 * std::abs(fine.state().motor_current_a));
 }
 
@@ -83,10 +85,12 @@ TEST(PlantRewind, EventsAfterTheRewindAreForgotten) {
   fast.cart_vel_m_per_s = 1.0;  // hits the stop after 1 ms
   plant::Plant p(Rig(), fast);
   p.Advance(2e-3, plant::AverageBridge{0.0, false, false});
-  ASSERT_EQ(p.end_stop_events().size(), 1u);
+  ASSERT_FALSE(p.end_stop_events().empty());
   const double hit_s = p.end_stop_events()[0].t_s;
+  // The swinging pendulum may pull the cart off the stop and back again.
+  ASSERT_TRUE(p.end_stop_events().size() == 1 || p.end_stop_events()[1].t_s > hit_s + 0.2e-3);
   p.RewindTo(hit_s + 0.2e-3);
-  EXPECT_EQ(p.end_stop_events().size(), 1u) << "the hit before the rewind point stays";
+  EXPECT_EQ(p.end_stop_events().size(), 1u) << "the hit before the rewind point stays, later ones go";
   p.RewindTo(hit_s - 0.2e-3);
   EXPECT_TRUE(p.end_stop_events().empty());
   EXPECT_LT(p.state().cart_pos_m, Rig().track.max_cart_pos_m);

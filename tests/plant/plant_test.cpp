@@ -123,7 +123,8 @@ TEST(Plant, ShortInductanceSubStepsInsteadOfGoingUnstable) {
   params.motor.inductance_h = 2e-4;  // L/R_max ~ 7 us: dynamic with shorter sub-steps
   plant::Plant p(params, plant::HangingAtRest(0.0));
   EXPECT_FALSE(p.quasi_static_current());
-  EXPECT_LT(p.substep_s(), 5e-6);
+  // Half the knee's L / (V_knee / I_knee): 5 us.
+  EXPECT_LE(p.substep_s(), 5e-6 * (1.0 + 1e-12));
   for (int i = 0; i < 10000; ++i) p.Advance(kQuantum_s, plant::AverageBridge{1.0, true, false});
   EXPECT_TRUE(std::isfinite(p.state().motor_current_a));
   EXPECT_LT(p.state().motor_current_a, 2.0);

@@ -6,9 +6,10 @@
 //
 // Nothing runs per quantum. The plant is planned ahead, on the guess that
 // the bridge pins keep their levels, up to a horizon (EngineOptions::
-// plan_ahead_quanta, the next sample, the next scenario step or effect end),
-// and the encoder's count changes in the plan are queued as edges at their
-// exact cycles. The engine wakes (one cycle timer; plant time is the timer's
+// plan_ahead_quanta, the next sample, the next scenario step or effect end,
+// the end of the quantum in which the motor driver expects the next pin edge
+// from the last ones: EdgePredictor), and the encoder's count changes in the
+// plan are queued as edges at their exact cycles. The engine wakes (one cycle timer; plant time is the timer's
 // scheduled cycle, never avr->cycle) at the horizon, or earlier at the end of
 // a quantum in which the motor driver saw a pin change: the guess was wrong
 // from there, so the plan is cut at that boundary (the plant rewound exactly,
@@ -104,7 +105,7 @@ struct EngineOptions {
   // How far the plant is planned ahead of the CPU when nothing else is due
   // [quanta]. Longer: fewer wakes; shorter: less work thrown away when the
   // pins change. Outputs depend on it only through the RK4 sub-steps' ends.
-  std::uint32_t plan_ahead_quanta = 64;
+  std::uint32_t plan_ahead_quanta = 128;
   std::function<void(const Progress&)> on_progress;  // about once per wall second
 };
 
@@ -210,9 +211,9 @@ class Engine final : private StepTarget, private SonarEchoSource {
   BridgeQuantum last_bridge_;
   Cycles step_start_{0};  // the plan's start: the plant's last step begins here
   Cycles plan_end_{0};
-  // The next plan's length [quanta]: halved towards what the last cut plan
-  // lasted, doubled back after a plan that was not cut, at most
-  // plan_ahead_quanta. A fast PWM (a pin change every few quanta) would
+  // The next plan's length [quanta] while no edge is expected: halved
+  // towards what the last cut plan lasted, doubled back after a plan that was
+  // not cut, at most plan_ahead_quanta. Pins changing with no pattern would
   // otherwise throw away nearly a whole plan at every edge.
   std::uint64_t plan_quanta_ = 1;
   Cycles next_wake_{0};

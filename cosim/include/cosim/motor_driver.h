@@ -11,6 +11,7 @@
 #include <cstdint>
 
 #include "cosim/avr.h"
+#include "cosim/edge_predictor.h"
 #include "cosim/scenario.h"
 
 namespace cosim {
@@ -59,6 +60,8 @@ class MotorDriver {
   bool in1() const noexcept { return in1_; }
   bool in2() const noexcept { return in2_; }
   std::uint64_t ena_rises() const noexcept { return ena_rises_; }
+  // The cycle of the next pin edge, if the last ones made a pattern.
+  std::optional<Cycles> PredictedEdge() const noexcept { return predictor_.Next(); }
 
  private:
   static void OnEna(avr_irq_t* irq, std::uint32_t value, void* self) noexcept;
@@ -79,6 +82,7 @@ class MotorDriver {
   avr_irq_t* in2_irq_ = nullptr;
   bool ena_ = false, in1_ = false, in2_ = false;
   std::uint64_t ena_rises_ = 0;
+  EdgePredictor predictor_;
 
   // The quantum edges were last seen in.
   std::uint64_t accounted_ = 0;

@@ -4,6 +4,9 @@
 // linearisation; pure apart from the disturbance/hand settings it holds.
 // Drive::Kind::kTerminalVoltage (an ideal voltage source on the motor) exists
 // for the linearisation and bench tests; the engine uses ActuatorInput.
+#include <cstdint>
+#include <limits>
+
 #include "plant/disturbance.h"
 #include "plant/plant_params.h"
 #include "plant/state.h"
@@ -28,8 +31,7 @@ struct Drive {
 
 enum class Contact { kNone, kMin, kMax };
 
-/// sin and cos of the angle an evaluation used, so that the RK4 stages nearby
-/// can get theirs by angle addition instead of calling sincos again.
+/// sin and cos of the angle an evaluation used.
 struct Trig {
   double theta_rad = 0.0;
   double sin_theta = 0.0;
@@ -53,20 +55,20 @@ class Dynamics {
   explicit Dynamics(const PlantParams& p);
 
   Evaluation Evaluate(const StateVector& y, const Drive& u, Contact contact) const;
-  /// The same, with sin/cos of y's angle from `near` by angle addition when the
-  /// angles are within 1e-3 rad (a series exact to double precision there).
-  Evaluation Evaluate(const StateVector& y, const Drive& u, Contact contact, const Trig& near) const;
   /// The current that the quasi-static electrical model assigns [A].
   double QuasiStaticCurrent_a(double cart_vel_m_per_s, const Drive& u) const;
 
   bool quasi_static() const { return quasi_static_; }
   /// The shortest sub-step the model ever takes [s] (at the bridge drop's knee).
   double substep_s() const { return substep_s_; }
-  /// The sub-step to take from y [s]: half the electrical time constant there
-  /// (the drop's slope at the current y[4], or at its knee if the current is
-  /// heading there within the step), integrator.max_substep_s where the
-  /// current is not a state or is held at zero by the diodes.
+  /// The sub-step to take from y [s]: half the time constant of the knee of a
+  /// driven bridge's drop (its slope at y[4], or at its steepest if the
+  /// current is near zero or heading there within the step),
+  /// integrator.max_substep_s otherwise.
   double StepLimit_s(const StateVector& y, double di_dt, const Drive& u) const;
+  /// The current's linear decay rate under u [1/s]: (R + the drop's linear
+  /// part) / L; 0 where the current is not a state.
+  double CurrentDecayRate_per_s(const Drive& u) const;
   const PlantParams& params() const { return p_; }
 
   Disturbance disturbance;
@@ -74,6 +76,7 @@ class Dynamics {
 
  private:
   Evaluation EvaluateWith(const StateVector& y, const Drive& u, Contact contact, const Trig& trig) const;
+  Trig TrigAt(double theta_rad) const;
 
   PlantParams p_;
   bool quasi_static_ = false;
@@ -86,6 +89,9 @@ class Dynamics {
   double pivot_inertia_kg_m2_ = 0.0;
   double hand_stiffness_n_m_per_rad_ = 0.0;
   double hand_damping_n_m_s_per_rad_ = 0.0;
+  // TrigAt's last grid angle; NaN so that the first call computes it.
+  mutable Trig anchor_{std::numeric_limits<double>::quiet_NaN(), 0.0, 1.0};
+  mutable std::int64_t anchor_index_ = 0;
 };
 
 }  // namespace plant

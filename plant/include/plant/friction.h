@@ -1,9 +1,13 @@
 #pragma once
 // Viscous + Coulomb friction on the cart (against the rail and belt) and at the
-// pivot. Coulomb friction is regularised as F_c tanh(v / v_s): smooth, so RK4
-// stays accurate, and with v_s small enough that the stiffness F_c/(v_s M) is
-// far below 1/step (it acts like a very stiff viscous band around v = 0; there
-// is no true stiction, a body under a small force creeps at v ~ v_s F/F_c).
+// pivot. Coulomb friction is regularised as F_c k(v / v_s), k(x) = x / sqrt(1 +
+// x^2): smooth and odd, so RK4 stays accurate, with slope 1 at zero like tanh
+// but a sqrt instead of an exponential (tanh was a third of the plant's cost,
+// balancing keeps both rates inside the band most of the time). v_s is small
+// enough that the stiffness F_c/(v_s M) is far below 1/step (it acts like a very
+// stiff viscous band around v = 0; there is no true stiction, a body under a
+// small force creeps at v ~ v_s F/F_c). The algebraic tail is slower than
+// tanh's: 1 - k(x) = 1/(2 x^2) far out, 1e-3 of F_c at 22 v_s.
 #include <cmath>
 
 namespace plant {
@@ -35,11 +39,8 @@ constexpr FrictionParams RigFriction() {
   return f;
 }
 
-/// tanh, without calling it where it is +-1 in double precision anyway
-/// (|x| >= 22, glibc's own cut-off): the rig's cart and pendulum move at tens
-/// of regularisation speeds almost all the time, and tanh is most of the
-/// plant's cost there.
-inline double CoulombShape(double x) { return std::abs(x) >= 22.0 ? std::copysign(1.0, x) : std::tanh(x); }
+/// The regularised sign: k(x) above.
+inline double CoulombShape(double x) { return x / std::sqrt(1.0 + x * x); }
 
 /// Friction force on the cart [N], opposing its velocity.
 inline double CartFriction_n(const FrictionParams& f, double cart_vel_m_per_s) {

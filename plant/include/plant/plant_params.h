@@ -14,8 +14,8 @@ namespace plant {
 
 /// How the armature current is integrated.
 enum class ElectricalModel {
-  /// Dynamic (a state, RK4, sub-steps of at most half the electrical time
-  /// constant) unless that would mean sub-steps 8x shorter than the cosim's
+  /// Dynamic (a state, Lawson's RK4, sub-steps of at most half the time
+  /// constant of the bridge drop's knee) unless that would mean sub-steps 8x shorter than the cosim's
   /// 10 us quantum (or max_substep_s if shorter); then quasi-static. With the default motor (L/R_max = 72 us) it is dynamic.
   kAuto,
   kDynamic,      ///< always a state; sub-steps shortened as needed for stability
@@ -23,12 +23,16 @@ enum class ElectricalModel {
 };
 
 struct IntegratorParams {
-  /// Longest RK4 sub-step [s], taken where the current is not stiff (diodes
-  /// blocking, ideal force); elsewhere half the local electrical time constant
-  /// (Dynamics::StepLimit_s): with the default motor 36 us at the bridge
-  /// drop's knee, 128 us at amperes, 147 us freewheeling. The cosim plans the
-  /// plant ahead over many 10 us quanta, so a sub-step spans several.
-  double max_substep_s = 200e-6;
+  /// Longest RK4 sub-step [s], taken wherever the bridge drop's knee does not
+  /// stiffen the current: the current's linear decay (R + the drop's linear
+  /// part over L) is exact in a step (Lawson's RK4, Plant), so L/R does not
+  /// bound it. Near zero current in a driven bridge the step is half the
+  /// knee's time constant (Dynamics::StepLimit_s), 50 us with the default
+  /// motor. The mechanics' fastest rates, the hand's 126 rad/s (20 Hz) and the
+  /// cart's Coulomb band at 220 /s, give h lambda <= 0.11 at 500 us, where RK4
+  /// is accurate to 1e-6 per step. The cosim plans the plant
+  /// ahead over many 10 us quanta, so a sub-step spans several.
+  double max_substep_s = 500e-6;
   ElectricalModel electrical = ElectricalModel::kAuto;
 };
 
