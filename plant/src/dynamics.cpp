@@ -132,12 +132,13 @@ Trig Dynamics::TrigAt(double theta_rad) const {
     anchor_index_ = index;
   }
   const double anchor_rad = anchor_.theta_rad;
-  // |d| <= 0.5 mrad: Taylor terms up to d^6 / d^7, the next ones are below 1e-27.
+  // |d| <= 0.5 mrad: Taylor terms up to d^5 and d^4; the first left out,
+  // d^7/5040 and d^6/720, are below 3e-23.
   const double d = theta_rad - anchor_rad;
   const double d2 = d * d;
-  constexpr double k6 = 1.0 / 6.0, k20 = 1.0 / 20.0, k42 = 1.0 / 42.0, k12 = 1.0 / 12.0, k30 = 1.0 / 30.0;
-  const double sin_d = d * (1.0 - d2 * k6 * (1.0 - d2 * k20 * (1.0 - d2 * k42)));
-  const double cos_d = 1.0 - 0.5 * d2 * (1.0 - d2 * k12 * (1.0 - d2 * k30));
+  constexpr double k6 = 1.0 / 6.0, k20 = 1.0 / 20.0, k12 = 1.0 / 12.0;
+  const double sin_d = d * (1.0 - d2 * k6 * (1.0 - d2 * k20));
+  const double cos_d = 1.0 - 0.5 * d2 * (1.0 - d2 * k12);
   return {theta_rad, anchor_.sin_theta * cos_d + anchor_.cos_theta * sin_d,
           anchor_.cos_theta * cos_d - anchor_.sin_theta * sin_d};
 }

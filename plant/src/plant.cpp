@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 #include <stdexcept>
 #include <string>
 
@@ -238,18 +239,64 @@ StateVector Plant::Rk4(const StateVector& y, const Evaluation& e0, double h_s, c
 
 // Clamping the current at the end of the step in which it crossed zero would
 // carry its slope past the crossing: an error of first order in h (1.2 % of an
-// open-loop PWM's speed at 36 us steps). Regula falsi on the RK4 step length,
-// Illinois variant; the decay is nearly linear (the clamp dominates R i), so
-// one or two iterations leave a residue far below anything the force shows.
+// open-loop PWM's speed at 36 us steps). The crossing is found on the RK4
+// step length. In the freewheel i' = -lambda i + n, with n (the clamp and the
+// back-EMF) nearly constant over its tens of microseconds: the first guess is
+// the exact crossing for n held at its start value, then Newton steps with
+// slope n - lambda i. The decay is far from linear over a long step;
+// regula falsi from the step's ends alone took six RK4 steps, this one or two.
+namespace {
+struct Freewheel {
+  double i0_a;
+  double lambda_per_s;
+  double n0_a_per_s;  // i' + lambda i at the start
+};
+// Done when the crossing is placed to 10 ns (a sixth of an AVR cycle at
+// 16 MHz): the current then left is under a milliampere for a time no part
+// of the rig can see.
+bool CrossingFound(const Freewheel& f, double i_a) {
+  return std::abs(i_a) <= 1e-8 * std::abs(f.n0_a_per_s - f.lambda_per_s * i_a) || std::abs(i_a) <= 1e-7 * std::abs(f.i0_a);
+}
+double NewtonStep_s(const Freewheel& f, double hc_s, double i_a) {
+  const double slope = f.n0_a_per_s - f.lambda_per_s * i_a;
+  return slope != 0.0 ? hc_s - i_a / slope : -1.0;
+}
+// The exact crossing for a constant n; not above 0 when n does not drive the
+// current toward zero.
+double ExactCrossing_s(const Freewheel& f) {
+  if (!(f.n0_a_per_s * f.i0_a < 0.0)) return -1.0;
+  return f.lambda_per_s > 0.0 ? std::log1p(-f.lambda_per_s * f.i0_a / f.n0_a_per_s) / f.lambda_per_s
+                              : -f.i0_a / f.n0_a_per_s;
+}
+}  // namespace
+
+std::optional<double> Plant::PredictedFlybackEnd_s(const Evaluation& e0, double h_s, const Drive& stages,
+                                                   StateVector& y_end) const {
+  const double lambda = dyn_.CurrentDecayRate_per_s(stages);
+  const Freewheel f{y_[4], lambda, e0.dydt[4] + lambda * y_[4]};
+  double hc = ExactCrossing_s(f);
+  for (int iter = 0; iter < 4; ++iter) {
+    if (!(hc > 0.0 && hc < h_s)) return std::nullopt;
+    y_end = Rk4(y_, e0, hc, stages);
+    if (CrossingFound(f, y_end[4])) return hc;
+    hc = NewtonStep_s(f, hc, y_end[4]);
+  }
+  return std::nullopt;
+}
+
 double Plant::FlybackEnd_s(const Evaluation& e0, double h_s, double current_end_a, const Drive& stages,
                            StateVector& y_end) const {
-  double lo = 0.0, hi = h_s, i_lo = y_[4], i_hi = current_end_a;
+  const double lambda = dyn_.CurrentDecayRate_per_s(stages);
+  const Freewheel f{y_[4], lambda, e0.dydt[4] + lambda * y_[4]};
+  double lo = 0.0, hi = h_s, i_lo = f.i0_a, i_hi = current_end_a;
   double hc = h_s * i_lo / (i_lo - i_hi);
+  if (const double exact_s = ExactCrossing_s(f); exact_s > 0.0 && exact_s < h_s) hc = exact_s;
   int side = 0;
   for (int iter = 0;; ++iter) {
     y_end = Rk4(y_, e0, hc, stages);
     const double i = y_end[4];
-    if (std::abs(i) <= 1e-7 * std::abs(y_[4]) || iter == 5) break;
+    if (CrossingFound(f, i) || iter == 5) break;
+    // Illinois' regula falsi keeps the bracket; Newton steps inside it.
     if (i * i_lo > 0.0) {
       lo = hc;
       i_lo = i;
@@ -261,7 +308,9 @@ double Plant::FlybackEnd_s(const Evaluation& e0, double h_s, double current_end_
       if (side == 1) i_lo *= 0.5;
       side = 1;
     }
-    hc = lo + (hi - lo) * i_lo / (i_lo - i_hi);
+    double next = NewtonStep_s(f, hc, i);
+    if (!(next > lo && next < hi)) next = lo + (hi - lo) * i_lo / (i_lo - i_hi);
+    hc = next;
   }
   return hc;
 }
@@ -314,6 +363,26 @@ void Plant::Substep(double t0_s, double h_s, const Drive& u) {
     const bool freewheeling = u.kind == Drive::Kind::kBridgeCoast && !dyn_.quasi_static() && y_[4] != 0.0;
     Drive stages = u;
     if (freewheeling) stages.freewheel_sign = y_[4] > 0.0 ? 1 : -1;
+    // The diodes block from the zero crossing on: the step ends there.
+    const auto end_flyback = [&](double hc, StateVector& yc) {
+      yc[4] = 0.0;
+      AfterStep(yc, y_, u);
+      AppendPiece({t, t + hc, y_, f0, yc, dyn_.Evaluate(yc, u, contact_).dydt}, u);
+      y_ = yc;
+      t += hc;
+      Invalidate();
+    };
+    if (freewheeling && split + 1 < kMaxSplits) {
+      // Straight to the crossing when it is due inside the step, without the
+      // whole step first; unless the cart reaches a stop before it.
+      StateVector yc;
+      if (const std::optional<double> hc = PredictedFlybackEnd_s(e0, h, stages, yc)) {
+        if (contact_ != Contact::kNone || (yc[0] <= track.max_cart_pos_m && yc[0] >= track.min_cart_pos_m)) {
+          end_flyback(*hc, yc);
+          continue;
+        }
+      }
+    }
     StateVector y1 = Rk4(y_, e0, h, stages);
     const double current_end_a = y1[4];  // before AfterStep clamps it
     const bool flyback_ends = freewheeling && y_[4] * current_end_a < 0.0;
@@ -341,15 +410,8 @@ void Plant::Substep(double t0_s, double h_s, const Drive& u) {
       continue;
     }
     if (flyback_ends && split + 1 < kMaxSplits) {
-      // The diodes block from the zero crossing on: the step ends there.
       StateVector yc;
-      const double hc = FlybackEnd_s(e0, h, current_end_a, stages, yc);
-      yc[4] = 0.0;
-      AfterStep(yc, y_, u);
-      AppendPiece({t, t + hc, y_, f0, yc, dyn_.Evaluate(yc, u, contact_).dydt}, u);
-      y_ = yc;
-      t += hc;
-      Invalidate();
+      end_flyback(FlybackEnd_s(e0, h, current_end_a, stages, yc), yc);
       continue;
     }
     const Evaluation e1 = dyn_.Evaluate(y1, u, contact_);

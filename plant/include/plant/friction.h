@@ -46,7 +46,8 @@ inline double CoulombShape(double x) { return x / std::sqrt(1.0 + x * x); }
 inline double CartFriction_n(const FrictionParams& f, double cart_vel_m_per_s) {
   double force = -f.cart_viscous_n_s_per_m * cart_vel_m_per_s;
   if (f.cart_coulomb_n != 0.0) {
-    force -= f.cart_coulomb_n * CoulombShape(cart_vel_m_per_s / f.cart_coulomb_speed_m_per_s);
+    // Times the reciprocal: it does not wait for the speed, a division would.
+    force -= f.cart_coulomb_n * CoulombShape(cart_vel_m_per_s * (1.0 / f.cart_coulomb_speed_m_per_s));
   }
   return force;
 }
@@ -55,7 +56,7 @@ inline double CartFriction_n(const FrictionParams& f, double cart_vel_m_per_s) {
 inline double PivotFriction_n_m(const FrictionParams& f, double theta_dot_rad_per_s) {
   double torque = -f.pivot_viscous_n_m_s_per_rad * theta_dot_rad_per_s;
   if (f.pivot_coulomb_n_m != 0.0) {
-    torque -= f.pivot_coulomb_n_m * CoulombShape(theta_dot_rad_per_s / f.pivot_coulomb_rate_rad_per_s);
+    torque -= f.pivot_coulomb_n_m * CoulombShape(theta_dot_rad_per_s * (1.0 / f.pivot_coulomb_rate_rad_per_s));
   }
   return torque;
 }

@@ -49,7 +49,7 @@ constexpr BridgeMode Decode(BridgePins p) {
 
 /// The switches' voltage drop [V] for a motor current [A]; odd in the current.
 inline double BridgeDrop_v(const BridgeParams& b, double current_a) {
-  const double u = current_a / b.drop_knee_current_a;
+  const double u = current_a * (1.0 / b.drop_knee_current_a);  // the reciprocal does not wait for the current
   return b.drop_knee_v * u / std::sqrt(1.0 + u * u) + b.drop_resistance_ohm * current_a;
 }
 

@@ -77,6 +77,10 @@ class Plant {
   // the RK4 state there.
   double FlybackEnd_s(const Evaluation& e0, double h_s, double current_end_a, const Drive& stages,
                       StateVector& y_end) const;
+  // The same without that step: Newton from the crossing the start state
+  // predicts; none if it is not inside (0, h_s) or does not settle.
+  std::optional<double> PredictedFlybackEnd_s(const Evaluation& e0, double h_s, const Drive& stages,
+                                              StateVector& y_end) const;
   void AfterStep(StateVector& y, const StateVector& y_before, const Drive& u) const;
   void Impact(StateVector& y, EndStop stop, double t_s, bool force_inelastic);
   const Evaluation& EvaluateHere(const Drive& u);
