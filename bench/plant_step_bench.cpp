@@ -1,8 +1,9 @@
 // What one 10 us cosim quantum costs in the plant: Advance() with each input
 // mode, plus the encoder's edge search and one interpolation, as an engine
 // stepping every quantum would call them; and, amortised per quantum, the
-// plant as the engine really drives it (planned ahead, cut at PWM edges).
-// Compare with the emulator's cost of 160 cycles.
+// plant as the engine really drives it (planned ahead to the next PWM edge).
+// Compare with the emulator's cost of 160 cycles: BM_PlantShareOfEmulator
+// measures that ratio in one run, the two taking turns.
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
