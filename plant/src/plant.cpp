@@ -252,8 +252,7 @@ struct Freewheel {
   double n0_a_per_s;  // i' + lambda i at the start
 };
 // Done when the crossing is placed to 10 ns (a sixth of an AVR cycle at
-// 16 MHz): the current then left is under a milliampere for a time no part
-// of the rig can see.
+// 16 MHz): at the freewheel's 7 kA/s the current then set to zero is 70 uA.
 bool CrossingFound(const Freewheel& f, double i_a) {
   return std::abs(i_a) <= 1e-8 * std::abs(f.n0_a_per_s - f.lambda_per_s * i_a) || std::abs(i_a) <= 1e-7 * std::abs(f.i0_a);
 }
