@@ -19,7 +19,9 @@ Eigen::Vector4d Mechanical(const plant::State& s) {
   return {s.cart_pos_m, s.cart_vel_m_per_s, s.theta_rad, s.theta_dot_rad_per_s};
 }
 
-TEST(CartPendulum, FrictionlessEnergyAndMomentumAreConservedOverTenSeconds) {
+// Advanced a quantum at a time, or a whole plan at a time as the engine does
+// (128 quanta: three sub-steps near the 500 us cap).
+void ExpectConservedOverTenSeconds(double advance_s) {
   const plant::PlantParams params = plant::Table1();
   // A large swing (2 rad from hanging) with the cart moving slowly: all terms of
   // the mass matrix are exercised, and the cart stays clear of the stops.
@@ -36,18 +38,26 @@ TEST(CartPendulum, FrictionlessEnergyAndMomentumAreConservedOverTenSeconds) {
   };
   const double p0 = momentum(start);
   double worst_energy = 0.0, worst_momentum = 0.0;
-  const int steps = static_cast<int>(std::lround(10.0 / kQuantum_s));
+  const int steps = static_cast<int>(std::lround(10.0 / advance_s));
   for (int i = 0; i < steps; ++i) {
-    plant.Advance(kQuantum_s, plant::IdealForce{0.0});
-    if (i % 100 == 0 || i == steps - 1) {
+    plant.Advance(advance_s, plant::IdealForce{0.0});
+    if (advance_s > kQuantum_s || i % 100 == 0 || i == steps - 1) {
       const plant::State s = plant.state();
       worst_energy = std::max(worst_energy, std::abs(plant::MechanicalEnergy_j(cp, Mechanical(s)) - e0));
       worst_momentum = std::max(worst_momentum, std::abs(momentum(s) - p0));
     }
   }
   ASSERT_TRUE(plant.end_stop_events().empty());
+  // Sub-steps as long as the integrator allows (no current to limit them).
+  EXPECT_EQ(double(plant.last_step().size()), std::ceil(advance_s / params.integrator.max_substep_s - 1e-9));
   EXPECT_LT(worst_energy / std::abs(e0), 1e-6);
   EXPECT_LT(worst_momentum, 1e-9);
+}
+
+TEST(CartPendulum, FrictionlessEnergyAndMomentumAreConservedOverTenSeconds) { ExpectConservedOverTenSeconds(kQuantum_s); }
+
+TEST(CartPendulum, FrictionlessEnergyAndMomentumAreConservedInPlanLongAdvances) {
+  ExpectConservedOverTenSeconds(128 * kQuantum_s);
 }
 
 // Small oscillations about hanging, cart free: with phi = theta + pi, momentum
