@@ -20,7 +20,7 @@ void ChooseElectrical(const PlantParams& p, bool& quasi_static, double& substep_
   const double h = p.integrator.max_substep_s;
   const double r_max = p.motor.resistance_ohm + BridgeDropMaxSlope_ohm(p.bridge);
   const double tau_s = p.motor.inductance_h / r_max;
-  // The sub-step at the knee, where Lawson's RK4 (Plant::Rk4) leaves the
+  // The sub-step at the knee, where the exponential RK4 (Plant::Rk4) leaves the
   // knee's own slope to RK4.
   const double knee_ohm = BridgeDropMaxSlope_ohm(p.bridge) - p.bridge.drop_resistance_ohm;
   const double knee_step_s = knee_ohm > 0.0 ? std::min(h, 0.5 * p.motor.inductance_h / knee_ohm) : h;
@@ -124,6 +124,9 @@ Evaluation Dynamics::Evaluate(const StateVector& y, const Drive& u, Contact cont
 // the evaluations before it), so that a re-integrated piece is bitwise the same.
 Trig Dynamics::TrigAt(double theta_rad) const {
   constexpr double kGrid_rad = 1e-3;
+  // Out of the integer range (or NaN, from a run gone wrong) the conversion
+  // below is undefined: the library's sin and cos instead.
+  if (!(std::abs(theta_rad) < 1e12)) return {theta_rad, std::sin(theta_rad), std::cos(theta_rad)};
   // A truncating conversion rather than std::round, which is a libm call here.
   const auto index = static_cast<std::int64_t>(theta_rad * (1.0 / kGrid_rad) + std::copysign(0.5, theta_rad));
   if (index != anchor_index_ || !(anchor_.theta_rad == anchor_.theta_rad)) {

@@ -7,6 +7,7 @@
 #include <string>
 
 #include "cubic.h"
+#include "phi_functions.h"
 
 namespace plant {
 
@@ -202,38 +203,51 @@ void Plant::UpdateContact(const Drive& u) {
   }
 }
 
-// Lawson's RK4 (RK4 on exp(lambda t) i): classical RK4 for the mechanical
-// states, while the current's linear decay at rate lambda = (R + the bridge's
-// linear drop) / L is applied exactly. RK4 then integrates only what is left
-// (the source, the back-EMF, the knee of the drop), so away from the knee a
-// step is not bounded by L/R; with lambda = 0 it is classical RK4.
+// Exponential RK4 (Cox and Matthews' ETDRK4) on the current, classical RK4 on
+// the mechanical states, all on the same four stages. The current's linear
+// decay at rate lambda = (R + the bridge's linear drop) / L is integrated
+// exactly, and so is its response to whatever else drives it while that stays
+// constant (the source, the back-EMF, the knee of the drop: the residual n =
+// i' + lambda i). So away from the knee a step is not bounded by L/R, and a
+// held drive settles at exactly the right current at any step length. (Lawson's
+// RK4, which was here before, decays exactly but settles a held drive 0.4 %
+// high at lambda h = 2, and three times too high at lambda h = 20.) With
+// lambda = 0 it is classical RK4.
 StateVector Plant::Rk4(const StateVector& y, const Evaluation& e0, double h_s, const Drive& u) const {
   const double lambda = dyn_.CurrentDecayRate_per_s(u);
+  const StateVector& f0 = e0.dydt;
   if (lambda == 0.0) {
-    const StateVector& f0 = e0.dydt;
     const StateVector k2 = dyn_.Evaluate(y + 0.5 * h_s * f0, u, contact_).dydt;
     const StateVector k3 = dyn_.Evaluate(y + 0.5 * h_s * k2, u, contact_).dydt;
     const StateVector k4 = dyn_.Evaluate(y + h_s * k3, u, contact_).dydt;
     return y + (h_s / 6.0) * (f0 + 2.0 * (k2 + k3) + k4);
   }
-  const double e_half = std::exp(-0.5 * lambda * h_s);
+  const double z = -lambda * h_s;
+  const double expm1_half = std::expm1(0.5 * z);
+  const double e_half = 1.0 + expm1_half;
   const double e_full = e_half * e_half;
-  const auto residual = [&](StateVector f, const StateVector& at) {
-    f[4] += lambda * at[4];
-    return f;
-  };
-  const StateVector k1 = residual(e0.dydt, y);
-  StateVector y2 = y + 0.5 * h_s * k1;
-  y2[4] *= e_half;
-  const StateVector k2 = residual(dyn_.Evaluate(y2, u, contact_).dydt, y2);
+  const double q = -expm1_half / lambda;  // (1 - e_half) / lambda, without cancelling
+  const PhiFunctions phi = Phi(z, expm1_half * (2.0 + expm1_half));
+  const double w1 = phi.phi1 - 3.0 * phi.phi2 + 4.0 * phi.phi3;
+  const double w23 = phi.phi2 - 2.0 * phi.phi3;
+  const double w4 = 4.0 * phi.phi3 - phi.phi2;
+  const auto residual = [&](const StateVector& f, const StateVector& at) { return f[4] + lambda * at[4]; };
+
+  const double n1 = residual(f0, y);
+  StateVector y2 = y + 0.5 * h_s * f0;
+  y2[4] = e_half * y[4] + q * n1;
+  const StateVector k2 = dyn_.Evaluate(y2, u, contact_).dydt;
+  const double n2 = residual(k2, y2);
   StateVector y3 = y + 0.5 * h_s * k2;
-  y3[4] = e_half * y[4] + 0.5 * h_s * k2[4];
-  const StateVector k3 = residual(dyn_.Evaluate(y3, u, contact_).dydt, y3);
+  y3[4] = e_half * y[4] + q * n2;
+  const StateVector k3 = dyn_.Evaluate(y3, u, contact_).dydt;
+  const double n3 = residual(k3, y3);
   StateVector y4 = y + h_s * k3;
-  y4[4] = e_full * y[4] + h_s * e_half * k3[4];
-  const StateVector k4 = residual(dyn_.Evaluate(y4, u, contact_).dydt, y4);
-  StateVector y1 = y + (h_s / 6.0) * (k1 + 2.0 * (k2 + k3) + k4);
-  y1[4] = e_full * y[4] + (h_s / 6.0) * (e_full * k1[4] + 2.0 * e_half * (k2[4] + k3[4]) + k4[4]);
+  y4[4] = e_half * y2[4] + q * (2.0 * n3 - n1);
+  const StateVector k4 = dyn_.Evaluate(y4, u, contact_).dydt;
+  const double n4 = residual(k4, y4);
+  StateVector y1 = y + (h_s / 6.0) * (f0 + 2.0 * (k2 + k3) + k4);
+  y1[4] = e_full * y[4] + h_s * (w1 * n1 + 2.0 * w23 * (n2 + n3) + w4 * n4);
   return y1;
 }
 
@@ -244,17 +258,19 @@ StateVector Plant::Rk4(const StateVector& y, const Evaluation& e0, double h_s, c
 // back-EMF) nearly constant over its tens of microseconds: the first guess is
 // the exact crossing for n held at its start value, then Newton steps with
 // slope n - lambda i. The decay is far from linear over a long step;
-// regula falsi from the step's ends alone took six RK4 steps, this one or two.
+// regula falsi from the step's ends alone took six RK4 steps, this mostly one.
 namespace {
 struct Freewheel {
   double i0_a;
   double lambda_per_s;
   double n0_a_per_s;  // i' + lambda i at the start
 };
-// Done when the crossing is placed to 10 ns (a sixth of an AVR cycle at
-// 16 MHz): at the freewheel's 7 kA/s the current then set to zero is 70 uA.
+// Done when the crossing is placed to 100 ns: at the freewheel's 7 kA/s the
+// current then set to zero is 0.7 mA, against the amperes that just decayed,
+// and its 35 pA s of charge is nothing the cart or the firmware can see. Most
+// first guesses are that close.
 bool CrossingFound(const Freewheel& f, double i_a) {
-  return std::abs(i_a) <= 1e-8 * std::abs(f.n0_a_per_s - f.lambda_per_s * i_a) || std::abs(i_a) <= 1e-7 * std::abs(f.i0_a);
+  return std::abs(i_a) <= 1e-7 * std::abs(f.n0_a_per_s - f.lambda_per_s * i_a) || std::abs(i_a) <= 1e-7 * std::abs(f.i0_a);
 }
 double NewtonStep_s(const Freewheel& f, double hc_s, double i_a) {
   const double slope = f.n0_a_per_s - f.lambda_per_s * i_a;

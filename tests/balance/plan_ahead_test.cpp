@@ -39,7 +39,7 @@ TEST(FirmwarePlanAhead, BalancesAsWakingEveryQuantumDoes) {
   EXPECT_LT(ahead.engine_wakes, every.engine_wakes / 10);
   // Timer3's phase-correct PWM centres its pulse, so a new duty moves both
   // edges: one comes earlier than the engine expects, and cuts the plan, in
-  // most PWM periods once the firmware drives the motor (measured: 364).
+  // most PWM periods once the firmware drives the motor (measured: 412).
   EXPECT_GT(ahead.plan_cuts, 200u);
 
   ASSERT_EQ(every.samples.size(), ahead.samples.size());
@@ -50,10 +50,10 @@ TEST(FirmwarePlanAhead, BalancesAsWakingEveryQuantumDoes) {
     worst_theta_deg = std::max(worst_theta_deg, std::fabs(d_theta_deg));
     worst_x_m = std::max(worst_x_m, std::fabs(every.samples[i][kColCartPosition_m] - ahead.samples[i][kColCartPosition_m]));
   }
-  // Sub-steps of 10 us against up to 500 us (50 us near zero current) in a
+  // Sub-steps of 10 us against up to 1 ms (50 us near zero current) in a
   // feedback loop that quantises the angle to 0.15 deg: the runs part by a
   // count now and then and the loop pulls them together again (measured:
-  // 0.24 deg, 1.1 mm).
+  // 0.30 deg, 1.4 mm).
   EXPECT_LT(worst_theta_deg, 0.5);
   EXPECT_LT(worst_x_m, 2e-3);
   EXPECT_EQ(ahead.encoder_check.mismatches, 0u);

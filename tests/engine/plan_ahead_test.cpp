@@ -54,9 +54,9 @@ void ExpectSameMotion(PinRef ena, double pwm_hz) {
   EXPECT_NEAR(b[kColCartPosition_m], a[kColCartPosition_m], 1e-9 * a[kColCartPosition_m]);
   EXPECT_NEAR(b[kColMotorCurrent_a], a[kColMotorCurrent_a], 1e-6);
 
-  // The default sub-steps (Lawson's RK4 up to 500 us, half the knee's time
-  // constant near zero current) against a 1 us reference: 0.11 % of the speed
-  // at 976 Hz, 0.07 % at the bit-banged 1 kHz (10 us sub-steps: 0.002 %).
+  // The default sub-steps (exponential RK4 up to 1 ms, half the knee's time
+  // constant near zero current) against a 1 us reference: 0.12 % of the speed
+  // at 976 Hz, 0.09 % at the bit-banged 1 kHz (10 us sub-steps: 0.002 %).
   const RunResult fine = Run(s, ahead_quanta, 1e-6);
   const RunResult preset = Run(s, ahead_quanta, plant::IntegratorParams{}.max_substep_s);
   const double v_ref = fine.samples.back()[kColCartVelocity_m_per_s];

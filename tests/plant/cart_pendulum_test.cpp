@@ -20,7 +20,7 @@ Eigen::Vector4d Mechanical(const plant::State& s) {
 }
 
 // Advanced a quantum at a time, or a whole plan at a time as the engine does
-// (128 quanta: three sub-steps near the 500 us cap).
+// (128 quanta: two sub-steps at the 1 ms cap).
 void ExpectConservedOverTenSeconds(double advance_s) {
   const plant::PlantParams params = plant::Table1();
   // A large swing (2 rad from hanging) with the cart moving slowly: all terms of

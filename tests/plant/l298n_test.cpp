@@ -120,7 +120,7 @@ TEST(L298n, EnaPwmAtLightLoadRunsFasterThanTheDutyTimesSupplyAverage) {
   EXPECT_NEAR(averaged.state().cart_vel_m_per_s / full.state().cart_vel_m_per_s, 0.5, 0.05);
 }
 
-// The plant takes whole PWM phases in a few long sub-steps (up to 500 us):
+// The plant takes whole PWM phases in a few long sub-steps (up to 1 ms):
 // the freewheel current after each on-phase must still die at its zero
 // crossing, not at the end of a sub-step, and the RK4 stages must not see
 // the diodes' clamp flip on the way (Drive::freewheel_sign).

@@ -55,7 +55,7 @@ TEST(PlantParams, StateOutsideTheStopsIsRejected) {
   EXPECT_THROW(plant::Plant(plant::Table1(), plant::HangingAtRest(1.0)), std::invalid_argument);
 }
 
-// The current's linear decay is exact in a step (Lawson's RK4): its shortest
+// The current's linear decay is exact in a step (exponential RK4): its shortest
 // sub-step is half the time constant of the bridge drop's knee alone.
 TEST(PlantParams, DefaultMotorIsDynamicAtHalfItsKneeTimeConstant) {
   const plant::PlantParams params = plant::Table1();

@@ -47,14 +47,15 @@ TEST(PlantRewind, RewindingIsIntegratingOnlyThatFar) {
   EXPECT_LT(Gap(planned.state(), direct.state()), 1e-12);
   EXPECT_NEAR(planned.actuator_force_n(), direct.actuator_force_n(), 1e-9);
   // And the physics: against a 1 us reference. The pieces here are 50 us
-  // through the knee, then 180 us while the current rises at L/R = 256 us:
-  // the current's decay is exact, the mechanical states take it in by RK4's
-  // quadrature (measured: 1.8e-5 rad/s, 4.8e-6 m/s, 0.03 % of the current).
+  // through the knee, then one of 900 us (rewound to 270 us) while the
+  // current rises at L/R = 256 us: the current's response is exact for a
+  // held drive, the mechanical states take it in by RK4's quadrature
+  // (measured: 1.0e-5 rad/s, 2.7e-6 m/s, 0.02 % of the current).
   plant::PlantParams fine_params = Rig();
   fine_params.integrator.max_substep_s = 1e-6;
   plant::Plant fine(fine_params, Swinging());
   for (int k = 0; k < 37; ++k) fine.Advance(10e-6, drive);
-  EXPECT_LT(Gap(planned.state(), fine.state()), 5e-5);
+  EXPECT_LT(Gap(planned.state(), fine.state()), 2e-5);
   EXPECT_NEAR(planned.state().motor_current_a, fine.state().motor_current_a, 2e-3 * std::abs(fine.state().motor_current_a));
 }
 

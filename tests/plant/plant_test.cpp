@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
@@ -128,6 +129,39 @@ TEST(Plant, ShortInductanceSubStepsInsteadOfGoingUnstable) {
   for (int i = 0; i < 10000; ++i) p.Advance(kQuantum_s, plant::AverageBridge{1.0, true, false});
   EXPECT_TRUE(std::isfinite(p.state().motor_current_a));
   EXPECT_LT(p.state().motor_current_a, 2.0);
+}
+
+// A held drive at amperes, in advances as long as the engine's plans: the
+// sub-steps reach lambda h = 3.4 with the default motor (the 1 ms cap) and
+// 5.4 with a tenth of its inductance (whose plans are 160 us). The
+// exponential integrator must settle the current where 10 us steps do
+// (Lawson's RK4, used before it, had the current 0.2 % and 11 % high).
+// A 500 kg cart keeps the motor near stall for the whole 0.4 s.
+TEST(Plant, HeldDriveSettlesAtTheRightCurrentInLongSubSteps) {
+  for (const double inductance_h : {2e-3, 2e-4}) {
+    plant::PlantParams params = plant::Table1();
+    params.motor.inductance_h = inductance_h;
+    params.cart_pendulum.cart_mass_kg = 500.0;
+    plant::PlantParams fine_params = params;
+    fine_params.integrator.max_substep_s = kQuantum_s;
+    plant::Plant coarse(params, plant::HangingAtRest(0.0));
+    plant::Plant fine(fine_params, plant::HangingAtRest(0.0));
+    // As long as the engine plans: up to 128 quanta, 32 sub-steps at the knee.
+    const int quanta = std::min(128, int(32.0 * coarse.substep_s() / kQuantum_s));
+    const plant::AverageBridge drive{1.0, true, false};
+    for (int k = 0; k < 40'000 / quanta; ++k) {
+      coarse.Advance(quanta * kQuantum_s, drive);
+      for (int j = 0; j < quanta; ++j) fine.Advance(kQuantum_s, drive);
+    }
+    const plant::StepTrace& last = coarse.last_step();
+    const double last_piece_s = last[last.size() - 1].t1_s - last[last.size() - 1].t0_s;
+    EXPECT_GT(last_piece_s * params.motor.resistance_ohm / inductance_h, 1.0) << "long sub-steps, L = " << inductance_h;
+    ASSERT_GT(fine.state().motor_current_a, 1.0) << "near stall";
+    EXPECT_NEAR(coarse.state().motor_current_a, fine.state().motor_current_a, 1e-4 * fine.state().motor_current_a)
+        << "L = " << inductance_h;
+    EXPECT_NEAR(coarse.state().cart_vel_m_per_s, fine.state().cart_vel_m_per_s, 1e-4 * fine.state().cart_vel_m_per_s)
+        << "L = " << inductance_h;
+  }
 }
 
 TEST(Plant, SameInputsGiveBitIdenticalRuns) {

@@ -14,7 +14,7 @@ namespace plant {
 
 /// How the armature current is integrated.
 enum class ElectricalModel {
-  /// Dynamic (a state, Lawson's RK4, sub-steps of at most half the time
+  /// Dynamic (a state, exponential RK4, sub-steps of at most half the time
   /// constant of the bridge drop's knee) unless that would mean sub-steps 8x shorter than the cosim's
   /// 10 us quantum (or max_substep_s if shorter); then quasi-static. With the default motor (L/R_max = 72 us) it is dynamic.
   kAuto,
@@ -25,14 +25,14 @@ enum class ElectricalModel {
 struct IntegratorParams {
   /// Longest RK4 sub-step [s], taken wherever the bridge drop's knee does not
   /// stiffen the current: the current's linear decay (R + the drop's linear
-  /// part over L) is exact in a step (Lawson's RK4, Plant), so L/R does not
+  /// part over L) is exact in a step (exponential RK4, Plant::Rk4), so L/R does not
   /// bound it. Near zero current in a driven bridge the step is half the
   /// knee's time constant (Dynamics::StepLimit_s), 50 us with the default
   /// motor. The mechanics' fastest rates, the hand's 126 rad/s (20 Hz) and the
-  /// cart's Coulomb band at 220 /s, give h lambda <= 0.11 at 500 us, where RK4
-  /// is accurate to 1e-6 per step. The cosim plans the plant
+  /// cart's Coulomb band at 220 /s, give h lambda <= 0.22 at 1 ms, where RK4
+  /// is accurate to 5e-6 per step. The cosim plans the plant
   /// ahead over many 10 us quanta, so a sub-step spans several.
-  double max_substep_s = 500e-6;
+  double max_substep_s = 1e-3;
   ElectricalModel electrical = ElectricalModel::kAuto;
 };
 
