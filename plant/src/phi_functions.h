@@ -3,7 +3,7 @@
 // phi_1(z) = (e^z - 1) / z, phi_2 = (e^z - 1 - z) / z^2, phi_3 = (e^z - 1 - z -
 // z^2/2) / z^3. Near z = 0 those quotients cancel, so there the series is
 // summed instead: below |z| = 0.2 its terms past z^9 are under 1e-15 of
-// phi_3, and above it the quotients lose at most 1e-14.
+// phi_3, and above it the quotients are good to about 2e-14.
 #include <array>
 #include <cmath>
 

@@ -174,23 +174,19 @@ void Plant::Integrate(double t0_s, double t1_s, const Drive& u) {
     Substep(t, tb - t, u);
     t = tb;
   }
-  if (!cache_valid_) {
-    cached_eval_ = dyn_.Evaluate(y_, u, contact_);
-    cached_drive_ = u;
-    cached_contact_ = contact_;
-    cache_valid_ = true;
-  }
-  actuator_force_n_ = cached_eval_.actuator_force_n;
+  actuator_force_n_ = EvaluateHere(u).actuator_force_n;
 }
 
 const Evaluation& Plant::EvaluateHere(const Drive& u) {
-  if (!cache_valid_ || cached_contact_ != contact_ || !(cached_drive_ == u)) {
-    cached_eval_ = dyn_.Evaluate(y_, u, contact_);
-    cached_drive_ = u;
-    cached_contact_ = contact_;
-    cache_valid_ = true;
-  }
+  if (!cache_valid_ || cached_contact_ != contact_ || !(cached_drive_ == u)) Remember(dyn_.Evaluate(y_, u, contact_), u);
   return cached_eval_;
+}
+
+void Plant::Remember(const Evaluation& e, const Drive& u) {
+  cached_eval_ = e;
+  cached_drive_ = u;
+  cached_contact_ = contact_;
+  cache_valid_ = true;
 }
 
 void Plant::UpdateContact(const Drive& u) {
@@ -432,10 +428,7 @@ void Plant::Substep(double t0_s, double h_s, const Drive& u) {
     const Evaluation e1 = dyn_.Evaluate(y1, u, contact_);
     AppendPiece({t, t_end, y_, f0, y1, e1.dydt}, u);
     y_ = y1;
-    cached_eval_ = e1;
-    cached_drive_ = u;
-    cached_contact_ = contact_;
-    cache_valid_ = true;
+    Remember(e1, u);
     t = t_end;
   }
   if (t < t_end) throw std::logic_error("Plant::Substep: end-stop handling did not finish the sub-step");

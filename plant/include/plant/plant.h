@@ -84,6 +84,8 @@ class Plant {
   void AfterStep(StateVector& y, const StateVector& y_before, const Drive& u) const;
   void Impact(StateVector& y, EndStop stop, double t_s, bool force_inelastic);
   const Evaluation& EvaluateHere(const Drive& u);
+  // e is dy/dt at y_ under u and the present contact.
+  void Remember(const Evaluation& e, const Drive& u);
   void UpdateContact(const Drive& u);
   void Invalidate() { cache_valid_ = false; }
 
