@@ -57,7 +57,8 @@ Dynamics::Dynamics(const PlantParams& p) : p_(p) {
 
 double Dynamics::CurrentDecayRate_per_s(const Drive& u) const {
   if (quasi_static_ || u.kind == Drive::Kind::kIdealForce) return 0.0;
-  const double r_ohm = p_.motor.resistance_ohm + (u.kind == Drive::Kind::kBridgeDriven ? p_.bridge.drop_resistance_ohm : 0.0);
+  const double drop_ohm = u.kind == Drive::Kind::kBridgeDriven ? p_.bridge.drop_resistance_ohm : 0.0;
+  const double r_ohm = p_.motor.resistance_ohm + drop_ohm;
   return r_ohm * inv_inductance_;
 }
 

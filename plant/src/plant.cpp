@@ -178,7 +178,9 @@ void Plant::Integrate(double t0_s, double t1_s, const Drive& u) {
 }
 
 const Evaluation& Plant::EvaluateHere(const Drive& u) {
-  if (!cache_valid_ || cached_contact_ != contact_ || !(cached_drive_ == u)) Remember(dyn_.Evaluate(y_, u, contact_), u);
+  if (!cache_valid_ || cached_contact_ != contact_ || !(cached_drive_ == u)) {
+    Remember(dyn_.Evaluate(y_, u, contact_), u);
+  }
   return cached_eval_;
 }
 
@@ -266,7 +268,8 @@ struct Freewheel {
 // and its 35 pA s of charge is nothing the cart or the firmware can see. Most
 // first guesses are that close.
 bool CrossingFound(const Freewheel& f, double i_a) {
-  return std::abs(i_a) <= 1e-7 * std::abs(f.n0_a_per_s - f.lambda_per_s * i_a) || std::abs(i_a) <= 1e-7 * std::abs(f.i0_a);
+  const double time_error_s = std::abs(i_a / (f.n0_a_per_s - f.lambda_per_s * i_a));
+  return time_error_s <= 1e-7 || std::abs(i_a) <= 1e-7 * std::abs(f.i0_a);
 }
 double NewtonStep_s(const Freewheel& f, double hc_s, double i_a) {
   const double slope = f.n0_a_per_s - f.lambda_per_s * i_a;

@@ -9,11 +9,12 @@
 // plan_ahead_quanta, the next sample, the next scenario step or effect end,
 // the end of the quantum in which the motor driver expects the next pin edge
 // from the last ones: EdgePredictor), and the encoder's count changes in the
-// plan are queued as edges at their exact cycles. The engine wakes (one cycle timer; plant time is the timer's
-// scheduled cycle, never avr->cycle) at the horizon, or earlier at the end of
-// a quantum in which the motor driver saw a pin change: the guess was wrong
-// from there, so the plan is cut at that boundary (the plant rewound exactly,
-// the edges queued after it dropped) before anything else. At a wake T:
+// plan are queued as edges at their exact cycles. The engine wakes (one cycle
+// timer; plant time is the timer's scheduled cycle, never avr->cycle) at the
+// horizon, or earlier at the end of a quantum in which the motor driver saw a
+// pin change: the guess was wrong from there, so the plan is cut at that
+// boundary (the plant rewound exactly, the edges queued after it dropped)
+// before anything else. At a wake T:
 //   1. the plan is cut at T; the quantum that ended at T is read back;
 //   2. a sample is recorded when due (the plant's state at T);
 //   3. scenario steps due at T run (hand, disturbances, serial input, faults);
