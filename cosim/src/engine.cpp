@@ -39,6 +39,10 @@ std::uint64_t SecondsToCycles(double seconds, std::uint32_t f_cpu_hz) {
 constexpr std::uint64_t kEncoderStream = 1;
 constexpr std::uint64_t kSonarStream = 2;
 
+// How often the engine leaves simavr's loop (wall clock, pacing, progress,
+// hooks): every 100 quanta, 1 ms at the default quantum.
+constexpr std::uint64_t kYieldQuanta = 100;
+
 const char* StepLine(int line) { return line > 0 ? " (scenario line " : ""; }
 
 std::string AtLine(int line) {
@@ -199,7 +203,7 @@ RunResult Engine::Run() {
   normal_run_ = avr->run;
   if (options_.plan_ahead_quanta == 0) throw std::invalid_argument("plan_ahead_quanta must be > 0");
   monitor_->ArmStackFloor(&Engine::OnStackAlarm, this);
-  yield_due_ = Cycles{100 * quantum_.count};
+  yield_due_ = Cycles{kYieldQuanta * quantum_.count};
   plan_quanta_ = options_.plan_ahead_quanta;
   in_wake_ = true;
   Wake(Cycles{0});
@@ -361,7 +365,7 @@ void Engine::Wake(Cycles now) {
     Stop(fault->outcome, fault->what, site);
   }
   if (now >= yield_due_) {
-    yield_due_ = now + Cycles{100 * quantum_.count};
+    yield_due_ = now + Cycles{kYieldQuanta * quantum_.count};
     yield_ = true;
   }
 }

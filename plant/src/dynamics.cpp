@@ -10,20 +10,27 @@
 namespace plant {
 
 namespace {
-// Sub-step and current model from the electrical time constant at its fastest
-// (the bridge drop is steepest at i = 0). RK4 is stable to h/tau = 2.78 and
-// accurate at 0.5. kAuto takes the current as quasi-static when that would
-// mean sub-steps 8x shorter than the cosim's 10 us quantum: L/R below 0.6 us,
-// too fast to matter to anything the firmware sees.
+// Half the time constant L/r, the sub-step at which (exponential) RK4 is
+// accurate against a stiffness r; h_max where r does not stiffen anything.
+double HalfTimeConstant_s(double inductance_h, double r_ohm, double h_max_s) {
+  return r_ohm > 0.0 ? std::min(h_max_s, 0.5 * inductance_h / r_ohm) : h_max_s;
+}
+
+// The knee of the bridge drop beyond its linear part [ohm]: what is left to
+// stiffen the current once Plant::Rk4 takes the linear decay exactly.
+double KneeSlope_ohm(const BridgeParams& b, double slope_ohm) { return slope_ohm - b.drop_resistance_ohm; }
+
+// The shortest sub-step (at the knee's steepest) and the current model. kAuto
+// takes the current as quasi-static when its fastest time constant L/R_max
+// would mean sub-steps 8x shorter than the cosim's 10 us quantum: L/R below
+// 0.6 us, too fast to matter to anything the firmware sees.
 void ChooseElectrical(const PlantParams& p, bool& quasi_static, double& substep_s) {
   constexpr double kQuantum_s = 10e-6;
   const double h = p.integrator.max_substep_s;
   const double r_max = p.motor.resistance_ohm + BridgeDropMaxSlope_ohm(p.bridge);
   const double tau_s = p.motor.inductance_h / r_max;
-  // The sub-step at the knee, where the exponential RK4 (Plant::Rk4) leaves the
-  // knee's own slope to RK4.
-  const double knee_ohm = BridgeDropMaxSlope_ohm(p.bridge) - p.bridge.drop_resistance_ohm;
-  const double knee_step_s = knee_ohm > 0.0 ? std::min(h, 0.5 * p.motor.inductance_h / knee_ohm) : h;
+  const double knee_step_s =
+      HalfTimeConstant_s(p.motor.inductance_h, KneeSlope_ohm(p.bridge, BridgeDropMaxSlope_ohm(p.bridge)), h);
   switch (p.integrator.electrical) {
     case ElectricalModel::kQuasiStatic:
       quasi_static = true;
@@ -77,9 +84,8 @@ double Dynamics::StepLimit_s(const StateVector& y, double di_dt, const Drive& u)
   const double near_a = 5.0 * b.drop_knee_current_a;
   const double i_end = i + h_max * di_dt;
   const bool through_knee = std::abs(i) < near_a || std::abs(i_end) < near_a || i * i_end < 0.0;
-  const double knee_ohm =
-      (through_knee ? BridgeDropMaxSlope_ohm(b) : BridgeDropSlope_ohm(b, i)) - b.drop_resistance_ohm;
-  return knee_ohm > 0.0 ? std::min(h_max, 0.5 * m.inductance_h / knee_ohm) : h_max;
+  const double slope_ohm = through_knee ? BridgeDropMaxSlope_ohm(b) : BridgeDropSlope_ohm(b, i);
+  return HalfTimeConstant_s(m.inductance_h, KneeSlope_ohm(b, slope_ohm), h_max);
 }
 
 double Dynamics::QuasiStaticCurrent_a(double cart_vel_m_per_s, const Drive& u) const {
@@ -130,7 +136,7 @@ Trig Dynamics::TrigAt(double theta_rad) const {
   if (!(std::abs(theta_rad) < 1e12)) return {theta_rad, std::sin(theta_rad), std::cos(theta_rad)};
   // A truncating conversion rather than std::round, which is a libm call here.
   const auto index = static_cast<std::int64_t>(theta_rad * (1.0 / kGrid_rad) + std::copysign(0.5, theta_rad));
-  if (index != anchor_index_ || !(anchor_.theta_rad == anchor_.theta_rad)) {
+  if (index != anchor_index_) {
     const double grid_rad = double(index) * kGrid_rad;
     anchor_ = {grid_rad, std::sin(grid_rad), std::cos(grid_rad)};
     anchor_index_ = index;

@@ -1,6 +1,6 @@
-#include <algorithm>
 #include "plant/encoder.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <numbers>

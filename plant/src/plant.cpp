@@ -161,9 +161,9 @@ void Plant::Continue(double dt_s, const ActuatorInput& input) {
              input);
 }
 
-// Sub-steps as long as the electrical time constant at the present state
-// allows (Dynamics::StepLimit_s), the rest of the span split evenly so that
-// no sliver is left at its end.
+// Sub-steps as long as the state they start from allows (Dynamics::
+// StepLimit_s: the bridge drop's knee, or the cap), the rest of the span split
+// evenly so that no sliver is left at its end.
 void Plant::Integrate(double t0_s, double t1_s, const Drive& u) {
   double t = t0_s;
   while (t < t1_s) {
@@ -282,12 +282,15 @@ double ExactCrossing_s(const Freewheel& f) {
   return f.lambda_per_s > 0.0 ? std::log1p(-f.lambda_per_s * f.i0_a / f.n0_a_per_s) / f.lambda_per_s
                               : -f.i0_a / f.n0_a_per_s;
 }
+// From the current i0 and its derivative at a step's start.
+Freewheel FreewheelFrom(double i0_a, const Evaluation& e0, double lambda_per_s) {
+  return {i0_a, lambda_per_s, e0.dydt[4] + lambda_per_s * i0_a};
+}
 }  // namespace
 
 std::optional<double> Plant::PredictedFlybackEnd_s(const Evaluation& e0, double h_s, const Drive& stages,
                                                    StateVector& y_end) const {
-  const double lambda = dyn_.CurrentDecayRate_per_s(stages);
-  const Freewheel f{y_[4], lambda, e0.dydt[4] + lambda * y_[4]};
+  const Freewheel f = FreewheelFrom(y_[4], e0, dyn_.CurrentDecayRate_per_s(stages));
   double hc = ExactCrossing_s(f);
   for (int iter = 0; iter < 4; ++iter) {
     if (!(hc > 0.0 && hc < h_s)) return std::nullopt;
@@ -300,8 +303,7 @@ std::optional<double> Plant::PredictedFlybackEnd_s(const Evaluation& e0, double 
 
 double Plant::FlybackEnd_s(const Evaluation& e0, double h_s, double current_end_a, const Drive& stages,
                            StateVector& y_end) const {
-  const double lambda = dyn_.CurrentDecayRate_per_s(stages);
-  const Freewheel f{y_[4], lambda, e0.dydt[4] + lambda * y_[4]};
+  const Freewheel f = FreewheelFrom(y_[4], e0, dyn_.CurrentDecayRate_per_s(stages));
   double lo = 0.0, hi = h_s, i_lo = f.i0_a, i_hi = current_end_a;
   double hc = h_s * i_lo / (i_lo - i_hi);
   if (const double exact_s = ExactCrossing_s(f); exact_s > 0.0 && exact_s < h_s) hc = exact_s;

@@ -5,7 +5,6 @@
 // Drive::Kind::kTerminalVoltage (an ideal voltage source on the motor) exists
 // for the linearisation and bench tests; the engine uses ActuatorInput.
 #include <cstdint>
-#include <limits>
 
 #include "plant/disturbance.h"
 #include "plant/plant_params.h"
@@ -89,8 +88,8 @@ class Dynamics {
   double pivot_inertia_kg_m2_ = 0.0;
   double hand_stiffness_n_m_per_rad_ = 0.0;
   double hand_damping_n_m_s_per_rad_ = 0.0;
-  // TrigAt's last grid angle; NaN so that the first call computes it.
-  mutable Trig anchor_{std::numeric_limits<double>::quiet_NaN(), 0.0, 1.0};
+  // TrigAt's last grid angle (index times 1 mrad), starting at 0 exactly.
+  mutable Trig anchor_{0.0, 0.0, 1.0};
   mutable std::int64_t anchor_index_ = 0;
 };
 
