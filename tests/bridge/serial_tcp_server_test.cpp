@@ -10,6 +10,7 @@
 #include <chrono>
 #include <functional>
 #include <string>
+#include <thread>
 
 #include "fixture_path.h"
 
@@ -148,6 +149,9 @@ TEST(SerialTcpServer, AClientSeesEveryByteSentAfterItConnected) {
   rig.StepUntil([] { return false; }, 0.01);
   ASSERT_GT(rig.server.stats().bytes_from_firmware, 0u);
   Client late(rig.server.port());
+  // The server looks for new connections at most every 50 us of wall time
+  // between polls (the header's contract): wait that long.
+  std::this_thread::sleep_for(std::chrono::microseconds(100));
   const std::uint64_t sent_before_connect = rig.server.stats().bytes_from_firmware;
   rig.StepUntil([] { return false; }, 0.05);
   rig.server.Close();
@@ -157,6 +161,19 @@ TEST(SerialTcpServer, AClientSeesEveryByteSentAfterItConnected) {
   EXPECT_GT(sent_after_connect, 1'000u);
   EXPECT_EQ(late.received().size(), sent_after_connect);
   EXPECT_EQ(rig.server.stats().bytes_dropped, 0u);
+}
+
+TEST(SerialTcpServer, AFloodWithNoClientCostsNoSystemCallPerByte) {
+  // 1 Mbaud from boot: one accept() per byte made such a run 5x slower.
+  Rig rig("bridge_flood");
+  const auto wall_start = Clock::now();
+  rig.StepUntil([] { return false; }, 0.2);
+  const double wall_s = std::chrono::duration<double>(Clock::now() - wall_start).count();
+  const SerialTcpStats stats = rig.server.stats();
+  ASSERT_GT(stats.bytes_from_firmware, 5'000u);
+  const double polls = 0.2 * rig.avr.f_cpu_hz() / double(SerialTcpOptions{}.poll_interval_cycles);
+  EXPECT_LE(double(stats.accept_attempts), polls + wall_s / 50e-6 + 2.0);
+  EXPECT_LT(stats.accept_attempts, stats.bytes_from_firmware / 2);
 }
 
 TEST(SerialTcpServer, TwoClientsSeeTheSameOutput) {

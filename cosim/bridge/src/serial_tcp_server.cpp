@@ -55,6 +55,7 @@ class ByteRing {
 
 constexpr std::size_t kWriteChunk = 4096;
 constexpr std::size_t kReadChunk = 512;
+constexpr std::chrono::microseconds kAcceptInterval{50};
 
 }  // namespace
 
@@ -114,10 +115,17 @@ struct SerialTcpServer::Impl {
     // handshake, only the accept was outstanding). Without this, whatever
     // the firmware sent between a connect and the next poll was lost, e.g.
     // the first bytes of a banner printed right after reset.
-    try {
-      self.AcceptPending();
-    } catch (...) {
-      // Out of memory for a new client: it is accepted at the next poll.
+    // One accept() per byte made a UART-heavy run with no client 5x slower,
+    // so it is tried at most every kAcceptInterval of wall time: a client
+    // cannot tell a connection accepted that much later from one it made
+    // later, and whatever it sends is read (after an accept) at a poll.
+    const auto now = std::chrono::steady_clock::now();
+    if (now - self.last_accept_attempt >= kAcceptInterval) {
+      try {
+        self.AcceptPending();
+      } catch (...) {
+        // Out of memory for a new client: it is accepted at the next poll.
+      }
     }
     ++self.stats.bytes_from_firmware;
     for (const ClientPtr& c : self.clients) {
@@ -131,6 +139,8 @@ struct SerialTcpServer::Impl {
   // Takes every connection the kernel has completed, without blocking (one
   // system call when there is none).
   void AcceptPending() {
+    last_accept_attempt = std::chrono::steady_clock::now();
+    ++stats.accept_attempts;
     while (!closed) {
       boost::system::error_code ec;
       tcp::socket socket(io);
@@ -250,6 +260,7 @@ struct SerialTcpServer::Impl {
   SerialTcpStats stats;
   std::uint16_t bound_port = 0;
   std::uint64_t last_poll_cycle = 0;
+  std::chrono::steady_clock::time_point last_accept_attempt{};  // the epoch: the first byte tries at once
   bool closed = false;
 };
 

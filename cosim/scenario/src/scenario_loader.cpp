@@ -290,7 +290,12 @@ void CheckSymbols(const YamlContext& ctx, const MapReader& top, const Scenario& 
     return e.kind == Expectation::Kind::kNoEncoderLoss;
   });
   if (s.recording.firmware_symbols.empty() && !needs_counter) return;
-  const ElfSymbols symbols = ElfSymbols::Read(s.firmware);
+  ElfSymbols symbols;
+  try {
+    symbols = ElfSymbols::Read(s.firmware);
+  } catch (const std::runtime_error& e) {
+    ctx.Fail(top.Get("firmware"), e.what());
+  }
   const YAML::Node rec = top.Get("recording");
   for (std::size_t i = 0; i < s.recording.firmware_symbols.size(); ++i) {
     const auto sym = symbols.Find(s.recording.firmware_symbols[i]);
@@ -427,7 +432,7 @@ Scenario ReadScenario(const YAML::Node& root, const std::filesystem::path& file,
     s.sweep.emplace();
     ReadSweep(ctx, top.Get("sweep"), *s.sweep);
   }
-  CheckSymbols(ctx, top, s);
+  if (options.check_firmware_file) CheckSymbols(ctx, top, s);
   return s;
 }
 

@@ -5,10 +5,10 @@
 // sees them (see UartFeeder). Nothing here blocks and no thread runs: the
 // engine calls Poll() between runs of the CPU.
 //
-// A client is connected once its connect() returns: pending connections
-// are accepted at every poll and before each byte the firmware sends, so a
-// client sees every byte sent after it connected, however far apart the
-// polls are.
+// A client is connected 50 us of wall time after its connect() returns:
+// pending connections are accepted at every poll and, at most every 50 us
+// of wall time, before a byte the firmware sends, so a client sees every
+// byte sent from then on, however far apart the polls are.
 //
 // Robustness: clients come and go at any time; each has a bounded output
 // queue that drops its oldest bytes (counted) rather than stall the
@@ -50,6 +50,7 @@ struct SerialTcpStats {
   std::uint64_t bytes_to_clients = 0;     // written to sockets, summed over clients
   std::uint64_t bytes_dropped = 0;        // oldest bytes dropped from full client queues
   std::uint64_t bytes_from_clients = 0;   // queued for the UART
+  std::uint64_t accept_attempts = 0;      // accept() rounds: polls, and at most one per 50 us of wall time per byte
 };
 
 class SerialTcpServer {

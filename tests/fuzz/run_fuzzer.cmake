@@ -1,0 +1,45 @@
+# Runs one libFuzzer target for SECONDS on a fresh corpus made of SEEDS, and
+# prints one summary line: executions, corpus size, crashes. A crash,
+# sanitizer report, leak, time-out or memory blow-up fails the test and
+# leaves the input in CRASH_DIR (copy it to regressions/<target>/ with the fix).
+file(REMOVE_RECURSE "${CORPUS}")
+file(MAKE_DIRECTORY "${CORPUS}" "${CRASH_DIR}")
+foreach(seed IN LISTS SEEDS)
+  if(IS_DIRECTORY "${seed}")
+    file(GLOB _files "${seed}/*")
+  else()
+    set(_files "${seed}")
+  endif()
+  foreach(f IN LISTS _files)
+    if(EXISTS "${f}" AND NOT IS_DIRECTORY "${f}")
+      file(SHA256 "${f}" _hash)
+      file(COPY_FILE "${f}" "${CORPUS}/seed-${_hash}")
+    endif()
+  endforeach()
+endforeach()
+execute_process(
+  COMMAND "${FUZZER}" -max_total_time=${SECONDS} -timeout=10 -rss_limit_mb=2048 -max_len=65536
+          -print_final_stats=1 -artifact_prefix=${CRASH_DIR}/ "${CORPUS}"
+  RESULT_VARIABLE _rc OUTPUT_VARIABLE _out ERROR_VARIABLE _err)
+set(_log "${_out}${_err}")
+string(REGEX MATCH "stat::number_of_executed_units: *([0-9]+)" _m "${_log}")
+set(_execs "${CMAKE_MATCH_1}")
+file(GLOB _corpus_files "${CORPUS}/*")
+list(LENGTH _corpus_files _corpus_count)
+set(_bytes 0)
+foreach(f IN LISTS _corpus_files)
+  file(SIZE "${f}" _s)
+  math(EXPR _bytes "${_bytes} + ${_s}")
+endforeach()
+file(GLOB _crashes "${CRASH_DIR}/*")
+list(LENGTH _crashes _crash_count)
+message("fuzz ${NAME}: ${_execs} executions in ${SECONDS} s, corpus ${_corpus_count} inputs (${_bytes} bytes), "
+        "${_crash_count} crashes, exit ${_rc}")
+if(NOT _rc EQUAL 0 OR _crash_count GREATER 0)
+  string(LENGTH "${_log}" _len)
+  if(_len GREATER 6000)
+    math(EXPR _start "${_len} - 6000")
+    string(SUBSTRING "${_log}" ${_start} 6000 _log)
+  endif()
+  message(FATAL_ERROR "fuzz ${NAME} failed:\n${_log}")
+endif()
