@@ -5,6 +5,7 @@ set -euo pipefail
 
 packages=(
   cmake ninja-build pkg-config g++ make patch xz-utils dpkg-dev
+  clang libfuzzer-14-dev
   gcc-avr avr-libc binutils-avr arduino-core-avr
   libelf-dev zlib1g-dev libeigen3-dev libboost-dev libboost-random-dev
   libgtest-dev libgmock-dev libbenchmark-dev
