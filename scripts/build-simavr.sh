@@ -2,7 +2,10 @@
 # Fetches Debian's simavr source package, verifies it, applies our patch
 # series and builds the core library only (libsimavr.a).
 #
-# usage: build-simavr.sh WORK_DIR PATCH_DIR
+# usage: build-simavr.sh WORK_DIR PATCH_DIR [EXTRA_CFLAGS]
+#
+# EXTRA_CFLAGS are appended to the compiler flags (e.g. -fsanitize=address,undefined
+# for a sanitized library); give each flag set its own WORK_DIR.
 #
 # Everything lives under WORK_DIR (inside the build tree):
 #   download/  the .dsc and tarballs (kept: a rebuild never fetches again)
@@ -18,7 +21,8 @@ patch_dir=$(realpath "$2")
 package=simavr
 version=1.6+dfsg-3
 dsc="${package}_${version}.dsc"
-cflags="-O3 -g0 -fPIC -std=gnu99 -Wall -Wno-unused-parameter -Wno-unused-result -Wno-missing-field-initializers -Wno-sign-compare -Wno-misleading-indentation"
+extra_cflags="${3:-}"
+cflags="-O3 -g0 -fPIC -std=gnu99 -Wall -Wno-unused-parameter -Wno-unused-result -Wno-missing-field-initializers -Wno-sign-compare -Wno-misleading-indentation${extra_cflags:+ $extra_cflags}"
 
 download_dir="$work_dir/download"
 install_dir="$work_dir/install"
