@@ -7,6 +7,7 @@
 #include <stdexcept>
 
 #include "cosim/firmware_image.h"
+#include "cosim/terminal_text.h"
 
 extern "C" {
 #include <simavr/avr_ioport.h>
@@ -56,8 +57,7 @@ void Avr::LoggerThunk(avr_t* avr, int level, const char* format, va_list args) n
   if (level > LOG_WARNING) return;  // trace/debug chatter is not kept
   char buffer[512];
   std::vsnprintf(buffer, sizeof buffer, format, args);
-  std::string text(buffer);
-  while (!text.empty() && (text.back() == '\n' || text.back() == '\r')) text.pop_back();
+  std::string text = StripTerminalEscapes(buffer);  // also drops the trailing newline
   Avr* self = avr ? static_cast<Avr*>(avr->custom.data) : nullptr;
   if (self == nullptr) {
     std::fprintf(stderr, "simavr: %s\n", text.c_str());

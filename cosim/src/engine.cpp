@@ -9,6 +9,7 @@
 #include "cosim/csv_recorder.h"
 #include "cosim/firmware_image.h"
 #include "cosim/pin_probe.h"
+#include "cosim/refused_access.h"
 #include "cosim/serial_log.h"
 #include "cosim/vcd_writer.h"
 #include "plant/drivetrain.h"
@@ -226,6 +227,9 @@ RunResult Engine::Run() {
       const Cycles now{avr->cycle};
       if (state == cpu_Done) {
         Stop(Outcome::kHung, "asleep with interrupts disabled", SiteHere(now));
+      } else if (auto refused = RefusedAccessOf(*avr)) {
+        FirmwareSite site{now, refused->pc_byte_address, Describe(refused->pc_byte_address)};
+        Stop(Outcome::kCrashed, std::move(refused->detail), std::move(site));
       } else {
         std::string detail = "simavr stopped the CPU";
         for (auto it = avr_->log().rbegin(); it != avr_->log().rend(); ++it) {

@@ -39,10 +39,11 @@ TEST(EngineOutcomes, CompletedRunReachesTheEndTime) {
 TEST(EngineOutcomes, JumpPastTheCodeIsACrash) {
   const RunResult r = RunFault("j");
   ASSERT_EQ(r.outcome, Outcome::kCrashed) << r.detail;
-  EXPECT_EQ(r.detail, "program counter outside the firmware's code");
+  // Refused at the EICALL itself (simavr patch 0044), which names its target.
+  EXPECT_EQ(r.detail.rfind("eicall to 0x1E000 outside the code (0x00000-0x", 0), 0u) << r.detail;
   ASSERT_TRUE(r.site);
-  EXPECT_GE(r.site->pc_byte_address, 0x1E000u);
-  EXPECT_EQ(r.site->symbol.rfind("beyond the code (it ends at 0x", 0), 0u) << r.site->symbol;
+  EXPECT_LT(r.site->pc_byte_address, 0x1E000u);
+  EXPECT_EQ(r.site->symbol.find("beyond the code"), std::string::npos) << r.site->symbol;
   EXPECT_GT(AtSeconds(*r.site), kCommandAt_s);
   EXPECT_LT(AtSeconds(*r.site), kCommandAt_s + 0.01);
 }
