@@ -1,12 +1,24 @@
 #include "cosim/fault_monitor.h"
 
+#include <cstring>
+
 extern "C" {
+#include <simavr/avr_watchdog.h>
 #include <simavr/sim_interrupts.h>
+#include <simavr/sim_io.h>
+#include <simavr/sim_regbit.h>
 }
 
 namespace cosim {
 
-FaultMonitor::FaultMonitor(avr_t* avr, const FaultMonitorConfig& config) : avr_(avr), config_(config) {}
+FaultMonitor::FaultMonitor(avr_t* avr, const FaultMonitorConfig& config)
+    : avr_(avr), config_(config), activity_(avr) {
+  for (avr_io_t* io = avr_->io_port; io != nullptr; io = io->next) {
+    if (io->kind != nullptr && std::strcmp(io->kind, "watchdog") == 0) {
+      watchdog_ = reinterpret_cast<const avr_watchdog_t*>(io);
+    }
+  }
+}
 
 FaultMonitor::~FaultMonitor() {
   if (alarm_ != nullptr) {
@@ -36,9 +48,7 @@ void FaultMonitor::OnStackFloor(avr_irq_t*, std::uint32_t sp, void* self) noexce
 
 void FaultMonitor::Restart(Cycles now) noexcept {
   if (alarm_ != nullptr) ArmStackFloor(alarm_, alarm_context_);
-  window_open_ = false;
-  in_isr_ = false;
-  window_start_ = now;
+  activity_.Restart(now);
 }
 
 std::optional<DetectedFault> FaultMonitor::Check(Cycles now) noexcept {
@@ -53,38 +63,34 @@ std::optional<DetectedFault> FaultMonitor::Check(Cycles now) noexcept {
   if (config_.static_data_end != 0 && sp < config_.static_data_end) {
     return DetectedFault{Outcome::kCrashed, "stack overflowed into the static data (.data/.bss)", pc, now};
   }
+  return CheckHang(now);
+}
 
-  // The hang window follows the main program; interrupt handlers (a timer
-  // tick every millisecond) are not progress, but being stuck in one is a hang.
-  if (avr_->interrupts.running_ptr > 0) {
-    if (!in_isr_) {
-      in_isr_ = true;
-      isr_since_ = now;
-    } else if ((now - isr_since_).count >= config_.hang_timeout_cycles) {
-      return DetectedFault{Outcome::kHung, "stuck inside an interrupt handler", pc, now};
-    }
-    return std::nullopt;
+bool FaultMonitor::AnySourceEnabled() const noexcept {
+  const avr_int_table_t& table = avr_->interrupts;
+  for (int i = 0; i < table.vector_count; ++i) {
+    if (table.vector[i] != nullptr && avr_regbit_get(avr_, table.vector[i]->enable)) return true;
   }
-  in_isr_ = false;
-  if (!window_open_) {
-    low_pc_ = high_pc_ = pc;
-    window_start_ = now;
-    window_open_ = true;
-    return std::nullopt;
+  return false;
+}
+
+std::optional<DetectedFault> FaultMonitor::CheckHang(Cycles now) const noexcept {
+  const std::uint64_t timeout = config_.hang_timeout_cycles;
+  const auto since = [now](Cycles then) { return now > then ? (now - then).count : 0; };
+  const std::uint32_t pc = avr_->pc;
+  if (avr_->interrupts.running_ptr > 0 && since(activity_.outermost_isr_entry()) >= timeout) {
+    return DetectedFault{Outcome::kHung, "stuck inside an interrupt handler", pc, now};
   }
-  const std::uint32_t low = pc < low_pc_ ? pc : low_pc_;
-  const std::uint32_t high = pc > high_pc_ ? pc : high_pc_;
-  if (high - low > config_.loop_window_bytes) {
-    low_pc_ = high_pc_ = pc;
-    window_start_ = now;
-    return std::nullopt;
+  const bool interrupts_on = avr_->sreg[S_I] != 0;
+  const bool watchdog_resets = watchdog_ != nullptr && avr_regbit_get(avr_, watchdog_->wde);
+  if (avr_->state == cpu_Sleeping && interrupts_on && !watchdog_resets && !AnySourceEnabled()) {
+    return DetectedFault{Outcome::kHung, "asleep with no interrupt source enabled to wake it", pc, now};
   }
-  low_pc_ = low;
-  high_pc_ = high;
-  if ((now - window_start_).count >= config_.hang_timeout_cycles) {
-    return DetectedFault{Outcome::kHung, "program counter stuck in a small loop", pc, now};
-  }
-  return std::nullopt;
+  if (since(activity_.last()) < timeout) return std::nullopt;
+  const char* what = !interrupts_on        ? "no activity for hang_timeout, interrupts disabled"
+                     : !AnySourceEnabled() ? "no activity for hang_timeout, no interrupt source enabled"
+                                           : "no activity for hang_timeout (no interrupt, output pin change or UART byte)";
+  return DetectedFault{Outcome::kHung, what, pc, now};
 }
 
 }  // namespace cosim

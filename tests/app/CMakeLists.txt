@@ -55,6 +55,25 @@ add_test(NAME cli.crashing_firmware_exits_3
                  -DEXPECT_FILE=${_out}/crashing_firmware/crashing_firmware.junit.xml
                  "-DEXPECT_IN_FILE=<error type=\"crashed\"" -P ${_check})
 
+# A watchdog reset the scenario does not expect breaks the run: exit 3 and a
+# JUnit error; expected (`outcome: watchdog_reset`), the expectations decide.
+add_test(NAME cli.unexpected_watchdog_reset_exits_3
+         COMMAND ${CMAKE_COMMAND} -DCOSIM=$<TARGET_FILE:cosim> -DSCENARIO=${_data}/watchdog_unexpected.yaml
+                 -DOUT=${_out}/watchdog_unexpected -DEXPECT_RC=3
+                 "-DEXPECT_OUTPUT=outcome         watchdog_reset: the watchdog reset the MCU"
+                 -DEXPECT_FILE=${_out}/watchdog_unexpected/watchdog_unexpected.junit.xml
+                 "-DEXPECT_IN_FILE=<error type=\"watchdog_reset\"" -P ${_check})
+add_test(NAME cli.expected_watchdog_reset_exits_0
+         COMMAND ${CMAKE_COMMAND} -DCOSIM=$<TARGET_FILE:cosim> -DSCENARIO=${_data}/watchdog_expected.yaml
+                 -DOUT=${_out}/watchdog_expected -DEXPECT_RC=0
+                 "-DEXPECT_OUTPUT=PASS            the watchdog bites: outcome watchdog_reset"
+                 -DEXPECT_FILE=${_out}/watchdog_expected/watchdog_expected.junit.xml -P ${_check})
+# Interrupt-driven firmware with an empty main loop is not hung.
+add_test(NAME cli.isr_only_firmware_is_not_hung
+         COMMAND ${CMAKE_COMMAND} -DCOSIM=$<TARGET_FILE:cosim> -DSCENARIO=${_data}/isr_only_loop.yaml
+                 -DOUT=${_out}/isr_only_loop -DEXPECT_RC=0 "-DEXPECT_OUTPUT=outcome         completed: reached the end time"
+                 -P ${_check})
+
 # --junit/--json put the reports where CI wants them.
 add_test(NAME cli.report_paths
          COMMAND ${CMAKE_COMMAND} -DCOSIM=$<TARGET_FILE:cosim> -DSCENARIO=${_scenarios}/paper/series_cascade_falls.yaml

@@ -67,9 +67,9 @@ TEST(EngineOutcomes, InvalidOpcodeIsACrashAtItsAddress) {
 TEST(EngineOutcomes, TightLoopWithInterruptsOffIsAHangAfterTheTimeout) {
   const RunResult r = RunFault("h");
   ASSERT_EQ(r.outcome, Outcome::kHung) << r.detail;
-  EXPECT_EQ(r.detail, "program counter stuck in a small loop");
+  EXPECT_EQ(r.detail, "no activity for hang_timeout, interrupts disabled");
   ASSERT_TRUE(r.site);
-  // Scenario default hang_timeout_s = 0.5, counted from the loop's start.
+  // Scenario default hang_timeout_s = 0.5, counted from the last byte of "fail h".
   EXPECT_NEAR(AtSeconds(*r.site), kCommandAt_s + 0.5, 0.01);
   EXPECT_NE(r.site->symbol.find("+0x"), std::string::npos) << r.site->symbol;
 }

@@ -21,7 +21,7 @@
 //   4. the plant is planned from T: one quantum on what was measured, then
 //      on the pins as they are; its encoder edges are queued; the sonar
 //      answers triggers on its own timer, from the plan at the trigger's cycle;
-//   5. the fault monitor looks at PC and SP.
+//   5. the fault monitor looks at PC and SP and applies the hang rule.
 // The outputs are those of advancing the plant every quantum, to the RK4
 // sub-step (integrator.max_substep_s) the plan takes.
 // About every millisecond of simulated time the engine leaves simavr's loop

@@ -18,8 +18,8 @@ enum class Outcome {
   kCompleted,       // reached the end time
   kFell,            // the pendulum fell (see EngineOptions::fall_angle_rad)
   kCrashed,         // invalid opcode, PC outside the code, SP outside SRAM, bad data access
-  kHung,            // PC in a small loop for hang_timeout_s, or asleep with interrupts off
-  kWatchdogReset,   // the watchdog reset the MCU (and the run stops on it)
+  kHung,            // nothing observable for hang_timeout_s, stuck in an ISR, or asleep for good (fault_monitor.h)
+  kWatchdogReset,   // the watchdog reset the MCU (and the run stops on it): a fault unless expected
   kWallClockLimit,  // the run took longer than wall_clock_limit_s
   kEmulatorError,   // simavr reported something it does not model (the result would be wrong)
 };

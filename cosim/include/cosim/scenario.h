@@ -208,7 +208,7 @@ struct Scenario {
   std::uint32_t quantum_cycles = 160;
   std::uint64_t seed = 1;
   double wall_clock_limit_s = 600.0;
-  double hang_timeout_s = 0.5;
+  double hang_timeout_s = 0.5;  // nothing observable this long: hung (fault_monitor.h)
 
   RecordingOptions recording;
   std::vector<TimedStep> steps;

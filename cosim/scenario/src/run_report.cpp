@@ -91,6 +91,10 @@ std::string TestcasesXml(const std::string& suite, const std::filesystem::path& 
   return x;
 }
 
+// A run that broke (exit 3) is reported as an <error>; an outcome the
+// scenario expects is not.
+bool Broke(const RunReport& r) { return r.exit_code == 3; }
+
 int Failures(const std::vector<ExpectationResult>& results) {
   int n = 0;
   for (const auto& e : results) n += e.passed ? 0 : 1;
@@ -113,7 +117,7 @@ RunReport MakeRunReport(const Scenario& scenario, const RunResult& run, std::str
   r.metrics = SummaryMetrics(scenario, run);
   r.notes = run.step_notes;
   r.csv_path = run.csv_path;
-  r.exit_code = ExitCodeFor(run, r.results);
+  r.exit_code = ExitCodeFor(scenario, run, r.results);
   return r;
 }
 
@@ -131,7 +135,7 @@ std::string JUnitXml(const RunSet& set) {
   for (const RunReport& r : set.runs) {
     tests += int(r.results.size());
     failures += Failures(r.results);
-    if (IsFirmwareFault(r.outcome)) {
+    if (Broke(r)) {
       ++tests;
       ++errors;
     }
@@ -140,7 +144,7 @@ std::string JUnitXml(const RunSet& set) {
   x += "<testsuites name=\"cosim\" tests=\"" + std::to_string(tests) + "\" failures=\"" + std::to_string(failures) +
        "\" errors=\"" + std::to_string(errors) + "\">\n";
   for (const RunReport& r : set.runs) {
-    const bool fault = IsFirmwareFault(r.outcome);
+    const bool fault = Broke(r);
     const std::string suite = XmlEscape(SuiteName(r));
     x += "  <testsuite name=\"" + suite + "\" tests=\"" + std::to_string(r.results.size() + (fault ? 1 : 0)) +
          "\" failures=\"" + std::to_string(Failures(r.results)) + "\" errors=\"" + std::to_string(fault ? 1 : 0) +

@@ -216,8 +216,15 @@ ExpectationResult EncoderLoss(const RunResult& run) {
 }  // namespace
 
 bool IsFirmwareFault(Outcome outcome) {
-  return outcome == Outcome::kCrashed || outcome == Outcome::kHung || outcome == Outcome::kWallClockLimit ||
-         outcome == Outcome::kEmulatorError;
+  return outcome == Outcome::kCrashed || outcome == Outcome::kHung || outcome == Outcome::kWatchdogReset ||
+         outcome == Outcome::kWallClockLimit || outcome == Outcome::kEmulatorError;
+}
+
+bool OutcomeExpected(const Scenario& scenario, Outcome outcome) {
+  for (const Expectation& e : scenario.expectations) {
+    if (e.kind == Expectation::Kind::kOutcome && e.outcome == OutcomeName(outcome)) return true;
+  }
+  return false;
 }
 
 std::vector<ExpectationResult> EvaluateExpectations(const Scenario& scenario, const RunResult& run) {
@@ -278,8 +285,8 @@ std::vector<MetricValue> SummaryMetrics(const Scenario& scenario, const RunResul
   return out;
 }
 
-int ExitCodeFor(const RunResult& run, const std::vector<ExpectationResult>& results) {
-  if (IsFirmwareFault(run.outcome)) return 3;
+int ExitCodeFor(const Scenario& scenario, const RunResult& run, const std::vector<ExpectationResult>& results) {
+  if (IsFirmwareFault(run.outcome) && !OutcomeExpected(scenario, run.outcome)) return 3;
   for (const ExpectationResult& r : results) {
     if (!r.passed) return 1;
   }

@@ -1,8 +1,8 @@
 #pragma once
 // What `cosim run` reports for CI: a JUnit XML file (one testcase per
 // expectation, one testsuite per run, plus one "[sweep]" testsuite for a
-// sweep's trends; a run that crashed/hung adds an <error> testcase named
-// "run") and a JSON summary with outcome, metrics and results.
+// sweep's trends; a run that broke (exit 3: crashed, hung, watchdog reset
+// not expected) adds an <error> testcase named "run") and a JSON summary with outcome, metrics and results.
 #include <filesystem>
 #include <string>
 #include <vector>

@@ -35,12 +35,19 @@ std::vector<ExpectationResult> EvaluateExpectations(const Scenario& scenario, co
 // controller's setpoint (firmware: the position at the window start).
 std::vector<MetricValue> SummaryMetrics(const Scenario& scenario, const RunResult& run);
 
-// kExitOk (0) all hold, 1 an expectation failed, 3 the firmware crashed or
-// hung or the run hit its wall-clock limit (or the emulator could not model
-// something): see cosim/app/command.h.
-int ExitCodeFor(const RunResult& run, const std::vector<ExpectationResult>& results);
+// kExitOk (0) all hold, 1 an expectation failed, 3 the run broke: the
+// firmware crashed, hung or was reset by its watchdog, the run hit its
+// wall-clock limit (or the emulator could not model something), and no
+// `outcome:` expectation names that outcome (see cosim/app/command.h).
+int ExitCodeFor(const Scenario& scenario, const RunResult& run, const std::vector<ExpectationResult>& results);
 
-// True for the outcomes that mean the firmware or the run broke (exit 3).
+// True for the outcomes that mean the firmware or the run broke (exit 3
+// unless expected).
 bool IsFirmwareFault(Outcome outcome);
+
+// True when an `outcome:` expectation of the scenario names `outcome`: the
+// scenario is about that ending (a watchdog that must bite, a firmware that
+// must be caught hanging), so its expectations decide, not the fault.
+bool OutcomeExpected(const Scenario& scenario, Outcome outcome);
 
 }  // namespace cosim
