@@ -102,12 +102,12 @@ TEST(HangRule, WatchdogLoopStopsAtTheFirstResetByDefault) {
   const RunResult r = RunFixture("watchdog_loop", 1.0);
   ASSERT_EQ(r.outcome, Outcome::kWatchdogReset) << r.detail;
   EXPECT_EQ(r.watchdog_resets, 1u);
-  // WDTO_30MS: 4096 cycles of the 128 kHz watchdog oscillator = 32 ms after it is armed.
-  EXPECT_NEAR(SiteSeconds(r), 0.032, 0.0005);
+  // WDTO_15MS: 2048 cycles of the 128 kHz watchdog oscillator = 16 ms after it is armed.
+  EXPECT_NEAR(SiteSeconds(r), 0.016, 0.0002);
   EXPECT_EQ(Text(r.serial_from_firmware), "boot 0\r\n");
 }
 
-TEST(HangRule, WatchdogLoopRebootsEvery32MsAndIsNeverHung) {
+TEST(HangRule, WatchdogLoopRebootsEvery16MsAndIsNeverHung) {
   EngineOptions options;
   options.stop_on_watchdog_reset = false;
   const RunResult r = RunFixture("watchdog_loop", 1.0, {}, options);
@@ -115,8 +115,9 @@ TEST(HangRule, WatchdogLoopRebootsEvery32MsAndIsNeverHung) {
   ASSERT_GE(r.watchdog_reset_sites.size(), 2u);
   EXPECT_EQ(r.watchdog_resets, r.watchdog_reset_sites.size());
   const double period_s = ToSeconds(r.watchdog_reset_sites[1].cycle - r.watchdog_reset_sites[0].cycle, test::kFcpuHz);
-  EXPECT_NEAR(period_s, 0.032, 0.0005);
-  EXPECT_EQ(r.watchdog_resets, std::uint64_t(1.0 / period_s));
+  EXPECT_NEAR(period_s, 0.016, 0.0002);  // 16 ms from the boot's WDR
+  const double first_s = ToSeconds(r.watchdog_reset_sites[0].cycle, test::kFcpuHz);
+  EXPECT_EQ(r.watchdog_resets, 1 + std::uint64_t((1.0 - first_s) / period_s));
   const std::string text = Text(r.serial_from_firmware);
   EXPECT_EQ(text.rfind("boot 0\r\nboot 1\r\nboot 2\r\n", 0), 0u) << text;
   EXPECT_NE(text.find("boot " + std::to_string(r.watchdog_resets) + "\r\n"), std::string::npos) << text;
