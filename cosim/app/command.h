@@ -1,6 +1,9 @@
 #pragma once
 #include <CLI/CLI.hpp>
 
+#include <exception>
+#include <string>
+
 namespace cosim::app {
 
 // Exit codes of every subcommand (documented in the README).
@@ -10,6 +13,19 @@ enum ExitCode : int {
   kExitInvalidInput = 2,
   kExitFirmwareFault = 3,
 };
+
+// The exit code for an exception that ended a command or a run:
+// kExitInvalidInput for a problem with the input (InputError, which covers
+// files, paths and failed writes; std::invalid_argument; a std::filesystem
+// error on a path; running out of memory), kExitFirmwareFault for anything
+// unforeseen (the run broke). What the firmware does is a run's outcome, not
+// an exception.
+int ExitCodeOf(const std::exception& e) noexcept;
+// Its one-line message for stderr.
+std::string MessageOf(const std::exception& e);
+
+// A CLI11 check that a path is UTF-8: the reports (JSON, JUnit) name it.
+CLI::Validator Utf8Path();
 
 // What the subcommand that ran reports back to main().
 struct CommandResult {

@@ -5,6 +5,7 @@
 
 #include "command.h"
 #include "cosim/avr.h"
+#include "cosim/scenario_loader.h"
 #include "cosim/uart_capture.h"
 
 namespace cosim::app {
@@ -30,8 +31,8 @@ int RunExec(const ExecOptions& options) {
     if (state == cpu_Crashed || !avr.FidelityErrors().empty()) return kExitFirmwareFault;
     return kExitOk;
   } catch (const std::exception& e) {
-    std::fprintf(stderr, "cosim: %s\n", e.what());
-    return kExitInvalidInput;
+    std::fprintf(stderr, "cosim: %s\n", MessageOf(e).c_str());
+    return ExitCodeOf(e);
   }
 }
 
@@ -41,7 +42,9 @@ void AddExecCommand(CLI::App& app, CommandResult& result) {
   auto options = std::make_shared<ExecOptions>();
   CLI::App* exec = app.add_subcommand("exec", "run a firmware image alone and print its UART0 output");
   exec->add_option("firmware", options->firmware, "ELF or Intel HEX file")->required();
-  exec->add_option("--seconds", options->seconds, "simulated seconds to run")->check(CLI::PositiveNumber);
+  exec->add_option("--seconds", options->seconds, "simulated seconds to run")
+      ->check(CLI::PositiveNumber)
+      ->check(CLI::Range(0.0, kMaxDuration_s));  // the cap of `cosim run`
   exec->callback([options, &result] { result.exit_code = RunExec(*options); });
 }
 

@@ -1,6 +1,8 @@
 // The `cosim` command line.
 #include <CLI/CLI.hpp>
 
+#include <cstdio>
+
 #include "command.h"
 
 int main(int argc, char** argv) {
@@ -14,6 +16,10 @@ int main(int argc, char** argv) {
   } catch (const CLI::ParseError& e) {
     const int code = app.exit(e);
     return code == 0 ? 0 : cosim::app::kExitInvalidInput;
+  } catch (const std::exception& e) {
+    // What a subcommand did not catch itself; still one line and the taxonomy's code.
+    std::fprintf(stderr, "cosim: %s\n", cosim::app::MessageOf(e).c_str());
+    return cosim::app::ExitCodeOf(e);
   }
   return result.exit_code;
 }

@@ -18,6 +18,7 @@
 #include "cosim/run_report.h"
 #include "cosim/scenario_loader.h"
 #include "cosim/sweep.h"
+#include "cosim/units.h"
 #include "install_paths.h"
 #include "plot_invoker.h"
 #include "sweep_runner.h"
@@ -240,16 +241,30 @@ void AddRunCommand(CLI::App& app, CommandResult& result) {
   auto options = std::make_shared<RunOptions>();
   CLI::App* run = app.add_subcommand(
       "run", "run a scenario (firmware in simavr against the plant in lockstep, or the model controller) and check it");
-  run->add_option("scenario", options->scenario, "scenario file (YAML)")->required()->check(CLI::ExistingFile);
-  run->add_option("--out", options->out_dir, "directory for the CSV, VCD and serial log (default cosim-out/<name>)");
-  run->add_option("--seed", options->seed, "random seed (overrides the scenario's)");
+  run->add_option("scenario", options->scenario, "scenario file (YAML)")
+      ->required()
+      ->check(CLI::ExistingFile)
+      ->check(Utf8Path());
+  run->add_option("--out", options->out_dir, "directory for the CSV, VCD and serial log (default cosim-out/<name>)")
+      ->check(Utf8Path());
+  run->add_option("--seed", options->seed, "random seed (overrides the scenario's)")
+      ->check(CLI::Validator(
+          [](std::string& value) -> std::string {
+            // CLI11 alone would wrap -1 and clamp 2^64 to 2^64 - 1.
+            return ParseWholeNumber(value) ? std::string()
+                                           : "expected " + std::string(kWholeNumberRange) + ", got `" + value + "`";
+          },
+          "SEED"));
   run->add_option("--duration", options->duration_s, "simulated seconds (overrides the scenario's)")
       ->check(CLI::Validator(
           [](std::string& value) -> std::string {
             double seconds = 0.0;
             const bool number = CLI::detail::lexical_cast(value, seconds);
-            return number && seconds > 0.0 ? std::string()
-                                            : "expected a number of seconds > 0, got `" + value + "`";
+            if (!number || !(seconds > 0.0)) return "expected a number of seconds > 0, got `" + value + "`";
+            if (!(seconds <= kMaxDuration_s)) {  // the scenario's `duration` has the same cap
+              return "expected at most " + std::to_string(int(kMaxDuration_s)) + " s (24 h), got `" + value + "`";
+            }
+            return std::string();
           },
           "SECONDS>0"));
   run->add_flag("--vcd", options->vcd, "also write a VCD of the wired pins (GTKWave)");

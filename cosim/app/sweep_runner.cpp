@@ -15,12 +15,9 @@ RunOutcome RunOne(const PlannedRun& plan, const RunFunction& run) {
   RunOutcome out;
   try {
     out.result = run(plan);
-  } catch (const std::invalid_argument& e) {
-    out.error = e.what();
-    out.error_exit_code = kExitInvalidInput;
   } catch (const std::exception& e) {
-    out.error = e.what();
-    out.error_exit_code = kExitFirmwareFault;
+    out.error = MessageOf(e);
+    out.error_exit_code = ExitCodeOf(e);
   }
   return out;
 }

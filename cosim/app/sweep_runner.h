@@ -13,8 +13,8 @@ namespace cosim::app {
 
 struct PlannedRun {
   Scenario scenario;      // the sweep's value applied
-  std::string label;      // "" or "setpoint_m=0.25"
-  std::string file_stem;  // "<stem>" or "<stem>-setpoint_m=0.25": its CSV, VCD, serial log
+  std::string label;      // "" or "2-setpoint_m=0.25" (sweep.h: unique)
+  std::string file_stem;  // "<stem>" or "<stem>-2-setpoint_m=0.25": its CSV, VCD, serial log
 };
 
 // Expands the sweep (sweep.h) and names each run's files.
@@ -23,7 +23,7 @@ std::vector<PlannedRun> PlanRuns(const Scenario& scenario, const std::string& fi
 struct RunOutcome {
   RunResult result;
   // Set when the run could not be made (an exception from the engine): the
-  // one-line message and the exit code it means (2 invalid input, 3 other).
+  // one-line message and the exit code it means (command.h: ExitCodeOf).
   std::string error;
   int error_exit_code = 0;
 };
@@ -31,8 +31,8 @@ struct RunOutcome {
 using RunFunction = std::function<RunResult(const PlannedRun&)>;
 
 // Runs every plan with up to `jobs` threads (0: one per core); outcomes in
-// plan order. std::invalid_argument from `run` is invalid input (exit 2),
-// any other exception exit 3.
+// plan order. An exception from `run` becomes the outcome's error, with the
+// exit code ExitCodeOf (command.h) gives it.
 std::vector<RunOutcome> RunAll(const std::vector<PlannedRun>& plans, unsigned jobs, const RunFunction& run);
 
 }  // namespace cosim::app

@@ -7,13 +7,14 @@
 #include <stdexcept>
 
 #include "cosim/firmware_image.h"
+#include "cosim/input_error.h"
+#include "cosim/intel_hex.h"
 
 extern "C" {
 #include <simavr/avr_ioport.h>
 #include <simavr/avr_uart.h>
 #include <simavr/sim_cycle_timers.h>
 #include <simavr/sim_elf.h>
-#include <simavr/sim_hex.h>
 }
 
 namespace cosim {
@@ -40,13 +41,6 @@ struct ElfFirmware {
     for (std::uint32_t i = 0; i < data.symbolcount; ++i) std::free(data.symbol[i]);
     std::free(data.symbol);
 #endif
-  }
-};
-
-struct HexChunks {
-  ihex_chunk_p chunks = nullptr;
-  ~HexChunks() {
-    if (chunks) free_ihex_chunks(chunks);
   }
 };
 
@@ -77,7 +71,7 @@ Avr::Avr(const std::filesystem::path& firmware, const AvrOptions& options) : fir
   const FirmwareFormat format = CheckFirmwareFile(firmware, options.mcu);
 
   avr_.reset(avr_make_mcu_by_name(options.mcu.c_str()));
-  if (!avr_) throw std::runtime_error(firmware.string() + ": simavr has no MCU named '" + options.mcu + "'");
+  if (!avr_) throw InputError(firmware.string() + ": simavr has no MCU named '" + options.mcu + "'");
   avr_->custom.data = this;
   if (avr_init(avr_.get()) != 0) throw std::runtime_error(firmware.string() + ": simavr failed to initialise " + options.mcu);
   avr_->frequency = options.f_cpu_hz;
@@ -86,31 +80,26 @@ Avr::Avr(const std::filesystem::path& firmware, const AvrOptions& options) : fir
   if (format == FirmwareFormat::kElf) {
     ElfFirmware elf;
     if (elf_read_firmware(firmware.c_str(), &elf.data) != 0) {
-      throw std::runtime_error(firmware.string() + ": unreadable ELF (no loadable AVR sections)");
+      throw InputError(firmware.string() + ": unreadable ELF (no loadable AVR sections)");
     }
     if (elf.data.mmcu[0] != '\0' && options.mcu != elf.data.mmcu) {
-      throw std::runtime_error(firmware.string() + ": ELF .mmcu section names " + elf.data.mmcu + ", not " + options.mcu);
+      throw InputError(firmware.string() + ": ELF .mmcu section names " + elf.data.mmcu + ", not " + options.mcu);
     }
-    if (elf.data.flashsize == 0) throw std::runtime_error(firmware.string() + ": ELF has no code");
+    if (elf.data.flashsize == 0) throw InputError(firmware.string() + ": ELF has no code");
     if (elf.data.flashsize > avr_->flashend + 1u) {
-      throw std::runtime_error(firmware.string() + ": code of " + std::to_string(elf.data.flashsize) +
-                               " bytes does not fit the " + std::to_string(avr_->flashend + 1u) + " bytes of flash");
+      throw InputError(firmware.string() + ": code of " + std::to_string(elf.data.flashsize) +
+                       " bytes does not fit the " + std::to_string(avr_->flashend + 1u) + " bytes of flash");
     }
     elf.data.frequency = options.f_cpu_hz;  // Arduino builds carry no .mmcu section: ours wins
     avr_load_firmware(avr_.get(), &elf.data);
   } else {
-    HexChunks hex;
-    const int count = read_ihex_chunks(firmware.c_str(), &hex.chunks);
-    if (count <= 0) throw std::runtime_error(firmware.string() + ": invalid Intel HEX file");
-    for (int i = 0; i < count; ++i) {
-      const auto& chunk = hex.chunks[i];
-      if (chunk.baseaddr + chunk.size > avr_->flashend + 1u) {
-        throw std::runtime_error(firmware.string() + ": HEX data at 0x" + std::to_string(chunk.baseaddr) +
-                                 " lies outside the flash of " + options.mcu);
-      }
-      avr_loadcode(avr_.get(), chunk.data, chunk.size, chunk.baseaddr);
+    // Our reader, not simavr's: it checks the whole file before a byte is loaded.
+    const HexImage hex = ReadIntelHex(firmware, avr_->flashend + 1u, options.mcu);
+    for (const HexSegment& segment : hex.segments) {
+      avr_loadcode(avr_.get(), const_cast<std::uint8_t*>(segment.bytes.data()), std::uint32_t(segment.bytes.size()),
+                   segment.address);
     }
-    avr_->codeend = avr_->flashend;
+    avr_->codeend = hex.end();  // like an ELF's end of code: a jump past the image is a crash
   }
   avr_->frequency = options.f_cpu_hz;
 

@@ -10,6 +10,8 @@
 #include <memory>
 #include <stdexcept>
 
+#include "cosim/input_error.h"
+
 namespace cosim {
 namespace {
 
@@ -28,9 +30,9 @@ struct ElfCloser {
 ElfSymbols ElfSymbols::Read(const std::filesystem::path& elf_path) {
   if (elf_version(EV_CURRENT) == EV_NONE) throw std::runtime_error("libelf is out of date");
   std::unique_ptr<int, FdCloser> fd(new int(::open(elf_path.c_str(), O_RDONLY)));
-  if (*fd < 0) throw std::runtime_error(elf_path.string() + ": cannot open ELF");
+  if (*fd < 0) throw InputError(elf_path.string() + ": cannot open ELF");
   std::unique_ptr<Elf, ElfCloser> elf(elf_begin(*fd, ELF_C_READ, nullptr));
-  if (!elf) throw std::runtime_error(elf_path.string() + ": cannot read ELF");
+  if (!elf) throw InputError(elf_path.string() + ": cannot read ELF");
 
   ElfSymbols table;
   Elf_Scn* scn = nullptr;

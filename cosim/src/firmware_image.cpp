@@ -5,6 +5,9 @@
 #include <fstream>
 #include <stdexcept>
 
+#include "cosim/input_error.h"
+#include "cosim/intel_hex.h"
+
 namespace cosim {
 namespace {
 
@@ -36,8 +39,18 @@ std::uint32_t ExpectedArch(const std::string& mcu) {
   return 0;  // unknown: do not check
 }
 
-std::runtime_error Error(const std::filesystem::path& path, const std::string& what) {
-  return std::runtime_error(path.string() + ": " + what);
+// Flash of the MCUs ExpectedArch knows; others: the 16 MiB a 24-bit AVR
+// program counter could address (the Avr checks the real size when loading).
+std::uint32_t FlashBytes(const std::string& mcu) {
+  if (mcu == "atmega2560" || mcu == "atmega2561") return 256 * 1024;
+  if (mcu == "atmega1280" || mcu == "atmega1281" || mcu == "atmega1284p" || mcu == "atmega1284") return 128 * 1024;
+  if (mcu == "atmega644p") return 64 * 1024;
+  if (mcu == "atmega328p" || mcu == "atmega328" || mcu == "atmega32u4") return 32 * 1024;
+  return 16 * 1024 * 1024;
+}
+
+InputError Error(const std::filesystem::path& path, const std::string& what) {
+  return InputError(path.string() + ": " + what);
 }
 
 }  // namespace
@@ -69,7 +82,10 @@ FirmwareFormat CheckFirmwareFile(const std::filesystem::path& path, const std::s
     }
     return FirmwareFormat::kElf;
   }
-  if (got >= 1 && header[0] == ':') return FirmwareFormat::kIntelHex;
+  if (got >= 1 && header[0] == ':') {
+    ReadIntelHex(path, FlashBytes(mcu), mcu);  // the whole file, so that a corrupt one fails here
+    return FirmwareFormat::kIntelHex;
+  }
   throw Error(path, "neither an AVR ELF nor an Intel HEX file");
 }
 

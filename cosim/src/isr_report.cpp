@@ -7,6 +7,7 @@
 #include <stdexcept>
 
 #include "cosim/atmega2560_vectors.h"
+#include "cosim/input_error.h"
 
 namespace cosim {
 
@@ -314,13 +315,13 @@ void WriteIsrReportJson(const std::filesystem::path& path, const IsrReport& repo
   temp += ".tmp";
   {
     std::ofstream out(temp, std::ios::binary | std::ios::trunc);
-    if (!out) throw std::runtime_error(path.string() + ": cannot open for writing");
+    if (!out) throw InputError(path.string() + ": cannot open for writing");
     out << text;
-    if (!out.flush()) throw std::runtime_error(path.string() + ": write failed");
+    if (!out.flush()) throw InputError(path.string() + ": write failed");
   }
   std::error_code ec;
   std::filesystem::rename(temp, path, ec);
-  if (ec) throw std::runtime_error(path.string() + ": cannot rename from " + temp.string() + ": " + ec.message());
+  if (ec) throw InputError(path.string() + ": cannot rename from " + temp.string() + ": " + ec.message());
 }
 
 }  // namespace cosim

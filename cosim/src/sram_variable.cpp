@@ -2,16 +2,18 @@
 
 #include <stdexcept>
 
+#include "cosim/input_error.h"
+
 namespace cosim {
 
 SramVariable SramVariable::FromSymbol(const ElfSymbols& symbols, const std::string& name) {
   const auto symbol = symbols.Find(name);
-  if (!symbol) throw std::runtime_error("firmware has no symbol '" + name + "'");
+  if (!symbol) throw InputError("firmware has no symbol '" + name + "'");
   if (symbol->is_function) {
-    throw std::runtime_error("symbol '" + name + "' is code, not an SRAM variable");
+    throw InputError("symbol '" + name + "' is code, not an SRAM variable");
   }
   if (symbol->size_bytes < 1 || symbol->size_bytes > 8) {
-    throw std::runtime_error("symbol '" + name + "' is " + std::to_string(symbol->size_bytes) +
+    throw InputError("symbol '" + name + "' is " + std::to_string(symbol->size_bytes) +
                              " bytes; only 1..8-byte integers can be read");
   }
   // ElfSymbols already gives data symbols as SRAM addresses.

@@ -1,5 +1,5 @@
 # A sweep: the scenario runs once per value, in parallel; each run has its
-# own CSV (<name>-<parameter>=<value>.csv) and is checked against `expect:`;
+# own CSV (<name>-<index>-<parameter>=<value>.csv) and is checked against `expect:`;
 # `sweep.expect` checks trends across the runs; --plot overlays them.
 name: sweep
 description: pendulum mass swept, 1 N push on the cart

@@ -67,7 +67,7 @@ add_test(NAME cli.report_paths
 add_test(NAME cli.sweep_writes_each_run
          COMMAND ${CMAKE_COMMAND} -DCOSIM=$<TARGET_FILE:cosim> -DSCENARIO=${_scenarios}/examples/sweep.yaml
                  -DOUT=${_out}/sweep -DEXPECT_RC=0 "-DARGS=--jobs\\;2"
-                 -DEXPECT_FILE=${_out}/sweep/sweep-pole_mass_kg=0.05.csv -P ${_check})
+                 -DEXPECT_FILE=${_out}/sweep/sweep-3-pole_mass_kg=0.05.csv -P ${_check})
 
 # Without matplotlib (no usable interpreter) --plot says why and the run still passes.
 add_test(NAME cli.plot_without_matplotlib
@@ -101,3 +101,94 @@ add_test(NAME cli.missing_scenario_exits_2
          COMMAND ${CMAKE_COMMAND} -DCOSIM=$<TARGET_FILE:cosim> -DSCENARIO=${_data}/no_such_file.yaml
                  -DOUT=${_out}/missing -DEXPECT_RC=2 "-DEXPECT_OUTPUT=scenario: File does not exist: ${_data}/no_such_file.yaml"
                  -P ${_check})
+
+# Issue 14: one taxonomy for bad input, from every subcommand: exit 2 with one
+# line naming the file and the value; 3 only for what the firmware did.
+set(_command "${CMAKE_CURRENT_SOURCE_DIR}/check_command.cmake")
+set(_bad "${_out}/bad_input")
+set(_fixture_elf "${PROJECT_BINARY_DIR}/firmware/fixtures/hello/fixture_hello.elf")
+set(_cosim_run "$<TARGET_FILE:cosim>\\;run\\;--quiet")
+set(_cascade "${_scenarios}/paper/series_cascade_falls.yaml")
+# A truncated ELF passes the loader's header check; each run of the sweep fails to load it.
+add_test(NAME cli.truncated_elf_in_a_sweep_exits_2
+         COMMAND ${CMAKE_COMMAND} -DCLEAN=${_bad}/truncated "-DTRUNCATE=${_fixture_elf}\\;${_bad}/truncated/cut.elf\\;600"
+                 "-DCOMMAND=${_cosim_run}\\;${_data}/bad_firmware_sweep.yaml\\;--out\\;${_bad}/truncated/out"
+                 -DENV=BAD_FIRMWARE=${_bad}/truncated/cut.elf -DEXPECT_RC=2 "-DEXPECT_OUTPUT=${_bad}/truncated/cut.elf: "
+                 -DEXPECT_NO_FILE=${_bad}/truncated/out/bad_firmware_sweep.json -P ${_command})
+add_test(NAME cli.exec_truncated_elf_exits_2
+         COMMAND ${CMAKE_COMMAND} -DCLEAN=${_bad}/exec_truncated "-DTRUNCATE=${_fixture_elf}\\;${_bad}/exec_truncated/cut.elf\\;600"
+                 "-DCOMMAND=$<TARGET_FILE:cosim>\\;exec\\;${_bad}/exec_truncated/cut.elf" -DEXPECT_RC=2
+                 "-DEXPECT_OUTPUT=${_bad}/exec_truncated/cut.elf: " -P ${_command})
+# Corrupt HEX files: refused whole, before anything runs, naming file:line (run and exec).
+foreach(hex bad_checksum garbage_record outside_flash half_file)
+  set(_file ${_data}/hex/${hex}.hex)
+  if(hex STREQUAL "bad_checksum")
+    set(_why "${_file}:4: expected checksum 0xC0, got 0x00 `:10003000000000000000...`")
+  elseif(hex STREQUAL "garbage_record")
+    set(_why "${_file}:3: expected a record starting with `:`, got `GARBAGE`")
+  elseif(hex STREQUAL "outside_flash")
+    set(_why "${_file}:8: expected data inside the 0x40000 bytes of atmega2560 flash, got 2 bytes at 0x40000..0x40001")
+  else()
+    set(_why "${_file}:4: expected 16 data bytes (the record's length byte), got 5 `:10003000000000000000`")
+  endif()
+  add_test(NAME cli.hex_${hex}_exits_2
+           COMMAND ${CMAKE_COMMAND} "-DCOMMAND=${_cosim_run}\\;${_data}/bad_firmware_sweep.yaml\\;--out\\;${_bad}/${hex}"
+                   -DENV=BAD_FIRMWARE=${_file} -DEXPECT_RC=2 "-DEXPECT_OUTPUT=${_why}"
+                   -DEXPECT_NO_FILE=${_bad}/${hex}/bad_firmware_sweep.json -P ${_command})
+  add_test(NAME cli.exec_hex_${hex}_exits_2
+           COMMAND ${CMAKE_COMMAND} "-DCOMMAND=$<TARGET_FILE:cosim>\\;exec\\;${_file}" -DEXPECT_RC=2
+                   "-DEXPECT_OUTPUT=cosim: ${_why}" -P ${_command})
+endforeach()
+# Output paths and resources: --out under a regular file or on /proc, a write that fails (full disk).
+add_test(NAME cli.out_under_a_regular_file_exits_2
+         COMMAND ${CMAKE_COMMAND} -DCLEAN=${_bad}/regular -DMAKE_FILE=${_bad}/regular/file
+                 "-DCOMMAND=${_cosim_run}\\;${_cascade}\\;--out\\;${_bad}/regular/file/out" -DEXPECT_RC=2
+                 "-DEXPECT_OUTPUT=${_bad}/regular/file/out" -P ${_command})
+add_test(NAME cli.out_on_proc_exits_2
+         COMMAND ${CMAKE_COMMAND} "-DCOMMAND=${_cosim_run}\\;${_cascade}\\;--out\\;/proc/cosim-test-out" -DEXPECT_RC=2
+                 "-DEXPECT_OUTPUT=/proc/cosim-test-out" -P ${_command})
+add_test(NAME cli.failed_write_exits_2
+         COMMAND ${CMAKE_COMMAND} -DCLEAN=${_bad}/full_disk "-DLIMITS=-f\\;8"
+                 "-DCOMMAND=${_cosim_run}\\;${_cascade}\\;--out\\;${_bad}/full_disk" -DEXPECT_RC=2
+                 "-DEXPECT_OUTPUT=${_bad}/full_disk/series_cascade_falls.csv: write failed (File too large)"
+                 -P ${_command})
+# --duration has the scenario's cap (24 h) instead of failing to allocate.
+add_test(NAME cli.duration_above_a_day_exits_2
+         COMMAND ${CMAKE_COMMAND} "-DCOMMAND=${_cosim_run}\\;${_data}/firmware_sweep.yaml\\;--out\\;${_bad}/long\\;--duration\\;100000"
+                 -DEXPECT_RC=2 "-DEXPECT_OUTPUT=--duration: expected at most 86400 s (24 h), got `100000`" -P ${_command})
+# Seeds: nothing outside 0..2^64-1 is wrapped or clamped.
+foreach(seed -1 18446744073709551616 12345678901234567890123)
+  add_test(NAME cli.seed_${seed}_exits_2
+           COMMAND ${CMAKE_COMMAND} "-DCOMMAND=${_cosim_run}\\;${_cascade}\\;--out\\;${_bad}/seed\\;--seed\\;${seed}"
+                   -DEXPECT_RC=2
+                   "-DEXPECT_OUTPUT=--seed: expected a whole number from 0 to 18446744073709551615, got `${seed}`"
+                   -P ${_command})
+endforeach()
+# Sweep labels unique by construction: colliding and duplicate values, serial and parallel.
+foreach(jobs 1 default)
+  set(_dir ${_bad}/colliding_${jobs})
+  set(_args "${_cosim_run}\\;${_data}/colliding_sweep.yaml\\;--out\\;${_dir}")
+  if(jobs STREQUAL "1")
+    set(_args "${_args}\\;--jobs\\;1")
+  endif()
+  add_test(NAME cli.sweep_labels_unique_jobs_${jobs}
+           COMMAND ${CMAKE_COMMAND} -DCLEAN=${_dir} "-DCOMMAND=${_args}" -DEXPECT_RC=0
+                   "-DEXPECT_FILES=${_dir}/colliding_sweep-1-kp_angle=204.26.csv\\;${_dir}/colliding_sweep-2-kp_angle=204.3.csv\\;${_dir}/colliding_sweep-3-kp_angle=204.26.csv"
+                   -P ${_command})
+endforeach()
+# Names go into JSON and JUnit: not UTF-8 is invalid input, at its line and column.
+add_test(NAME cli.non_utf8_name_exits_2
+         COMMAND ${CMAKE_COMMAND} "-DCOMMAND=${_cosim_run}\\;${_data}/non_utf8_name.yaml\\;--out\\;${_bad}/non_utf8"
+                 -DEXPECT_RC=2 "-DEXPECT_OUTPUT=non_utf8_name.yaml:2:10: expected UTF-8 text, got the byte 0xE9"
+                 -DEXPECT_NO_FILE=${_bad}/non_utf8/non_utf8_name.json -P ${_command})
+add_test(NAME cli.empty_scenario_exits_2
+         COMMAND ${CMAKE_COMMAND} "-DCOMMAND=${_cosim_run}\\;${_data}/empty.yaml\\;--out\\;${_bad}/empty" -DEXPECT_RC=2
+                 "-DEXPECT_OUTPUT=empty.yaml:1:1: expected a map of scenario fields (name, duration, ...), got an empty file"
+                 -P ${_command})
+# A 50 MiB expectation list: refused in seconds within 1 GB of address space.
+add_test(NAME cli.huge_scenario_exits_2_fast
+         COMMAND ${CMAKE_COMMAND} -DCLEAN=${_bad}/huge "-DHUGE_SCENARIO=${_bad}/huge/huge.yaml\\;${_data}/model_head.yaml\\;50"
+                 "-DLIMITS=-v\\;1000000" -DTIMEOUT=10
+                 "-DCOMMAND=${_cosim_run}\\;${_bad}/huge/huge.yaml\\;--out\\;${_bad}/huge/out" -DEXPECT_RC=2
+                 "-DEXPECT_OUTPUT=huge.yaml:1:1: expected a scenario file of at most 1048576 bytes, got 52428"
+                 -P ${_command})

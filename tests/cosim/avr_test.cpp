@@ -95,7 +95,7 @@ TEST(AvrErrors, CorruptHexIsRefused) {
   const auto path = std::filesystem::temp_directory_path() / "cosim_avr_test_corrupt.hex";
   std::ofstream(path) << ":100000000C9472000C9472000C9472000C947200FF\n";  // wrong checksum
   const std::string error = LoadError(path);
-  EXPECT_EQ(error, path.string() + ": invalid Intel HEX file");
+  EXPECT_EQ(error, path.string() + ":1: expected checksum 0xA8, got 0xFF `:100000000C9472000C94720...`");
   std::filesystem::remove(path);
 }
 

@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <chrono>
 #include <cmath>
 #include <fstream>
 #include <numbers>
@@ -187,7 +188,8 @@ TEST_F(LoaderTest, DuplicateKey) {
 TEST_F(LoaderTest, WrongType) {
   EXPECT_EQ(ErrorOf(std::string(kHead) + "plant: [table1]\n"), "s.yaml:4:8: expected a map for `plant`, got a list");
   EXPECT_EQ(ErrorOf(std::string(kHead) + "steps: {at: 1 s}\n"), "s.yaml:4:8: expected a list for `steps`, got a map");
-  EXPECT_EQ(ErrorOf(std::string(kHead) + "seed: -3\n"), "s.yaml:4:7: expected a whole number >= 0 for `seed`, got `-3`");
+  EXPECT_EQ(ErrorOf(std::string(kHead) + "seed: -3\n"),
+            "s.yaml:4:7: expected a whole number from 0 to 18446744073709551615 for `seed`, got `-3`");
   EXPECT_EQ(ErrorOf(std::string(kHead) + "recording: {vcd: yes}\n"),
             "s.yaml:4:18: expected true or false for `recording.vcd`, got `yes`");
 }
@@ -406,6 +408,58 @@ TEST_F(LoaderTest, NamedSymbolsMustExistInTheElf) {
   EXPECT_EQ(ErrorOf(std::string(kHead) + "recording: {firmware_symbols: [no_such_variable]}\n"),
             "s.yaml:4:32: expected a variable of the firmware hello.elf for `recording.firmware_symbols[0]`, got "
             "`no_such_variable`");
+}
+
+// Seeds are 64-bit: nothing outside 0..2^64-1 is wrapped or clamped into it.
+TEST_F(LoaderTest, SeedsAreRangeChecked) {
+  EXPECT_EQ(Load(std::string(kHead) + "seed: 18446744073709551615\n").seed, 18446744073709551615u);
+  for (const char* seed : {"-1", "18446744073709551616", "12345678901234567890123", "1e3", "+5"}) {
+    EXPECT_EQ(ErrorOf(std::string(kHead) + "seed: " + seed + "\n"),
+              "s.yaml:4:7: expected a whole number from 0 to 18446744073709551615 for `seed`, got `" +
+                  std::string(seed) + "`");
+  }
+}
+
+// An empty file (or only comments) is reported at its first line, not 0:0.
+TEST_F(LoaderTest, EmptyFileHasAPlace) {
+  for (const char* text : {"", "\n\n", "# nothing yet\n"}) {
+    EXPECT_EQ(ErrorOf(text), "s.yaml:1:1: expected a map of scenario fields (name, duration, ...), got an empty file")
+        << "text: " << text;
+  }
+}
+
+// Names go into the JSON and JUnit reports, which must be UTF-8.
+TEST_F(LoaderTest, TextMustBeUtf8) {
+  EXPECT_EQ(Load("name: caf\xC3\xA9 \xE2\x9C\x93\nfirmware: fw/hello.elf\nduration: 10 s\n").name,
+            "caf\xC3\xA9 \xE2\x9C\x93");
+  EXPECT_EQ(ErrorOf("name: caf\xE9\nfirmware: fw/hello.elf\nduration: 10 s\n"),
+            "s.yaml:1:10: expected UTF-8 text, got the byte 0xE9");
+  EXPECT_EQ(ErrorOf(std::string(kHead) + "expect:\n  - {name: \"ok\", outcome: completed}\n  - {name: b\xFF\xFE, outcome: completed}\n"),
+            "s.yaml:6:13: expected UTF-8 text, got the byte 0xFF");
+  // Nor can an escape smuggle in what is no UTF-8: yaml-cpp refuses a lone surrogate.
+  EXPECT_EQ(ErrorOf("name: \"a\\udc00\"\nfirmware: fw/hello.elf\nduration: 10 s\n"),
+            "s.yaml:1:15: expected valid YAML, got invalid unicode: 56320");
+}
+
+// A runaway file is refused before YAML parsing: fast, and without the ~60x
+// of its size that yaml-cpp's nodes would take.
+TEST_F(LoaderTest, HugeFileIsRefusedBeforeParsing) {
+  const fs::path file = dir_ / "s.yaml";
+  {
+    std::ofstream out(file);
+    out << kHead << "expect:\n";
+    const std::string line = "  - {name: a long list of expectations, outcome: completed}\n";
+    for (std::size_t written = 0; written < 50u << 20; written += line.size()) out << line;
+  }
+  const auto start = std::chrono::steady_clock::now();
+  try {
+    LoadScenario(file);
+    FAIL() << "a 50 MB scenario loaded";
+  } catch (const ScenarioError& e) {
+    EXPECT_EQ(std::string(e.what()), file.string() + ":1:1: expected a scenario file of at most 1048576 bytes, got " +
+                                         std::to_string(fs::file_size(file)) + " bytes");
+  }
+  EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(), 1.0);
 }
 
 }  // namespace

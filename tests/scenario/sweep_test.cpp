@@ -27,7 +27,7 @@ TEST(SweepTest, EachValueGoesWhereItsParameterLives) {
   ASSERT_EQ(points.size(), 2u);
   EXPECT_DOUBLE_EQ(points[0].scenario.model.setpoint_m, 0.1);
   EXPECT_DOUBLE_EQ(points[1].scenario.model.setpoint_m, 0.25);
-  EXPECT_EQ(points[1].label, "setpoint_m=0.25");
+  EXPECT_EQ(points[1].label, "2-setpoint_m=0.25");
   EXPECT_FALSE(points[1].scenario.sweep.has_value());
 
   Scenario p = ModelScenario();
@@ -40,6 +40,28 @@ TEST(SweepTest, EachValueGoesWhereItsParameterLives) {
   EXPECT_DOUBLE_EQ(p.model.gains.at("kp_angle"), 30.0);
   EXPECT_DOUBLE_EQ(p.initial.theta_rad, 0.05);
   EXPECT_THROW(ApplyParameter(p, "colour", 1.0), std::invalid_argument);
+}
+
+// Labels name the runs' files: values that print alike at 4 digits, and a
+// value listed twice, still give one label each.
+TEST(SweepTest, LabelsAreUniqueAndExact) {
+  Scenario s = ModelScenario();
+  s.sweep = Sweep{"model.gains.kp_angle", {204.26, 204.30, 204.26, 0.1, 1e-7, 3e20}, {}};
+  const auto points = ExpandSweep(s);
+  ASSERT_EQ(points.size(), 6u);
+  EXPECT_EQ(points[0].label, "1-kp_angle=204.26");
+  EXPECT_EQ(points[1].label, "2-kp_angle=204.3");
+  EXPECT_EQ(points[2].label, "3-kp_angle=204.26");
+  EXPECT_EQ(points[3].label, "4-kp_angle=0.1");
+  EXPECT_EQ(points[4].label, "5-kp_angle=1e-07");
+  EXPECT_EQ(points[5].label, "6-kp_angle=3e+20");
+  // Shortest round trip: the text reads back as exactly the value.
+  EXPECT_EQ(std::stod(points[1].label.substr(points[1].label.find('=') + 1)), 204.30);
+
+  s.sweep->values.assign(12, 0.5);
+  const auto twelve = ExpandSweep(s);
+  EXPECT_EQ(twelve[0].label, "01-kp_angle=0.5") << "padded: the files list in sweep order";
+  EXPECT_EQ(twelve[11].label, "12-kp_angle=0.5");
 }
 
 TEST(SweepTest, TrendsMustBeStrict) {

@@ -9,7 +9,7 @@ namespace cosim {
 
 class AtomicFile {
  public:
-  // Throws std::runtime_error naming the file if it cannot be created.
+  // Throws InputError naming the file if it cannot be created.
   explicit AtomicFile(std::filesystem::path path);
   ~AtomicFile();
   AtomicFile(const AtomicFile&) = delete;
@@ -17,7 +17,7 @@ class AtomicFile {
 
   std::FILE* get() const noexcept { return file_; }
   void Write(const char* data, std::size_t size) noexcept { std::fwrite(data, 1, size, file_); }
-  // Closes and renames; throws std::runtime_error if a write failed.
+  // Closes and renames; throws InputError if a write failed (e.g. a full disk).
   void Commit();
   const std::filesystem::path& path() const noexcept { return path_; }
 

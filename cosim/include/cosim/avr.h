@@ -33,9 +33,10 @@ struct AvrOptions {
 
 class Avr {
  public:
-  // Loads an ELF or Intel HEX image. Throws std::runtime_error with a
-  // one-line message naming the file when it is missing, is neither an AVR
-  // ELF nor an Intel HEX file, or was built for another MCU.
+  // Loads an ELF or Intel HEX image (HEX: intel_hex.h, checked whole first).
+  // Throws InputError with a one-line message naming the file when it is
+  // missing, is neither an AVR ELF nor an Intel HEX file, is corrupt, does
+  // not fit the flash or was built for another MCU.
   explicit Avr(const std::filesystem::path& firmware, const AvrOptions& options = {});
   ~Avr();
   Avr(const Avr&) = delete;

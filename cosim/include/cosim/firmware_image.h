@@ -8,9 +8,10 @@ namespace cosim {
 
 enum class FirmwareFormat { kElf, kIntelHex };
 
-// Throws std::runtime_error("<file>: ...") when the file is missing, is
-// neither an AVR ELF nor an Intel HEX file, or is an ELF built for an AVR
-// architecture other than the one `mcu` belongs to.
+// Throws InputError("<file>: ...") when the file is missing, is neither an
+// AVR ELF nor an Intel HEX file, is an ELF built for an AVR architecture other
+// than the one `mcu` belongs to, or is a HEX file that ReadIntelHex refuses
+// (intel_hex.h: checked whole, "<file>:<line>: ...").
 FirmwareFormat CheckFirmwareFile(const std::filesystem::path& path, const std::string& mcu);
 
 }  // namespace cosim

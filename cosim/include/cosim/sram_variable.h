@@ -14,7 +14,7 @@ namespace cosim {
 
 class SramVariable {
  public:
-  // Throws std::runtime_error naming the symbol when the ELF has no data
+  // Throws InputError naming the symbol when the ELF has no data
   // symbol of that name, or its size is not 1..8 bytes.
   static SramVariable FromSymbol(const ElfSymbols& symbols, const std::string& name);
   SramVariable(std::string name, std::uint16_t sram_address, std::uint8_t size_bytes);

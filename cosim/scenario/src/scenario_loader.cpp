@@ -3,20 +3,21 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <cstdio>
 #include <cstdlib>
 #include <fstream>
-#include <sstream>
 
 #include "cosim/elf_symbols.h"
 #include "cosim/firmware_image.h"
 #include "cosim/mega_pins.h"
+#include "cosim/utf8.h"
 #include "cosim/scenario_parameters.h"
 #include "loader_sections.h"
 
 namespace cosim {
 
 ScenarioError::ScenarioError(const std::string& file, int line, int column, const std::string& detail)
-    : std::runtime_error(file + ":" + std::to_string(line) + ":" + std::to_string(column) + ": " + detail),
+    : InputError(file + ":" + std::to_string(line) + ":" + std::to_string(column) + ": " + detail),
       file_(file),
       line_(line),
       column_(column),
@@ -363,6 +364,9 @@ void ReadSweep(const YamlContext& ctx, const YAML::Node& node, Sweep& sweep) {
 
 Scenario ReadScenario(const YAML::Node& root, const std::filesystem::path& file, const LoadOptions& options) {
   const YamlContext ctx(file.string());
+  if (!root.IsDefined() || root.IsNull()) {
+    ctx.Fail(YAML::Mark(), "expected a map of scenario fields (name, duration, ...), got an empty file");
+  }
   if (!root.IsMap()) ctx.Expected(root, "a map of scenario fields (name, duration, ...)");
   const MapReader top(ctx, root, "",
                       {"name", "description", "controller", "firmware", "model", "wiring", "plant", "sensors",
@@ -375,7 +379,7 @@ Scenario ReadScenario(const YAML::Node& root, const std::filesystem::path& file,
 
   detail::LoadFacts facts;
   facts.duration_s = detail::ReadQuantity(ctx, top.Require("duration", "a time, e.g. `10 s`"), "duration",
-                                          Dimension::kTime, 0.0, 24.0 * 3600.0, true);
+                                          Dimension::kTime, 0.0, kMaxDuration_s, true);
   s.duration_s = facts.duration_s;
 
   const std::string controller = top.Has("controller")
@@ -431,7 +435,24 @@ Scenario ReadScenario(const YAML::Node& root, const std::filesystem::path& file,
   return s;
 }
 
+// JSON and JUnit reports must be UTF-8, and the names in them come from here.
+void RequireUtf8(const std::string& text, const std::filesystem::path& file) {
+  const auto bad = FirstInvalidUtf8(text);
+  if (!bad) return;
+  const std::size_t line_start = text.rfind('\n', *bad);  // text[*bad] is no '\n'
+  const std::size_t column = line_start == std::string::npos ? *bad + 1 : *bad - line_start;
+  const int line = 1 + int(std::count(text.begin(), text.begin() + std::ptrdiff_t(*bad), '\n'));
+  char byte[8];
+  std::snprintf(byte, sizeof byte, "0x%02X", static_cast<unsigned char>(text[*bad]));
+  throw ScenarioError(file.string(), line, int(column), std::string("expected UTF-8 text, got the byte ") + byte);
+}
+
 YAML::Node Parse(const std::string& text, const std::filesystem::path& file) {
+  // A UTF-16/32 file (BOM first) is yaml-cpp's to convert.
+  const bool utf16_or_32 = text.size() >= 2 && ((text[0] == '\xFE' && text[1] == '\xFF') ||
+                                                (text[0] == '\xFF' && text[1] == '\xFE') || text[0] == '\0' ||
+                                                text[1] == '\0');
+  if (!utf16_or_32) RequireUtf8(text, file);
   try {
     return YAML::Load(text);
   } catch (const YAML::Exception& e) {
@@ -449,9 +470,18 @@ Scenario LoadScenarioFromString(const std::string& yaml_text, const std::filesys
 Scenario LoadScenario(const std::filesystem::path& file, const LoadOptions& options) {
   std::ifstream in(file, std::ios::binary);
   if (!in) throw ScenarioError(file.string(), 1, 1, "expected a readable scenario file, got none at this path");
-  std::ostringstream text;
-  text << in.rdbuf();
-  return LoadScenarioFromString(text.str(), file, options);
+  // Read at most one byte past the cap: a FIFO or /dev/zero has no size to ask.
+  std::string text(kMaxScenarioBytes + 1, '\0');
+  in.read(text.data(), std::streamsize(text.size()));
+  text.resize(std::size_t(in.gcount()));
+  if (text.size() > kMaxScenarioBytes) {
+    std::error_code ec;
+    const std::uintmax_t size = std::filesystem::file_size(file, ec);
+    throw ScenarioError(file.string(), 1, 1,
+                        "expected a scenario file of at most " + std::to_string(kMaxScenarioBytes) + " bytes, got " +
+                            (ec ? "more" : std::to_string(size) + " bytes"));
+  }
+  return LoadScenarioFromString(text, file, options);
 }
 
 }  // namespace cosim

@@ -1,5 +1,6 @@
 #include "cosim/sweep.h"
 
+#include <charconv>
 #include <cmath>
 #include <cstdio>
 #include <stdexcept>
@@ -12,6 +13,13 @@ std::string Number(double v) {
   char buffer[32];
   std::snprintf(buffer, sizeof buffer, "%.4g", v);
   return buffer;
+}
+
+// The shortest text that reads back as exactly `v`: two values never share one.
+std::string RoundTrip(double v) {
+  char buffer[32];
+  const auto [end, ec] = std::to_chars(buffer, buffer + sizeof buffer, v);
+  return ec == std::errc{} ? std::string(buffer, end) : Number(v);
 }
 
 std::string LastPart(const std::string& dotted) {
@@ -52,8 +60,15 @@ void ApplyParameter(Scenario& s, const std::string& name, double value) {
 std::vector<SweepPoint> ExpandSweep(const Scenario& scenario) {
   if (!scenario.sweep) return {SweepPoint{scenario, ""}};
   std::vector<SweepPoint> points;
-  for (double value : scenario.sweep->values) {
-    SweepPoint p{scenario, LastPart(scenario.sweep->parameter) + "=" + Number(value)};
+  const std::vector<double>& values = scenario.sweep->values;
+  // The index makes a label unique even for a value listed twice; padded so
+  // that the files list in sweep order.
+  const int width = int(std::to_string(values.size()).size());
+  for (std::size_t i = 0; i < values.size(); ++i) {
+    const double value = values[i];
+    std::string index = std::to_string(i + 1);
+    index.insert(0, std::size_t(width) - index.size(), '0');
+    SweepPoint p{scenario, index + "-" + LastPart(scenario.sweep->parameter) + "=" + RoundTrip(value)};
     p.scenario.sweep.reset();
     ApplyParameter(p.scenario, scenario.sweep->parameter, value);
     points.push_back(std::move(p));

@@ -212,4 +212,12 @@ double ParseQuantity(std::string_view text, Dimension expected) {
   return value * unit->scale + unit->offset;
 }
 
+std::optional<std::uint64_t> ParseWholeNumber(std::string_view text) {
+  if (text.empty() || text.size() > 20) return std::nullopt;  // 2^64 - 1 has 20 digits
+  std::uint64_t value = 0;
+  const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), value);
+  if (ec != std::errc{} || end != text.data() + text.size()) return std::nullopt;
+  return value;
+}
+
 }  // namespace cosim

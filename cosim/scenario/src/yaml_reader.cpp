@@ -1,6 +1,6 @@
 #include "yaml_reader.h"
 
-#include <charconv>
+#include <algorithm>
 #include <cmath>
 
 #include "cosim/scenario_parameters.h"
@@ -35,7 +35,8 @@ std::string Describe(const YAML::Node& node) {
 }
 
 void YamlContext::Fail(const YAML::Mark& mark, const std::string& detail) const {
-  throw ScenarioError(file_, mark.line + 1, mark.column + 1, detail);
+  // A node without a place in the text (an empty document) has mark -1.
+  throw ScenarioError(file_, std::max(mark.line, 0) + 1, std::max(mark.column, 0) + 1, detail);
 }
 
 MapReader::MapReader(const YamlContext& ctx, const YAML::Node& node, std::string path,
@@ -118,12 +119,9 @@ bool ReadBool(const YamlContext& ctx, const YAML::Node& node, std::string_view f
 
 std::uint64_t ReadUnsigned(const YamlContext& ctx, const YAML::Node& node, std::string_view field) {
   if (node.IsScalar()) {
-    const std::string& s = node.Scalar();
-    std::uint64_t value = 0;
-    const auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), value);
-    if (ec == std::errc{} && end == s.data() + s.size()) return value;
+    if (const auto value = ParseWholeNumber(node.Scalar())) return *value;
   }
-  ctx.Expected(node, "a whole number >= 0 for " + Backticked(field));
+  ctx.Expected(node, std::string(kWholeNumberRange) + " for " + Backticked(field));
 }
 
 double ReadQuantity(const YamlContext& ctx, const YAML::Node& node, std::string_view field, Dimension d) {

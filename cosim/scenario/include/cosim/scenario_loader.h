@@ -4,19 +4,29 @@
 // ScenarioError whose one-line message is
 //   <file>:<line>:<column>: expected <what>, got <what>
 // (unknown keys, wrong types, missing fields, impossible values, bad units,
-// a firmware file that is missing relative to the YAML). The format is
+// a firmware file that is missing relative to the YAML or corrupt, text that
+// is not UTF-8, a file larger than kMaxScenarioBytes). The format is
 // documented in README.md ("How to write a scenario"), with full examples in
 // scenarios/examples/.
 #include <filesystem>
+#include <cstdint>
 #include <map>
 #include <stdexcept>
 #include <string>
 
+#include "cosim/input_error.h"
 #include "cosim/scenario.h"
 
 namespace cosim {
 
-class ScenarioError : public std::runtime_error {
+// The longest run a scenario (`duration`) or `cosim run --duration` may ask for.
+inline constexpr double kMaxDuration_s = 24.0 * 3600.0;
+// A scenario file is a page or two of YAML; the cap keeps a runaway or
+// generated file from costing gigabytes (yaml-cpp holds ~60x the text) before
+// it is refused.
+inline constexpr std::uintmax_t kMaxScenarioBytes = 1 << 20;
+
+class ScenarioError : public InputError {
  public:
   ScenarioError(const std::string& file, int line, int column, const std::string& what_was_wrong);
   const std::string& file() const noexcept { return file_; }

@@ -12,7 +12,10 @@ namespace cosim {
 
 struct SweepPoint {
   Scenario scenario;  // the sweep removed, its value applied
-  std::string label;  // "setpoint_m=0.25" (the stored name's last part); "" without a sweep
+  // "2-setpoint_m=0.25": the 1-based index (zero-padded to the count's
+  // digits), the stored name's last part and the value's shortest exact text;
+  // unique within the sweep. "" without a sweep.
+  std::string label;
 };
 
 // One point per value, in the order listed; a scenario without a sweep is

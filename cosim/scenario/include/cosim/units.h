@@ -2,6 +2,8 @@
 // Quantities with explicit units, as scenario files write them: `10 cm`,
 // `500 ms`, `1 N`, `3 deg`, `12 V`, `20 degC`. Each is parsed against the
 // dimension the field expects and converted to SI once, at load time.
+#include <cstdint>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <string_view>
@@ -65,5 +67,12 @@ double ParseQuantity(std::string_view text, Dimension expected);
 
 // Parses a plain decimal number (no unit), the whole text or it throws.
 double ParseNumber(std::string_view text);
+
+// A whole number as a seed is written, in a scenario or on the command line:
+// decimal digits only, 0 to 2^64 - 1; nullopt for a sign, an exponent, a
+// fraction or a value that does not fit (never wrapped or clamped).
+std::optional<std::uint64_t> ParseWholeNumber(std::string_view text);
+// What ParseWholeNumber accepts, for messages.
+inline constexpr std::string_view kWholeNumberRange = "a whole number from 0 to 18446744073709551615";
 
 }  // namespace cosim

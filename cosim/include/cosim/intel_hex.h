@@ -1,0 +1,38 @@
+#pragma once
+// A strict Intel HEX reader: the whole file is checked before any byte of it
+// is loaded, so a corrupt or cut-short image is refused rather than run half
+// loaded. Checked: every line is a record (`:` and hex digit pairs), its length
+// byte matches the line, its checksum, its type (00 data, 01 end of file, 02/04
+// extended segment/linear address, 03/05 start address, ignored), one
+// end-of-file record with nothing but blank lines after it, no two records
+// writing the same byte, and every byte inside the flash.
+#include <cstdint>
+#include <filesystem>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace cosim {
+
+// One run of contiguous bytes.
+struct HexSegment {
+  std::uint32_t address = 0;  // byte address in flash
+  std::vector<std::uint8_t> bytes;
+};
+
+// The image: segments in address order, neither overlapping nor adjacent.
+struct HexImage {
+  std::vector<HexSegment> segments;
+  std::uint32_t end() const noexcept {
+    return segments.empty() ? 0 : segments.back().address + std::uint32_t(segments.back().bytes.size());
+  }
+};
+
+// `text` is the file's contents; `file` and `mcu` only name them in messages.
+// Throws InputError "<file>:<line>: <what>, got <value>" (addresses in hex).
+HexImage ParseIntelHex(std::string_view text, const std::string& file, std::uint32_t flash_bytes,
+                       const std::string& mcu);
+// The same from a file, refusing one larger than any HEX of that flash could be.
+HexImage ReadIntelHex(const std::filesystem::path& path, std::uint32_t flash_bytes, const std::string& mcu);
+
+}  // namespace cosim

@@ -1,0 +1,67 @@
+# Runs any cosim command line and checks its exit code and message: the
+# invalid-input contract of every subcommand (exit 2, one line naming the
+# file and the value). Optionally prepares bad input first.
+#   cmake -DCOMMAND="cosim;run;..." -DEXPECT_RC=N [-DEXPECT_OUTPUT=text] [-DEXPECT_FILES="a;b"]
+#         [-DEXPECT_NO_FILE=path] [-DCLEAN=dir] [-DENV="NAME=value;..."] [-DLIMITS="-f;16"]
+#         [-DTRUNCATE="from;to;bytes"] [-DMAKE_FILE=path] [-DHUGE_SCENARIO="path;head file;MiB"]
+#         [-DTIMEOUT=s] -P check_command.cmake
+if(CLEAN)
+  file(REMOVE_RECURSE "${CLEAN}")
+  file(MAKE_DIRECTORY "${CLEAN}")
+endif()
+if(TRUNCATE)  # the first `bytes` of a file: an ELF cut short
+  list(GET TRUNCATE 0 _from)
+  list(GET TRUNCATE 1 _to)
+  list(GET TRUNCATE 2 _bytes)
+  execute_process(COMMAND head -c ${_bytes} "${_from}" OUTPUT_FILE "${_to}" RESULT_VARIABLE _rc)
+  if(NOT _rc EQUAL 0)
+    message(FATAL_ERROR "cannot truncate ${_from}")
+  endif()
+endif()
+if(MAKE_FILE)  # a regular file where a directory is wanted
+  file(WRITE "${MAKE_FILE}" "a regular file\n")
+endif()
+if(HUGE_SCENARIO)  # a valid head, then an expectation list of `MiB` MiB
+  list(GET HUGE_SCENARIO 0 _path)
+  list(GET HUGE_SCENARIO 1 _head)
+  list(GET HUGE_SCENARIO 2 _mib)
+  file(READ "${_head}" _text)
+  set(_list "  - {name: one of very many expectations, outcome: completed}\n")  # 64 bytes
+  foreach(i RANGE 1 14)  # 64 B * 2^14 = 1 MiB
+    string(APPEND _list "${_list}")
+  endforeach()
+  file(WRITE "${_path}" "${_text}expect:\n")
+  foreach(i RANGE 1 ${_mib})
+    file(APPEND "${_path}" "${_list}")
+  endforeach()
+endif()
+set(_command ${COMMAND})
+if(LIMITS)
+  set(_command sh "${CMAKE_CURRENT_LIST_DIR}/limited.sh" ${LIMITS} -- ${_command})
+endif()
+if(ENV)
+  set(_command ${CMAKE_COMMAND} -E env ${ENV} ${_command})
+endif()
+if(NOT TIMEOUT)
+  set(TIMEOUT 300)
+endif()
+string(TIMESTAMP _start "%s")
+execute_process(COMMAND ${_command} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err TIMEOUT ${TIMEOUT})
+message("${out}${err}")
+if(NOT rc STREQUAL "${EXPECT_RC}")
+  message(FATAL_ERROR "exited ${rc}, expected ${EXPECT_RC}")
+endif()
+if(DEFINED EXPECT_OUTPUT)
+  string(FIND "${out}${err}" "${EXPECT_OUTPUT}" at)
+  if(at EQUAL -1)
+    message(FATAL_ERROR "the output does not contain: ${EXPECT_OUTPUT}")
+  endif()
+endif()
+foreach(f IN LISTS EXPECT_FILES)
+  if(NOT EXISTS "${f}")
+    message(FATAL_ERROR "no file ${f}")
+  endif()
+endforeach()
+if(DEFINED EXPECT_NO_FILE AND EXISTS "${EXPECT_NO_FILE}")
+  message(FATAL_ERROR "${EXPECT_NO_FILE} exists, expected none")
+endif()
