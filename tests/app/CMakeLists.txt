@@ -123,7 +123,7 @@ add_test(NAME cli.exec_truncated_elf_exits_2
 foreach(hex bad_checksum garbage_record outside_flash half_file)
   set(_file ${_data}/hex/${hex}.hex)
   if(hex STREQUAL "bad_checksum")
-    set(_why "${_file}:4: expected checksum 0xC0, got 0x00 `:10003000000000000000...`")
+    set(_why "${_file}:4: expected checksum 0xC0, got 0x00 `:10003000000000000000000...`")
   elseif(hex STREQUAL "garbage_record")
     set(_why "${_file}:3: expected a record starting with `:`, got `GARBAGE`")
   elseif(hex STREQUAL "outside_flash")
@@ -185,10 +185,10 @@ add_test(NAME cli.empty_scenario_exits_2
          COMMAND ${CMAKE_COMMAND} "-DCOMMAND=${_cosim_run}\\;${_data}/empty.yaml\\;--out\\;${_bad}/empty" -DEXPECT_RC=2
                  "-DEXPECT_OUTPUT=empty.yaml:1:1: expected a map of scenario fields (name, duration, ...), got an empty file"
                  -P ${_command})
-# A 50 MiB expectation list: refused in seconds within 1 GB of address space.
+# A 50 MB expectation list: refused within 10 s and 1 GB of address space.
 add_test(NAME cli.huge_scenario_exits_2_fast
          COMMAND ${CMAKE_COMMAND} -DCLEAN=${_bad}/huge "-DHUGE_SCENARIO=${_bad}/huge/huge.yaml\\;${_data}/model_head.yaml\\;50"
                  "-DLIMITS=-v\\;1000000" -DTIMEOUT=10
                  "-DCOMMAND=${_cosim_run}\\;${_bad}/huge/huge.yaml\\;--out\\;${_bad}/huge/out" -DEXPECT_RC=2
-                 "-DEXPECT_OUTPUT=huge.yaml:1:1: expected a scenario file of at most 1048576 bytes, got 52428"
+                 "-DEXPECT_OUTPUT=huge.yaml:1:1: expected a scenario file of at most 1048576 bytes, got 50790640 bytes"
                  -P ${_command})

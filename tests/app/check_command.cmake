@@ -5,6 +5,10 @@
 #         [-DEXPECT_NO_FILE=path] [-DCLEAN=dir] [-DENV="NAME=value;..."] [-DLIMITS="-f;16"]
 #         [-DTRUNCATE="from;to;bytes"] [-DMAKE_FILE=path] [-DHUGE_SCENARIO="path;head file;MiB"]
 #         [-DTIMEOUT=s] -P check_command.cmake
+# ctest passes "a\;b": make those lists.
+foreach(_list TRUNCATE EXPECT_FILES HUGE_SCENARIO)
+  string(REPLACE "\\;" ";" ${_list} "${${_list}}")
+endforeach()
 if(CLEAN)
   file(REMOVE_RECURSE "${CLEAN}")
   file(MAKE_DIRECTORY "${CLEAN}")
@@ -21,13 +25,13 @@ endif()
 if(MAKE_FILE)  # a regular file where a directory is wanted
   file(WRITE "${MAKE_FILE}" "a regular file\n")
 endif()
-if(HUGE_SCENARIO)  # a valid head, then an expectation list of `MiB` MiB
+if(HUGE_SCENARIO)  # a valid head, then an expectation list of about `MiB` MB
   list(GET HUGE_SCENARIO 0 _path)
   list(GET HUGE_SCENARIO 1 _head)
   list(GET HUGE_SCENARIO 2 _mib)
   file(READ "${_head}" _text)
-  set(_list "  - {name: one of very many expectations, outcome: completed}\n")  # 64 bytes
-  foreach(i RANGE 1 14)  # 64 B * 2^14 = 1 MiB
+  set(_list "  - {name: one of very many expectations, outcome: completed}\n")  # 62 bytes
+  foreach(i RANGE 1 14)  # 62 B * 2^14: about 1 MB
     string(APPEND _list "${_list}")
   endforeach()
   file(WRITE "${_path}" "${_text}expect:\n")
