@@ -38,4 +38,17 @@ std::optional<std::size_t> FirstInvalidUtf8(std::string_view text) noexcept {
   return std::nullopt;
 }
 
+std::string ReplaceInvalidUtf8(std::string_view text) {
+  std::string out;
+  out.reserve(text.size());
+  while (!text.empty()) {
+    const auto bad = FirstInvalidUtf8(text);
+    out += text.substr(0, bad.value_or(text.size()));
+    if (!bad) break;
+    out += "\xEF\xBF\xBD";
+    text.remove_prefix(*bad + 1);
+  }
+  return out;
+}
+
 }  // namespace cosim

@@ -5,6 +5,8 @@
 
 #include <gtest/gtest.h>
 
+#include "cosim/utf8.h"
+
 namespace cosim {
 namespace {
 
@@ -75,6 +77,19 @@ TEST(RunReportTest, JsonHasTheMetricsAndNeverIsNull) {
   EXPECT_NE(json.find("\"settling_time_s\": null"), std::string::npos) << json;
   EXPECT_NE(json.find("\"exit_code\": 0"), std::string::npos) << json;
   EXPECT_EQ(json.find("wall"), std::string::npos) << json;
+}
+
+// Scenario text is checked to be UTF-8; what the firmware sent (a serial line
+// in a message) is not the user's to fix, so the reports replace what is no
+// UTF-8 and stay valid JSON and XML.
+TEST(RunReportTest, ReportsAreUtf8WhateverTheFirmwareSent) {
+  RunSet set{"step", "scenarios/step.yaml", {Report({Result("serial", false, "got `ok\xFF\xC3`, caf\xC3\xA9", 10)})}, {}};
+  const std::string json = JsonSummary(set);
+  const std::string xml = JUnitXml(set);
+  EXPECT_NE(json.find("got `ok\xEF\xBF\xBD\xEF\xBF\xBD`, caf\xC3\xA9"), std::string::npos) << json;
+  EXPECT_NE(xml.find("got `ok\xEF\xBF\xBD\xEF\xBF\xBD`, caf\xC3\xA9"), std::string::npos) << xml;
+  EXPECT_FALSE(FirstInvalidUtf8(json).has_value());
+  EXPECT_FALSE(FirstInvalidUtf8(xml).has_value());
 }
 
 }  // namespace

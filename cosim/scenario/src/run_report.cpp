@@ -5,11 +5,13 @@
 #include <stdexcept>
 
 #include "cosim/atomic_file.h"
+#include "cosim/utf8.h"
 
 namespace cosim {
 namespace {
 
-std::string XmlEscape(const std::string& s) {
+std::string XmlEscape(const std::string& raw) {
+  const std::string s = ReplaceInvalidUtf8(raw);  // names are checked; firmware output may be anything
   std::string out;
   for (char c : s) {
     switch (c) {
@@ -30,7 +32,8 @@ std::string XmlEscape(const std::string& s) {
   return out;
 }
 
-std::string JsonString(const std::string& s) {
+std::string JsonString(const std::string& raw) {
+  const std::string s = ReplaceInvalidUtf8(raw);
   std::string out = "\"";
   for (char c : s) {
     switch (c) {
