@@ -447,12 +447,15 @@ void RequireUtf8(const std::string& text, const std::filesystem::path& file) {
   throw ScenarioError(file.string(), line, int(column), std::string("expected UTF-8 text, got the byte ") + byte);
 }
 
+ScenarioError TooLarge(const std::filesystem::path& file, const std::string& size) {
+  return ScenarioError(file.string(), 1, 1,
+                       "expected a scenario file of at most " + std::to_string(kMaxScenarioBytes) + " bytes, got " + size);
+}
+
 YAML::Node Parse(const std::string& text, const std::filesystem::path& file) {
-  // A UTF-16/32 file (BOM first) is yaml-cpp's to convert.
-  const bool utf16_or_32 = text.size() >= 2 && ((text[0] == '\xFE' && text[1] == '\xFF') ||
-                                                (text[0] == '\xFF' && text[1] == '\xFE') || text[0] == '\0' ||
-                                                text[1] == '\0');
-  if (!utf16_or_32) RequireUtf8(text, file);
+  // UTF-8 only: yaml-cpp would also take UTF-16/32, but its conversion is
+  // not checked, and scenario files are UTF-8 text.
+  RequireUtf8(text, file);
   try {
     return YAML::Load(text);
   } catch (const YAML::Exception& e) {
@@ -464,6 +467,7 @@ YAML::Node Parse(const std::string& text, const std::filesystem::path& file) {
 
 Scenario LoadScenarioFromString(const std::string& yaml_text, const std::filesystem::path& file,
                                 const LoadOptions& options) {
+  if (yaml_text.size() > kMaxScenarioBytes) throw TooLarge(file, std::to_string(yaml_text.size()) + " bytes");
   return ReadScenario(Parse(yaml_text, file), file, options);
 }
 
@@ -477,9 +481,7 @@ Scenario LoadScenario(const std::filesystem::path& file, const LoadOptions& opti
   if (text.size() > kMaxScenarioBytes) {
     std::error_code ec;
     const std::uintmax_t size = std::filesystem::file_size(file, ec);
-    throw ScenarioError(file.string(), 1, 1,
-                        "expected a scenario file of at most " + std::to_string(kMaxScenarioBytes) + " bytes, got " +
-                            (ec ? "more" : std::to_string(size) + " bytes"));
+    throw TooLarge(file, ec ? std::string("more") : std::to_string(size) + " bytes");
   }
   return LoadScenarioFromString(text, file, options);
 }
