@@ -1,11 +1,13 @@
 #include "cosim/avr.h"
 
+#include <algorithm>
 #include <cstdarg>
 #include <cstdio>
 #include <cstdlib>
 #include <mutex>
 #include <stdexcept>
 
+#include "cosim/elf_image.h"
 #include "cosim/firmware_image.h"
 #include "cosim/input_error.h"
 #include "cosim/intel_hex.h"
@@ -15,7 +17,7 @@ extern "C" {
 #include <simavr/avr_ioport.h>
 #include <simavr/avr_uart.h>
 #include <simavr/sim_cycle_timers.h>
-#include <simavr/sim_elf.h>
+#include <simavr/avr_eeprom.h>
 }
 
 namespace cosim {
@@ -30,20 +32,6 @@ namespace {
 // The wall-clock pacing of simavr's default sleep would make a sleeping
 // sketch run at 1x real time; the engine owns pacing, so sleeping is free.
 void NoSleep(avr_t*, avr_cycle_count_t) {}
-
-struct ElfFirmware {
-  elf_firmware_t data{};
-  ~ElfFirmware() {
-    std::free(data.flash);
-    std::free(data.eeprom);
-    std::free(data.fuse);
-    std::free(data.lockbits);
-#if ELF_SYMBOLS
-    for (std::uint32_t i = 0; i < data.symbolcount; ++i) std::free(data.symbol[i]);
-    std::free(data.symbol);
-#endif
-  }
-};
 
 }  // namespace
 
@@ -78,20 +66,20 @@ Avr::Avr(const std::filesystem::path& firmware, const AvrOptions& options) : fir
   avr_->sleep = &NoSleep;
 
   if (format == FirmwareFormat::kElf) {
-    ElfFirmware elf;
-    if (elf_read_firmware(firmware.c_str(), &elf.data) != 0) {
-      throw InputError(firmware.string() + ": unreadable ELF (no loadable AVR sections)");
+    // Our reader, not simavr's: it checks the file before a byte is loaded,
+    // and a .mmcu section names the MCU but configures nothing.
+    ElfImage elf = ReadElfImage(firmware, {avr_->flashend + 1u, avr_->e2end + 1u, std::uint32_t(sizeof avr_->fuse)});
+    if (!elf.mmcu.empty() && options.mcu != elf.mmcu) {
+      throw InputError(firmware.string() + ": ELF .mmcu section names " + elf.mmcu + ", not " + options.mcu);
     }
-    if (elf.data.mmcu[0] != '\0' && options.mcu != elf.data.mmcu) {
-      throw InputError(firmware.string() + ": ELF .mmcu section names " + elf.data.mmcu + ", not " + options.mcu);
+    avr_loadcode(avr_.get(), elf.flash.data(), std::uint32_t(elf.flash.size()), elf.flash_base);
+    avr_->codeend = elf.code_end_byte;
+    if (!elf.eeprom.empty()) {
+      avr_eeprom_desc_t eeprom{elf.eeprom.data(), 0, std::uint32_t(elf.eeprom.size())};
+      avr_ioctl(avr_.get(), AVR_IOCTL_EEPROM_SET, &eeprom);
     }
-    if (elf.data.flashsize == 0) throw InputError(firmware.string() + ": ELF has no code");
-    if (elf.data.flashsize > avr_->flashend + 1u) {
-      throw InputError(firmware.string() + ": code of " + std::to_string(elf.data.flashsize) +
-                       " bytes does not fit the " + std::to_string(avr_->flashend + 1u) + " bytes of flash");
-    }
-    elf.data.frequency = options.f_cpu_hz;  // Arduino builds carry no .mmcu section: ours wins
-    avr_load_firmware(avr_.get(), &elf.data);
+    std::copy(elf.fuses.begin(), elf.fuses.end(), avr_->fuse);
+    if (elf.lockbits) avr_->lockbits = *elf.lockbits;
   } else {
     // Our reader, not simavr's: it checks the whole file before a byte is loaded.
     const HexImage hex = ReadIntelHex(firmware, avr_->flashend + 1u, options.mcu);

@@ -40,7 +40,10 @@ ElfSymbols ElfSymbols::Read(const std::filesystem::path& elf_path) {
     GElf_Shdr shdr;
     if (gelf_getshdr(scn, &shdr) == nullptr || shdr.sh_type != SHT_SYMTAB || shdr.sh_entsize == 0) continue;
     Elf_Data* data = elf_getdata(scn, nullptr);
-    const auto count = shdr.sh_size / shdr.sh_entsize;
+    if (data == nullptr) continue;
+    // The data's own size, not the header's: a damaged header must not make
+    // this loop over billions of absent entries.
+    const auto count = data->d_size / shdr.sh_entsize;
     for (std::size_t i = 0; i < count; ++i) {
       GElf_Sym sym;
       if (gelf_getsym(data, int(i), &sym) == nullptr) continue;

@@ -1,0 +1,126 @@
+#include "cosim/elf_image.h"
+
+#include <gelf.h>
+#include <libelf.h>
+
+#include <cstring>
+#include <fstream>
+#include <iterator>
+#include <memory>
+
+#include "cosim/input_error.h"
+
+namespace cosim {
+namespace {
+
+// Larger than any AVR ELF with debug information; a bigger file is refused
+// before it is read into memory.
+constexpr std::uintmax_t kMaxElfBytes = 64u << 20;
+
+// simavr's avr_mcu_section.h: a .mmcu section is {tag, length, data} records,
+// tag 1 the MCU's name.
+constexpr std::uint8_t kMmcuTagName = 1;
+
+struct ElfCloser {
+  void operator()(Elf* e) const noexcept { elf_end(e); }
+};
+
+[[noreturn]] void Fail(const std::filesystem::path& path, const std::string& what) {
+  throw InputError(path.string() + ": " + what);
+}
+
+// A section's bytes as libelf gives them, checked: present in the file and as
+// long as the header says.
+std::vector<std::uint8_t> SectionBytes(const std::filesystem::path& path, Elf_Scn* scn, const GElf_Shdr& shdr,
+                                       const char* name) {
+  if (shdr.sh_type == SHT_NOBITS) return {};
+  Elf_Data* data = elf_getdata(scn, nullptr);
+  if (shdr.sh_size == 0) return {};
+  if (data == nullptr || data->d_buf == nullptr || data->d_size != shdr.sh_size) {
+    Fail(path, std::string("ELF section ") + name + " is cut short or unreadable");
+  }
+  const auto* bytes = static_cast<const std::uint8_t*>(data->d_buf);
+  return std::vector<std::uint8_t>(bytes, bytes + data->d_size);
+}
+
+std::string MmcuName(const std::vector<std::uint8_t>& section) {
+  std::size_t i = 0;
+  while (i + 2 <= section.size()) {
+    const std::uint8_t tag = section[i];
+    const std::size_t length = section[i + 1];
+    if (tag == 0 || i + 2 + length > section.size()) break;
+    if (tag == kMmcuTagName) {
+      const auto* begin = reinterpret_cast<const char*>(section.data() + i + 2);
+      return std::string(begin, strnlen(begin, length));
+    }
+    i += 2 + length;
+  }
+  return {};
+}
+
+void CheckFits(const std::filesystem::path& path, const char* what, std::size_t bytes, std::uint64_t room) {
+  if (bytes > room) {
+    Fail(path, std::string(what) + " of " + std::to_string(bytes) + " bytes does not fit the " + std::to_string(room) +
+                   " bytes of the MCU");
+  }
+}
+
+}  // namespace
+
+ElfImage ReadElfImage(const std::filesystem::path& path, const ElfLimits& limits) {
+  std::error_code ec;
+  const std::uintmax_t size = std::filesystem::file_size(path, ec);
+  if (ec) Fail(path, "cannot read the ELF file: " + ec.message());
+  if (size > kMaxElfBytes) Fail(path, "ELF file of " + std::to_string(size) + " bytes is larger than any AVR firmware");
+  std::ifstream in(path, std::ios::binary);
+  std::vector<char> file((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  if (!in.eof() && in.fail()) Fail(path, "cannot read the ELF file");
+
+  if (elf_version(EV_CURRENT) == EV_NONE) throw std::runtime_error("libelf is out of date");
+  std::unique_ptr<Elf, ElfCloser> elf(elf_memory(file.data(), file.size()));
+  GElf_Ehdr ehdr;
+  if (!elf || elf_kind(elf.get()) != ELF_K_ELF || gelf_getehdr(elf.get(), &ehdr) == nullptr) {
+    Fail(path, "unreadable ELF");
+  }
+  std::size_t names_index = 0;
+  if (elf_getshdrstrndx(elf.get(), &names_index) != 0) Fail(path, "ELF has no section names");
+
+  ElfImage image;
+  std::vector<std::uint8_t> text, data;
+  bool have_text = false;
+  Elf_Scn* scn = nullptr;
+  while ((scn = elf_nextscn(elf.get(), scn)) != nullptr) {
+    GElf_Shdr shdr;
+    if (gelf_getshdr(scn, &shdr) == nullptr) Fail(path, "ELF section header unreadable");
+    const char* name = elf_strptr(elf.get(), names_index, shdr.sh_name);
+    if (name == nullptr) continue;
+    const std::string section = name;
+    if (section == ".text") {
+      text = SectionBytes(path, scn, shdr, name);
+      image.flash_base = std::uint32_t(shdr.sh_addr);
+      have_text = shdr.sh_addr < limits.flash_bytes;
+      if (!have_text) Fail(path, "ELF .text starts outside the flash");
+    } else if (section == ".data") {
+      data = SectionBytes(path, scn, shdr, name);
+    } else if (section == ".eeprom") {
+      image.eeprom = SectionBytes(path, scn, shdr, name);
+    } else if (section == ".fuse") {
+      image.fuses = SectionBytes(path, scn, shdr, name);
+    } else if (section == ".lock") {
+      const std::vector<std::uint8_t> lock = SectionBytes(path, scn, shdr, name);
+      if (!lock.empty()) image.lockbits = lock.front();
+    } else if (section == ".mmcu") {
+      image.mmcu = MmcuName(SectionBytes(path, scn, shdr, name));
+    }
+  }
+  if (!have_text || text.empty()) Fail(path, "ELF has no code (.text)");
+  CheckFits(path, "code and data", text.size() + data.size(), std::uint64_t(limits.flash_bytes) - image.flash_base);
+  CheckFits(path, "EEPROM contents", image.eeprom.size(), limits.eeprom_bytes);
+  CheckFits(path, "fuses", image.fuses.size(), limits.fuse_bytes);
+  image.code_end_byte = image.flash_base + std::uint32_t(text.size());
+  image.flash = std::move(text);
+  image.flash.insert(image.flash.end(), data.begin(), data.end());
+  return image;
+}
+
+}  // namespace cosim
