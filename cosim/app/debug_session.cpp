@@ -153,18 +153,18 @@ namespace {
 
 // Bytes fed to UART0 beside the engine's own serial port, into the run's
 // serial log at the cycle each frame began.
-void MergeSerialInput(RunResult& result, const std::vector<bridge::SerialInputRecord>& input, std::uint32_t f_cpu_hz) {
+// The engine's port has every byte (the run need not have kept them).
+void MergeSerialInput(RunResult& result, const SerialPort& port, const std::vector<bridge::SerialInputRecord>& input,
+                      std::uint32_t f_cpu_hz) {
   if (input.empty()) return;
-  std::vector<SerialByte> to_firmware = result.serial_to_firmware;
+  std::vector<SerialByte> to_firmware = port.to_firmware();
   for (const bridge::SerialInputRecord& r : input) {
     if (r.received) to_firmware.push_back({r.start_bit, r.value});
   }
   std::stable_sort(to_firmware.begin(), to_firmware.end(),
                    [](const SerialByte& a, const SerialByte& b) { return a.cycle < b.cycle; });
+  if (!result.serial_log_path.empty()) WriteSerialLog(result.serial_log_path, port.from_firmware(), to_firmware, f_cpu_hz);
   result.serial_to_firmware = std::move(to_firmware);
-  if (!result.serial_log_path.empty()) {
-    WriteSerialLog(result.serial_log_path, result.serial_from_firmware, result.serial_to_firmware, f_cpu_hz);
-  }
 }
 
 }  // namespace
@@ -177,7 +177,7 @@ void DebugSession::Report(RunResult& result) {
     std::printf("serial tcp      %" PRIu64 " clients, %" PRIu64 " bytes from them, %" PRIu64
                 " bytes to them, %" PRIu64 " dropped (slow client)\n",
                 s.clients_accepted, s.bytes_from_clients, s.bytes_to_clients, s.bytes_dropped);
-    MergeSerialInput(result, input, f_cpu_hz);
+    MergeSerialInput(result, engine_.serial(), input, f_cpu_hz);
     // Every byte with both its cycles: --serial-replay repeats the run from it.
     if (!input.empty() && !out_base_.empty()) {
       const std::filesystem::path log = out_base_.string() + ".serial_tcp.log";
@@ -189,7 +189,7 @@ void DebugSession::Report(RunResult& result) {
     const auto& input = serial_replay_->replay().input_log();
     std::printf("serial replay   %zu bytes sent again from %s\n", input.size(),
                 serial_replay_->path().string().c_str());
-    MergeSerialInput(result, input, f_cpu_hz);
+    MergeSerialInput(result, engine_.serial(), input, f_cpu_hz);
   }
   if (profiler_) {
     const IsrReport& report = profiler_->report();

@@ -20,6 +20,8 @@
 #include "cosim/sweep.h"
 #include "install_paths.h"
 #include "plot_invoker.h"
+#include "stale_outputs.h"
+#include "stop_signals.h"
 #include "sweep_runner.h"
 #include "verdict_printer.h"
 
@@ -131,7 +133,16 @@ int RunScenario(const RunOptions& options) {
     return kExitInvalidInput;
   }
 
+  try {
+    RemoveStaleOutputs(out_dir, stem, scenario.sweep.has_value());
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "cosim: %s\n", e.what());
+    return kExitInvalidInput;
+  }
+  CatchStopSignals();
+
   EngineOptions engine_options;
+  engine_options.stop_requested = &StopSignal;
   engine_options.out_dir = out_dir;
   engine_options.file_stem = stem;
   engine_options.vcd = options.vcd;
@@ -150,20 +161,31 @@ int RunScenario(const RunOptions& options) {
     };
   }
 
+  // The verdict reads each run as it records (no samples kept: memory does
+  // not grow with the duration).
   const RunFunction run_one = [&](const PlannedRun& plan) -> RunResult {
+    auto verdict = std::make_shared<VerdictBuilder>(plan.scenario);
+    RunResult result;
     if (plan.scenario.controller == Scenario::Controller::kModel) {
       MilOptions mil;
       if (plan.scenario.recording.csv) mil.out_dir = out_dir;
       mil.file_stem = plan.file_stem;
       mil.stop_on_fall = options.stop_on_fall;
-      return RunModelInTheLoop(plan.scenario, mil);
+      mil.keep_samples = false;
+      mil.stop_requested = &StopSignal;
+      mil.sink = verdict.get();
+      result = RunModelInTheLoop(plan.scenario, mil);
+    } else {
+      EngineOptions run_options = engine_options;
+      run_options.file_stem = plan.file_stem;
+      run_options.keep_samples = false;
+      run_options.sink = verdict.get();
+      Engine engine(plan.scenario, run_options);
+      DebugSession debug(engine, options.debug, run_options);
+      result = engine.Run();
+      debug.Report(result);
     }
-    EngineOptions run_options = engine_options;
-    run_options.file_stem = plan.file_stem;
-    Engine engine(plan.scenario, run_options);
-    DebugSession debug(engine, options.debug, run_options);
-    RunResult result = engine.Run();
-    debug.Report(result);
+    result.live_sink = std::move(verdict);
     return result;
   };
   const std::vector<RunOutcome> outcomes = RunAll(plans, options.jobs, run_one);
@@ -226,6 +248,10 @@ int RunScenario(const RunOptions& options) {
     } else {
       std::fprintf(stderr, "cosim: --plot: %s\n", plotted.message.c_str());
     }
+  }
+  if (const int signal_number = StopSignal()) {
+    std::printf("verdict         interrupted by signal %d (exit %d)\n", signal_number, 128 + signal_number);
+    return 128 + signal_number;
   }
   const int code = CombinedExitCode(set);
   std::printf("verdict         %s (exit %d)\n",

@@ -38,7 +38,11 @@ void AtomicFile::Commit() {
   }
   std::error_code ec;
   std::filesystem::rename(partial_, path_, ec);
-  if (ec) throw std::runtime_error(path_.string() + ": cannot rename from " + partial_.string() + " (" + ec.message() + ")");
+  if (ec) {
+    std::error_code ignored;
+    std::filesystem::remove(partial_, ignored);
+    throw std::runtime_error(path_.string() + ": cannot rename from " + partial_.string() + " (" + ec.message() + ")");
+  }
 }
 
 }  // namespace cosim

@@ -70,6 +70,7 @@ std::string_view OutcomeName(Outcome outcome) noexcept {
     case Outcome::kWatchdogReset: return "watchdog_reset";
     case Outcome::kWallClockLimit: return "wall_clock_limit";
     case Outcome::kEmulatorError: return "emulator_error";
+    case Outcome::kInterrupted: return "interrupted";
   }
   return "unknown";
 }
@@ -196,9 +197,6 @@ RunResult Engine::Run() {
   serial_->Attach();
   for (EngineHook* hook : hooks_) hook->OnAttach(*this);
   OpenRecording();
-  if (options_.keep_samples) {
-    result_.samples.reserve(std::size_t(end_.count / sample_period_.count) + 2);
-  }
 
   normal_run_ = avr->run;
   if (options_.plan_ahead_quanta == 0) throw std::invalid_argument("plan_ahead_quanta must be > 0");
@@ -249,6 +247,14 @@ RunResult Engine::Run() {
            "the run took more than " + std::to_string(scenario_.wall_clock_limit_s) + " s of wall-clock time",
            SiteHere(Cycles{avr->cycle}));
       break;
+    }
+    ForwardSerial();
+    if (options_.stop_requested) {
+      if (const int signal_number = options_.stop_requested()) {
+        result_.stop_signal = signal_number;
+        Stop(Outcome::kInterrupted, "stopped by signal " + std::to_string(signal_number), std::nullopt);
+        break;
+      }
     }
     if (options_.realtime) Pace(step_start_, wall_s);
     for (EngineHook* hook : hooks_) hook->OnYield(*this, step_start_);
@@ -515,6 +521,13 @@ void Engine::TakeSample(Cycles now) {
 
   if (csv_) csv_->Add(sample);
   if (options_.keep_samples) result_.samples.push_back(sample);
+  if (options_.sink != nullptr) options_.sink->OnSample(sample);
+}
+
+void Engine::ForwardSerial() {
+  if (options_.sink == nullptr) return;
+  const auto& bytes = serial_->from_firmware();
+  for (; serial_forwarded_ < bytes.size(); ++serial_forwarded_) options_.sink->OnSerialFromFirmware(bytes[serial_forwarded_]);
 }
 
 void Engine::Stop(Outcome outcome, std::string detail, std::optional<FirmwareSite> site) noexcept {
@@ -824,8 +837,11 @@ void Engine::OpenRecording() {
 }
 
 void Engine::FinishRecording(RunResult& result) {
-  result.serial_from_firmware = serial_->from_firmware();
-  result.serial_to_firmware = serial_->to_firmware();
+  ForwardSerial();
+  if (options_.keep_samples) {
+    result.serial_from_firmware = serial_->from_firmware();
+    result.serial_to_firmware = serial_->to_firmware();
+  }
   if (options_.out_dir.empty()) return;
   const auto base = options_.out_dir / options_.file_stem;
   if (csv_) {
@@ -839,7 +855,7 @@ void Engine::FinishRecording(RunResult& result) {
   }
   if (scenario_.recording.serial_log) {
     result.serial_log_path = base.string() + ".serial.log";
-    WriteSerialLog(result.serial_log_path, result.serial_from_firmware, result.serial_to_firmware, f_cpu_hz_);
+    WriteSerialLog(result.serial_log_path, serial_->from_firmware(), serial_->to_firmware(), f_cpu_hz_);
   }
 }
 

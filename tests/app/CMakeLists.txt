@@ -101,3 +101,43 @@ add_test(NAME cli.missing_scenario_exits_2
          COMMAND ${CMAKE_COMMAND} -DCOSIM=$<TARGET_FILE:cosim> -DSCENARIO=${_data}/no_such_file.yaml
                  -DOUT=${_out}/missing -DEXPECT_RC=2 "-DEXPECT_OUTPUT=scenario: File does not exist: ${_data}/no_such_file.yaml"
                  -P ${_check})
+
+# Bounded memory: an hour at 100 us samples (36 million) in a 1 GB address
+# space. The verdict reads the samples as they are made; keeping them took
+# 272 B each (bad_alloc).
+add_test(NAME cli.long_run_in_bounded_memory
+         COMMAND sh -c "ulimit -v 1048576 && exec \"$0\" run \"$1\" --out \"$2\" --quiet"
+                 $<TARGET_FILE:cosim> ${_data}/long_model_run.yaml ${_out}/long_model_run)
+set_tests_properties(cli.long_run_in_bounded_memory PROPERTIES TIMEOUT 600)
+
+# SIGINT/SIGTERM: the run stops at its next sync point with every file
+# complete, JSON and JUnit say `interrupted`, exit 128 + the signal.
+set(_interrupt "${CMAKE_CURRENT_SOURCE_DIR}/check_interrupt.sh")
+add_test(NAME cli.sigint_stops_a_model_run
+         COMMAND sh ${_interrupt} $<TARGET_FILE:cosim> ${_data}/interruptible_model_run.yaml
+                 ${_out}/interrupt_model INT 130)
+add_test(NAME cli.sigterm_stops_a_firmware_run
+         COMMAND sh ${_interrupt} $<TARGET_FILE:cosim> ${_data}/interruptible_firmware_run.yaml
+                 ${_out}/interrupt_firmware TERM 143)
+add_test(NAME cli.sigterm_stops_every_sweep_run
+         COMMAND sh ${_interrupt} $<TARGET_FILE:cosim> ${_data}/interruptible_sweep.yaml
+                 ${_out}/interrupt_sweep TERM 143 --jobs 3)
+set_tests_properties(cli.sigint_stops_a_model_run cli.sigterm_stops_a_firmware_run cli.sigterm_stops_every_sweep_run
+                     PROPERTIES TIMEOUT 120)
+
+# A report path that cannot be renamed into (an existing directory): exit 2
+# and no <dir>.partial beside it.
+file(MAKE_DIRECTORY ${_out}/junit_is_a_directory)
+add_test(NAME cli.junit_on_a_directory_leaves_no_partial
+         COMMAND ${CMAKE_COMMAND} -DCOSIM=$<TARGET_FILE:cosim> -DSCENARIO=${_scenarios}/paper/series_cascade_falls.yaml
+                 -DOUT=${_out}/junit_on_directory -DEXPECT_RC=2 "-DARGS=--junit;${_out}/junit_is_a_directory"
+                 -DEXPECT_NO_FILE=${_out}/junit_is_a_directory.partial -P ${_check})
+
+# Stale outputs: a VCD and an ISR profile from an earlier run with other
+# flags, and a partial CSV from a killed one, are gone after the next run.
+add_test(NAME cli.stale_outputs_are_removed
+         COMMAND ${CMAKE_COMMAND} -DCOSIM=$<TARGET_FILE:cosim>
+                 -DSCENARIO=${_scenarios}/firmware/release_table3_gains.yaml -DOUT=${_out}/stale_outputs
+                 "-DARGS1=--duration;0.2;--vcd;--profile" "-DARGS2=--duration;0.2"
+                 "-DSTALE=release_table3_gains.vcd;release_table3_gains.profile.json"
+                 -DFRESH=release_table3_gains.csv -P ${CMAKE_CURRENT_SOURCE_DIR}/check_stale.cmake)

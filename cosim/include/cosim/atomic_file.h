@@ -17,7 +17,8 @@ class AtomicFile {
 
   std::FILE* get() const noexcept { return file_; }
   void Write(const char* data, std::size_t size) noexcept { std::fwrite(data, 1, size, file_); }
-  // Closes and renames; throws std::runtime_error if a write failed.
+  // Closes and renames; throws std::runtime_error if a write or the rename
+  // failed (the partial file is then removed too).
   void Commit();
   const std::filesystem::path& path() const noexcept { return path_; }
 

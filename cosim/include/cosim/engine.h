@@ -46,6 +46,7 @@
 #include "cosim/motor_driver.h"
 #include "cosim/plant_config.h"
 #include "cosim/quadrature_encoder.h"
+#include "cosim/recording_sink.h"
 #include "cosim/run_result.h"
 #include "cosim/scenario.h"
 #include "cosim/serial_port.h"
@@ -102,12 +103,18 @@ struct EngineOptions {
   // A sample with no encoder edge in the last this many cycles is "settled":
   // the firmware's counter must then equal the count sent (the ISR has run).
   std::uint64_t encoder_settle_cycles = 1000;
-  bool keep_samples = true;  // RunResult::samples
+  bool keep_samples = true;  // RunResult::samples and serial bytes (memory grows with the run)
+  // Sees every sample and every byte the firmware sends as the run goes
+  // (recording_sink.h); not owned.
+  RecordingSink* sink = nullptr;
   // How far the plant is planned ahead of the CPU when nothing else is due
   // [quanta]. Longer: fewer wakes; shorter: less work thrown away when the
   // pins change. Outputs depend on it only through the RK4 sub-steps' ends.
   std::uint32_t plan_ahead_quanta = 128;
   std::function<void(const Progress&)> on_progress;  // about once per wall second
+  // Polled where the engine yields: nonzero (the signal's number) ends the
+  // run there with outcome kInterrupted, its files complete.
+  std::function<int()> stop_requested;
 };
 
 class Engine final : private StepTarget, private SonarEchoSource {
@@ -168,6 +175,7 @@ class Engine final : private StepTarget, private SonarEchoSource {
   void OpenRecording();
   void FinishRecording(RunResult& result);
   void Pace(Cycles now, double wall_s);
+  void ForwardSerial();
   bool HaltedByHook();
 
   Scenario scenario_;
@@ -228,6 +236,7 @@ class Engine final : private StepTarget, private SonarEchoSource {
   void (*normal_run_)(avr_t*) = nullptr;
   std::size_t log_seen_ = 0;
   double halted_wall_s_ = 0.0;  // spent in OnCpuHalted (a debugger holding the CPU)
+  std::size_t serial_forwarded_ = 0;  // bytes from the firmware given to the sink
 
   // The hand and the fall.
   bool holding_ = false;

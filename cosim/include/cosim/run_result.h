@@ -3,6 +3,7 @@
 // about a firmware fault is an exception.
 #include <cstdint>
 #include <filesystem>
+#include <memory>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -14,6 +15,8 @@
 
 namespace cosim {
 
+class RecordingSink;
+
 enum class Outcome {
   kCompleted,       // reached the end time
   kFell,            // the pendulum fell (see EngineOptions::fall_angle_rad)
@@ -22,9 +25,11 @@ enum class Outcome {
   kWatchdogReset,   // the watchdog reset the MCU (and the run stops on it)
   kWallClockLimit,  // the run took longer than wall_clock_limit_s
   kEmulatorError,   // simavr reported something it does not model (the result would be wrong)
+  kInterrupted,     // SIGINT/SIGTERM stopped it (EngineOptions::stop_requested)
 };
 
-// "completed", "fell", "crashed", "hung", "watchdog_reset", "wall_clock_limit", "emulator_error".
+// "completed", "fell", "crashed", "hung", "watchdog_reset", "wall_clock_limit", "emulator_error",
+// "interrupted".
 std::string_view OutcomeName(Outcome outcome) noexcept;
 
 // Where something happened in the firmware.
@@ -52,6 +57,7 @@ struct RunResult {
   Outcome outcome = Outcome::kCompleted;
   std::string detail;                // one line: what happened
   std::optional<FirmwareSite> site;  // where, for firmware faults
+  int stop_signal = 0;               // kInterrupted: the signal's number
   Cycles simulated{0};
   double simulated_s = 0.0;
   double wall_s = 0.0;
@@ -83,11 +89,13 @@ struct RunResult {
   std::vector<std::string> step_notes;
   std::vector<std::string> emulator_messages;  // simavr warnings/errors seen
 
-  // Recorded data (kept in memory for the verdict and the metrics).
+  // Recorded data, kept in memory only if asked (EngineOptions::keep_samples:
+  // tests); a run of `cosim run` hands it to live_sink as it is made instead.
   std::vector<std::string> firmware_columns;
   std::vector<Sample> samples;
   std::vector<SerialByte> serial_from_firmware;
   std::vector<SerialByte> serial_to_firmware;
+  std::shared_ptr<RecordingSink> live_sink;  // saw the samples and serial bytes as they were made
 
   // Files written (empty when not recording to disk).
   std::filesystem::path csv_path, vcd_path, serial_log_path;

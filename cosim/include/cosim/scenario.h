@@ -13,6 +13,11 @@
 
 namespace cosim {
 
+// The longest run a scenario (`duration`) or the command line (`--duration`)
+// may ask for: a run's memory does not grow with it (the verdict reads the
+// recording as it is made), its files do.
+inline constexpr double kMaxDuration_s = 24.0 * 3600.0;
+
 // An MCU pin, as the scenario names it (Arduino Mega pin number) resolved
 // to its port and bit.
 struct PinRef {

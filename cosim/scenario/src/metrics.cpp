@@ -11,129 +11,218 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 
 double Sign(double v) { return v > 0.0 ? 1.0 : (v < 0.0 ? -1.0 : 0.0); }
 
-// First time the step-normalised progress (y - y0) / (r - y0) reaches `level`,
-// interpolated; +inf if never.
-double FirstReach(std::span<const double> t, std::span<const double> y, Step step, double level) {
-  const double delta = step.reference - step.initial;
-  auto progress = [&](std::size_t i) { return (y[i] - step.initial) / delta; };
-  for (std::size_t i = 0; i < y.size(); ++i) {
-    if (progress(i) < level) continue;
-    if (i == 0) return t[0];
-    const double p0 = progress(i - 1);
-    const double p1 = progress(i);
-    const double f = (level - p0) / (p1 - p0);
-    return t[i - 1] + f * (t[i] - t[i - 1]);
-  }
-  return kInf;
-}
-
 }  // namespace
 
-double OvershootPercent(std::span<const double> y, Step step) {
-  const double delta = step.reference - step.initial;
-  if (delta == 0.0 || y.empty()) return 0.0;
-  double beyond = 0.0;
-  for (double v : y) beyond = std::max(beyond, (v - step.reference) * Sign(delta));
-  return 100.0 * beyond / std::abs(delta);
+void OvershootMeter::Add(double y) noexcept {
+  any_ = true;
+  beyond_ = std::max(beyond_, (y - step_.reference) * Sign(step_.reference - step_.initial));
 }
 
-double Undershoot(std::span<const double> y, Step step) {
-  const double delta = step.reference - step.initial;
-  if (delta == 0.0) return 0.0;
-  double back = 0.0;
-  for (double v : y) back = std::max(back, (step.initial - v) * Sign(delta));
-  return back;
+double OvershootMeter::value() const noexcept {
+  const double delta = step_.reference - step_.initial;
+  if (delta == 0.0 || !any_) return 0.0;
+  return 100.0 * beyond_ / std::abs(delta);
 }
 
-double RiseTime_s(std::span<const double> t, std::span<const double> y, Step step) {
-  if (step.reference == step.initial) return 0.0;
-  const double t10 = FirstReach(t, y, step, 0.1);
-  const double t90 = FirstReach(t, y, step, 0.9);
-  if (!std::isfinite(t90)) return kInf;
-  return t90 - t10;
+void UndershootMeter::Add(double y) noexcept {
+  back_ = std::max(back_, (step_.initial - y) * Sign(step_.reference - step_.initial));
 }
 
-double SettlingTime_s(std::span<const double> t, std::span<const double> y, Step step, double band_fraction) {
-  if (y.empty()) return kInf;
-  double scale = std::abs(step.reference - step.initial);
-  if (scale == 0.0) {
-    for (double v : y) scale = std::max(scale, std::abs(v - step.reference));
+double UndershootMeter::value() const noexcept { return step_.reference == step_.initial ? 0.0 : back_; }
+
+void ReachMeter::Add(double t, double y) noexcept {
+  if (reached_) return;
+  const double progress = (y - step_.initial) / (step_.reference - step_.initial);
+  if (!(progress < level_)) {
+    reached_ = true;
+    if (!any_) {
+      time_s_ = t;
+    } else {
+      const double f = (level_ - last_progress_) / (progress - last_progress_);
+      time_s_ = last_t_ + f * (t - last_t_);
+    }
   }
-  const double band = band_fraction * scale;
-  if (std::abs(y.back() - step.reference) > band) return kInf;
-  for (std::size_t i = y.size(); i-- > 0;) {
-    if (std::abs(y[i] - step.reference) <= band) continue;
-    // Sample i is the last outside the band: interpolate the band crossing
-    // between it and the next (inside) sample.
-    const double e0 = std::abs(y[i] - step.reference);
-    const double e1 = std::abs(y[i + 1] - step.reference);
-    const double f = e0 == e1 ? 1.0 : (e0 - band) / (e0 - e1);
-    return t[i] + f * (t[i + 1] - t[i]) - t.front();
-  }
-  return 0.0;
+  any_ = true;
+  last_t_ = t;
+  last_progress_ = progress;
 }
 
-double SteadyStateError(std::span<const double> t, std::span<const double> y, double reference, double tail_s) {
-  if (y.empty()) return kInf;
-  const double start = t.back() - tail_s;
+void RiseTimeMeter::Add(double t, double y) noexcept {
+  at10_.Add(t, y);
+  at90_.Add(t, y);
+}
+
+double RiseTimeMeter::value() const noexcept {
+  if (step_.reference == step_.initial) return 0.0;
+  if (!std::isfinite(at90_.time_s())) return kInf;
+  return at90_.time_s() - at10_.time_s();
+}
+
+void SettlingMeter::Add(double t, double y) noexcept {
+  if (count_++ == 0) {
+    first_t_ = t;
+    scale_ = std::abs(step_.reference - step_.initial);
+  }
+  const double error = std::abs(y - step_.reference);
+  if (step_.reference == step_.initial) scale_ = std::max(scale_, error);
+  if (next_pending_) {
+    next_pending_ = false;
+    next_t_ = t;
+    next_error_ = error;
+  }
+  if (!(error <= Band())) {
+    outside_found_ = next_pending_ = true;
+    outside_t_ = t;
+    outside_error_ = error;
+  }
+  last_error_ = error;
+}
+
+double SettlingMeter::value() const noexcept {
+  if (count_ == 0) return kInf;
+  const double band = Band();
+  if (last_error_ > band) return kInf;
+  if (!outside_found_) return 0.0;
+  // The band crossing between the last sample outside and the next (inside) one.
+  const double e0 = outside_error_;
+  const double e1 = next_error_;
+  const double f = e0 == e1 ? 1.0 : (e0 - band) / (e0 - e1);
+  return outside_t_ + f * (next_t_ - outside_t_) - first_t_;
+}
+
+void SteadyStateMeter::Add(double t, double y) {
+  // Anything older than tail_s before this sample is older than it before the last.
+  while (!tail_.empty() && tail_.front().first < t - tail_s_) tail_.pop_front();
+  tail_.emplace_back(t, y);
+}
+
+double SteadyStateMeter::value() const noexcept {
+  if (tail_.empty()) return kInf;
+  const double start = tail_.back().first - tail_s_;
   double sum = 0.0;
   std::size_t n = 0;
-  for (std::size_t i = 0; i < y.size(); ++i) {
-    if (t[i] < start) continue;
-    sum += y[i];
+  for (const auto& [t, y] : tail_) {
+    if (t < start) continue;
+    sum += y;
     ++n;
   }
-  return std::abs(reference - sum / double(n));
+  return std::abs(reference_ - sum / double(n));
 }
 
-double PeakAbs(std::span<const double> y) {
-  double peak = 0.0;
-  for (double v : y) peak = std::max(peak, std::abs(v));
-  return peak;
-}
+void PeakMeter::Add(double y) noexcept { peak_ = std::max(peak_, std::abs(y)); }
 
-double MaxTravel(std::span<const double> y) {
-  if (y.empty()) return 0.0;
-  double travel = 0.0;
-  for (double v : y) travel = std::max(travel, std::abs(v - y.front()));
-  return travel;
-}
-
-double TimeToFall_s(std::span<const double> t, std::span<const double> theta_rad, double fall_angle_rad) {
-  for (std::size_t i = 0; i < theta_rad.size(); ++i) {
-    if (std::abs(theta_rad[i]) < fall_angle_rad) continue;
-    if (i == 0) return 0.0;
-    const double a0 = std::abs(theta_rad[i - 1]);
-    const double a1 = std::abs(theta_rad[i]);
-    const double f = (fall_angle_rad - a0) / (a1 - a0);
-    return t[i - 1] + f * (t[i] - t[i - 1]) - t.front();
+void TravelMeter::Add(double y) noexcept {
+  if (!any_) {
+    any_ = true;
+    first_ = y;
   }
-  return kInf;
+  travel_ = std::max(travel_, std::abs(y - first_));
 }
 
-double ControlEffort_n_s(std::span<const double> t, std::span<const double> force_n) {
-  double impulse = 0.0;
-  for (std::size_t i = 1; i < force_n.size(); ++i) {
-    const double a = force_n[i - 1];
-    const double b = force_n[i];
-    const double dt = t[i] - t[i - 1];
+void FallMeter::Add(double t, double theta_rad) noexcept {
+  const double a = std::abs(theta_rad);
+  if (!any_) first_t_ = t;
+  if (!fell_ && !(a < fall_angle_rad_)) {
+    fell_ = true;
+    if (!any_) {
+      fell_s_ = 0.0;
+    } else {
+      const double f = (fall_angle_rad_ - last_abs_) / (a - last_abs_);
+      fell_s_ = last_t_ + f * (t - last_t_) - first_t_;
+    }
+  }
+  any_ = true;
+  last_t_ = t;
+  last_abs_ = a;
+}
+
+double FallMeter::value() const noexcept { return fell_ ? fell_s_ : kInf; }
+
+void EffortMeter::Add(double t, double force_n) noexcept {
+  if (any_) {
+    const double a = last_f_;
+    const double b = force_n;
+    const double dt = t - last_t_;
     if (a * b >= 0.0) {
-      impulse += 0.5 * (std::abs(a) + std::abs(b)) * dt;
+      impulse_ += 0.5 * (std::abs(a) + std::abs(b)) * dt;
     } else {
       // |F| of a linear segment through zero: two triangles.
       const double f = std::abs(a) / (std::abs(a) + std::abs(b));
-      impulse += 0.5 * std::abs(a) * f * dt + 0.5 * std::abs(b) * (1.0 - f) * dt;
+      impulse_ += 0.5 * std::abs(a) * f * dt + 0.5 * std::abs(b) * (1.0 - f) * dt;
     }
   }
-  return impulse;
+  any_ = true;
+  last_t_ = t;
+  last_f_ = force_n;
+}
+
+void SaturationMeter::Add(double t, double force_n) noexcept {
+  if (any_ && std::abs(last_f_) >= 0.999 * limit_n_) total_ += t - last_t_;
+  any_ = true;
+  last_t_ = t;
+  last_f_ = force_n;
+}
+
+// The span forms.
+
+double OvershootPercent(std::span<const double> y, Step step) {
+  OvershootMeter m(step);
+  for (double v : y) m.Add(v);
+  return m.value();
+}
+
+double Undershoot(std::span<const double> y, Step step) {
+  UndershootMeter m(step);
+  for (double v : y) m.Add(v);
+  return m.value();
+}
+
+double RiseTime_s(std::span<const double> t, std::span<const double> y, Step step) {
+  RiseTimeMeter m(step);
+  for (std::size_t i = 0; i < y.size(); ++i) m.Add(t[i], y[i]);
+  return m.value();
+}
+
+double SettlingTime_s(std::span<const double> t, std::span<const double> y, Step step, double band_fraction) {
+  SettlingMeter m(step, band_fraction);
+  for (std::size_t i = 0; i < y.size(); ++i) m.Add(t[i], y[i]);
+  return m.value();
+}
+
+double SteadyStateError(std::span<const double> t, std::span<const double> y, double reference, double tail_s) {
+  SteadyStateMeter m(reference, tail_s);
+  for (std::size_t i = 0; i < y.size(); ++i) m.Add(t[i], y[i]);
+  return m.value();
+}
+
+double PeakAbs(std::span<const double> y) {
+  PeakMeter m;
+  for (double v : y) m.Add(v);
+  return m.value();
+}
+
+double MaxTravel(std::span<const double> y) {
+  TravelMeter m;
+  for (double v : y) m.Add(v);
+  return m.value();
+}
+
+double TimeToFall_s(std::span<const double> t, std::span<const double> theta_rad, double fall_angle_rad) {
+  FallMeter m(fall_angle_rad);
+  for (std::size_t i = 0; i < theta_rad.size(); ++i) m.Add(t[i], theta_rad[i]);
+  return m.value();
+}
+
+double ControlEffort_n_s(std::span<const double> t, std::span<const double> force_n) {
+  EffortMeter m;
+  for (std::size_t i = 0; i < force_n.size(); ++i) m.Add(t[i], force_n[i]);
+  return m.value();
 }
 
 double SaturationTime_s(std::span<const double> t, std::span<const double> force_n, double limit_n) {
-  double total = 0.0;
-  for (std::size_t i = 0; i + 1 < force_n.size(); ++i) {
-    if (std::abs(force_n[i]) >= 0.999 * limit_n) total += t[i + 1] - t[i];
-  }
-  return total;
+  SaturationMeter m(limit_n);
+  for (std::size_t i = 0; i < force_n.size(); ++i) m.Add(t[i], force_n[i]);
+  return m.value();
 }
 
 }  // namespace cosim::metrics

@@ -54,6 +54,8 @@ class MilRun final : private StepTarget {
     result_.firmware_columns = {"setpoint_m"};
     held_force_n_ = Force(y_);
     std::uint64_t last_step = total_steps_;
+    const std::uint64_t poll_every = std::max<std::uint64_t>(1, std::uint64_t(1e-3 / h_s_));
+    int stop_signal = 0;
     for (std::uint64_t k = 0;; ++k) {
       const Cycles now{k * step_.count};
       sequencer.Poll(now, *this, result_.step_notes);
@@ -64,6 +66,10 @@ class MilRun final : private StepTarget {
       const bool stop = options_.stop_on_fall && !fell_before && result_.fell_at_s.has_value();
       if (k % sample_every_ == 0 || stop) Record(now);
       if (k == total_steps_ || stop) {
+        last_step = k;
+        break;
+      }
+      if (options_.stop_requested && k % poll_every == 0 && (stop_signal = options_.stop_requested()) != 0) {
         last_step = k;
         break;
       }
@@ -81,7 +87,11 @@ class MilRun final : private StepTarget {
       result_.outcome = Outcome::kFell;
       result_.detail = "the pendulum fell at " + std::to_string(*result_.fell_at_s) + " s";
     }
-    if (!options_.keep_samples) result_.samples.clear();
+    if (stop_signal != 0) {
+      result_.outcome = Outcome::kInterrupted;
+      result_.stop_signal = stop_signal;
+      result_.detail = "stopped by signal " + std::to_string(stop_signal);
+    }
     return std::move(result_);
   }
 
@@ -148,7 +158,8 @@ class MilRun final : private StepTarget {
   void Record(Cycles now) {
     const Sample s = MakeSample(now);
     if (csv_) csv_->Add(s);
-    result_.samples.push_back(s);
+    if (options_.keep_samples) result_.samples.push_back(s);
+    if (options_.sink != nullptr) options_.sink->OnSample(s);
     last_sample_ = s;
   }
 

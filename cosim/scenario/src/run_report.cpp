@@ -120,6 +120,9 @@ RunReport MakeRunReport(const Scenario& scenario, const RunResult& run, std::str
 int CombinedExitCode(const RunSet& set) {
   int code = Failures(set.trends) > 0 ? 1 : 0;
   for (const RunReport& r : set.runs) {
+    if (r.exit_code > 128) return r.exit_code;  // interrupted: the command stops for it
+  }
+  for (const RunReport& r : set.runs) {
     if (r.exit_code == 3) return 3;
     if (r.exit_code != 0) code = r.exit_code;
   }

@@ -375,7 +375,7 @@ Scenario ReadScenario(const YAML::Node& root, const std::filesystem::path& file,
 
   detail::LoadFacts facts;
   facts.duration_s = detail::ReadQuantity(ctx, top.Require("duration", "a time, e.g. `10 s`"), "duration",
-                                          Dimension::kTime, 0.0, 24.0 * 3600.0, true);
+                                          Dimension::kTime, 0.0, kMaxDuration_s, true);
   s.duration_s = facts.duration_s;
 
   const std::string controller = top.Has("controller")

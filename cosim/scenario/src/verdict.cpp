@@ -3,6 +3,7 @@
 #include <cmath>
 #include <cstdio>
 #include <limits>
+#include <memory>
 #include <numbers>
 #include <regex>
 
@@ -23,26 +24,8 @@ std::string Number(double v) {
   return buffer;
 }
 
-// One column of the samples inside [from, to].
-struct Window {
-  std::vector<double> t, x, theta_rad, force, duty;
-  bool cut_short = false;  // the run ended before the window did
-};
-
-Window Extract(const RunResult& run, double from_s, std::optional<double> to_s) {
-  Window w;
-  for (const Sample& s : run.samples) {
-    const double t = s[kColTime_s];
-    if (t < from_s - 1e-12 || (to_s && t > *to_s + 1e-12)) continue;
-    w.t.push_back(t);
-    w.x.push_back(s[kColCartPosition_m]);
-    w.theta_rad.push_back(s[kColTheta_deg] / kDegPerRad);
-    w.force.push_back(s[kColForce_n]);
-    w.duty.push_back(s[kColDuty]);
-  }
-  const double end_s = run.samples.empty() ? 0.0 : run.samples.back()[kColTime_s];
-  w.cut_short = to_s && end_s + 1e-9 < *to_s;
-  return w;
+bool InWindow(double t, double from_s, const std::optional<double>& to_s) {
+  return !(t < from_s - 1e-12 || (to_s && t > *to_s + 1e-12));
 }
 
 // The reference a step metric measures against: the expectation's own, or
@@ -75,26 +58,73 @@ struct ActuatorLimit {
   bool by_duty;
   double force_limit_n;
 };
-MetricOut ComputeMetric(const std::string& name, const Window& w, double reference, ActuatorLimit limit) {
-  if (w.t.empty()) return {std::numeric_limits<double>::quiet_NaN(), ""};
-  const metrics::Step step{w.x.front(), reference};
-  if (name == "overshoot") return {metrics::OvershootPercent(w.x, step), "%"};
-  if (name == "undershoot") return {metrics::Undershoot(w.x, step), "m"};
-  if (name == "rise_time") return {metrics::RiseTime_s(w.t, w.x, step), "s"};
-  if (name == "settling_time") return {metrics::SettlingTime_s(w.t, w.x, step), "s"};
-  if (name == "steady_state_error") return {metrics::SteadyStateError(w.t, w.x, reference), "m"};
-  if (name == "peak_angle") return {metrics::PeakAbs(w.theta_rad) * kDegPerRad, "deg"};
-  if (name == "peak_force") return {metrics::PeakAbs(w.force), "N"};
-  if (name == "max_cart_travel") return {metrics::MaxTravel(w.x), "m"};
-  if (name == "time_to_fall") return {metrics::TimeToFall_s(w.t, w.theta_rad), "s"};
-  if (name == "control_effort") return {metrics::ControlEffort_n_s(w.t, w.force), "N s"};
-  if (name == "saturation_time") {
-    return {limit.by_duty ? metrics::SaturationTime_s(w.t, w.duty, 1.0)
-                          : metrics::SaturationTime_s(w.t, w.force, limit.force_limit_n),
-            "s"};
+
+}  // namespace
+
+// Every metric over one window, fed its samples in order.
+class WindowMeters {
+ public:
+  WindowMeters(double start_position_m, double reference, ActuatorLimit limit)
+      : reference_(reference),
+        limit_(limit),
+        overshoot_({start_position_m, reference}),
+        undershoot_({start_position_m, reference}),
+        rise_({start_position_m, reference}),
+        settling_({start_position_m, reference}),
+        steady_(reference),
+        saturation_(limit.by_duty ? 1.0 : limit.force_limit_n) {}
+
+  void Add(const Sample& s) {
+    const double t = s[kColTime_s];
+    const double x = s[kColCartPosition_m];
+    const double theta_rad = s[kColTheta_deg] / kDegPerRad;
+    const double force = s[kColForce_n];
+    overshoot_.Add(x);
+    undershoot_.Add(x);
+    rise_.Add(t, x);
+    settling_.Add(t, x);
+    steady_.Add(t, x);
+    angle_.Add(theta_rad);
+    force_.Add(force);
+    travel_.Add(x);
+    fall_.Add(t, theta_rad);
+    effort_.Add(t, force);
+    saturation_.Add(t, limit_.by_duty ? s[kColDuty] : force);
   }
-  return {std::numeric_limits<double>::quiet_NaN(), ""};
-}
+
+  double reference() const noexcept { return reference_; }
+
+  MetricOut Value(const std::string& name) const {
+    if (name == "overshoot") return {overshoot_.value(), "%"};
+    if (name == "undershoot") return {undershoot_.value(), "m"};
+    if (name == "rise_time") return {rise_.value(), "s"};
+    if (name == "settling_time") return {settling_.value(), "s"};
+    if (name == "steady_state_error") return {steady_.value(), "m"};
+    if (name == "peak_angle") return {angle_.value() * kDegPerRad, "deg"};
+    if (name == "peak_force") return {force_.value(), "N"};
+    if (name == "max_cart_travel") return {travel_.value(), "m"};
+    if (name == "time_to_fall") return {fall_.value(), "s"};
+    if (name == "control_effort") return {effort_.value(), "N s"};
+    if (name == "saturation_time") return {saturation_.value(), "s"};
+    return {std::numeric_limits<double>::quiet_NaN(), ""};
+  }
+
+ private:
+  double reference_;
+  ActuatorLimit limit_;
+  metrics::OvershootMeter overshoot_;
+  metrics::UndershootMeter undershoot_;
+  metrics::RiseTimeMeter rise_;
+  metrics::SettlingMeter settling_;
+  metrics::SteadyStateMeter steady_;
+  metrics::PeakMeter angle_, force_;
+  metrics::TravelMeter travel_;
+  metrics::FallMeter fall_;
+  metrics::EffortMeter effort_;
+  metrics::SaturationMeter saturation_;
+};
+
+namespace {
 
 // The threshold of a metric expectation in the metric's display unit.
 double DisplayThreshold(const std::string& metric, double si_value) {
@@ -115,82 +145,6 @@ bool Compare(double v, const std::string& op, double threshold) {
 ActuatorLimit LimitOf(const Scenario& s) {
   const bool model = s.controller == Scenario::Controller::kModel;
   return {!model, model ? s.model.force_limit_n : 0.0};
-}
-
-// The time the pendulum was last let go: the end of the last run of samples
-// with `held` set; 0 if never held.
-double LastRelease_s(const RunResult& run) {
-  double release = 0.0;
-  for (std::size_t i = 1; i < run.samples.size(); ++i) {
-    if (run.samples[i - 1][kColHeld] != 0.0 && run.samples[i][kColHeld] == 0.0) release = run.samples[i][kColTime_s];
-  }
-  return release;
-}
-
-ExpectationResult Bound(const Expectation& e, const RunResult& run) {
-  ExpectationResult r;
-  const auto column = FindSampleColumn(e.condition.signal);
-  std::size_t checked = 0;
-  double worst = 0.0;
-  for (const Sample& s : run.samples) {
-    const double t = s[kColTime_s];
-    if (t < e.from_s - 1e-12 || (e.to_s && t > *e.to_s + 1e-12)) continue;
-    const double v = column ? s[*column] : std::numeric_limits<double>::quiet_NaN();
-    ++checked;
-    worst = std::max(worst, std::abs(v));
-    if (!Compare(v, e.condition.op, e.condition.value)) {
-      r.message = e.condition.signal + " = " + Number(v) + " at " + Number(t) + " s, expected " + e.condition.op + " " +
-                  Number(e.condition.value);
-      r.measured = v;
-      return r;
-    }
-  }
-  if (checked == 0) {
-    r.message = "no samples in the window (the run ended at " +
-                Number(run.samples.empty() ? 0.0 : run.samples.back()[kColTime_s]) + " s)";
-    return r;
-  }
-  r.passed = true;
-  r.measured = worst;
-  r.message = "held at all " + std::to_string(checked) + " samples (max |" + e.condition.signal + "| " + Number(worst) + ")";
-  return r;
-}
-
-ExpectationResult Metric(const Scenario& scenario, const Expectation& e, const RunResult& run) {
-  ExpectationResult r;
-  const Window w = Extract(run, e.from_s, e.to_s);
-  if (w.t.empty()) {
-    r.message = "no samples in the window";
-    return r;
-  }
-  const double reference = ReferenceAt(scenario, &e, e.from_s, w.x.front());
-  const MetricOut m = ComputeMetric(e.metric, w, reference, LimitOf(scenario));
-  const double threshold = DisplayThreshold(e.metric, e.condition.value);
-  r.measured = m.value;
-  r.unit = m.unit;
-  r.passed = Compare(m.value, e.condition.op, threshold);
-  r.message = e.metric + " " + Number(m.value) + " " + m.unit + ", expected " + e.condition.op + " " + Number(threshold) +
-              " " + m.unit;
-  if (w.cut_short) r.message += " (the run ended before the window did)";
-  return r;
-}
-
-ExpectationResult Serial(const Expectation& e, const RunResult& run) {
-  ExpectationResult r;
-  const std::regex re(e.pattern, std::regex::ECMAScript);
-  for (const SerialLine& line : SplitLines(run.serial_from_firmware)) {
-    const double t = double(line.cycle.count) / kMegaCpuHz;
-    if (t < e.from_s - 1e-12 || (e.to_s && t > *e.to_s + 1e-12)) continue;
-    if (std::regex_search(line.text, re)) {
-      const bool want = e.kind == Expectation::Kind::kSerialSeen;
-      r.passed = want;
-      r.message = (want ? "seen at " : "seen, unwanted, at ") + Number(t) + " s: \"" + line.text + "\"";
-      return r;
-    }
-  }
-  r.passed = e.kind == Expectation::Kind::kSerialNotSeen;
-  r.message = std::string(r.passed ? "not seen, as expected" : "never seen") + " (/" + e.pattern + "/)";
-  return r;
 }
 
 ExpectationResult EncoderLoss(const RunResult& run) {
@@ -217,29 +171,161 @@ ExpectationResult EncoderLoss(const RunResult& run) {
 
 bool IsFirmwareFault(Outcome outcome) {
   return outcome == Outcome::kCrashed || outcome == Outcome::kHung || outcome == Outcome::kWallClockLimit ||
-         outcome == Outcome::kEmulatorError;
+         outcome == Outcome::kEmulatorError || outcome == Outcome::kInterrupted;
 }
 
-std::vector<ExpectationResult> EvaluateExpectations(const Scenario& scenario, const RunResult& run) {
-  std::vector<ExpectationResult> results;
-  for (const Expectation& e : scenario.expectations) {
+// One expectation's check, as far as the recording has come.
+struct VerdictBuilder::Check {
+  const Expectation* e;
+  std::optional<ExpectationResult> decided;  // a bound broken, a serial line matched
+  // Bounds.
+  std::optional<SampleColumn> column;
+  std::size_t checked = 0;
+  double worst = 0.0;
+  // Metrics.
+  std::optional<WindowMeters> window;
+  // Serial lines.
+  std::optional<std::regex> pattern;
+};
+
+VerdictBuilder::VerdictBuilder(const Scenario& scenario) : scenario_(scenario) {
+  for (const Expectation& e : scenario_.expectations) {
+    Check c{&e, {}, {}, 0, 0.0, {}, {}};
+    if (e.kind == Expectation::Kind::kBound) c.column = FindSampleColumn(e.condition.signal);
+    if (e.kind == Expectation::Kind::kSerialSeen || e.kind == Expectation::Kind::kSerialNotSeen) {
+      c.pattern.emplace(e.pattern, std::regex::ECMAScript);
+    }
+    checks_.push_back(std::move(c));
+  }
+}
+
+VerdictBuilder::~VerdictBuilder() = default;
+
+void VerdictBuilder::OnSample(const Sample& s) {
+  const double t = s[kColTime_s];
+  const bool held = s[kColHeld] != 0.0;
+  // The summary counts from the last release: a release starts it afresh.
+  if (samples_ > 0 && last_held_ && !held) {
+    summary_.reset();
+    summary_from_s_ = t;
+  }
+  ++samples_;
+  last_held_ = held;
+  end_s_ = t;
+  if (!summary_) {
+    const double x = s[kColCartPosition_m];
+    summary_ = std::make_unique<WindowMeters>(x, ReferenceAt(scenario_, nullptr, summary_from_s_, x), LimitOf(scenario_));
+  }
+  summary_->Add(s);
+
+  for (Check& c : checks_) {
+    const Expectation& e = *c.e;
+    if (c.decided || !InWindow(t, e.from_s, e.to_s)) continue;
+    if (e.kind == Expectation::Kind::kBound) {
+      const double v = c.column ? s[*c.column] : std::numeric_limits<double>::quiet_NaN();
+      ++c.checked;
+      c.worst = std::max(c.worst, std::abs(v));
+      if (!Compare(v, e.condition.op, e.condition.value)) {
+        ExpectationResult r;
+        r.message = e.condition.signal + " = " + Number(v) + " at " + Number(t) + " s, expected " + e.condition.op +
+                    " " + Number(e.condition.value);
+        r.measured = v;
+        c.decided = std::move(r);
+      }
+    } else if (e.kind == Expectation::Kind::kMetric) {
+      if (!c.window) {
+        const double x = s[kColCartPosition_m];
+        c.window.emplace(x, ReferenceAt(scenario_, &e, e.from_s, x), LimitOf(scenario_));
+      }
+      c.window->Add(s);
+    }
+  }
+}
+
+void VerdictBuilder::OnSerialFromFirmware(const SerialByte& b) {
+  if (!line_open_) {
+    line_cycle_ = b.cycle;
+    line_.clear();
+    line_open_ = true;
+  }
+  if (b.value != '\n') {
+    line_.push_back(char(b.value));
+    return;
+  }
+  if (!line_.empty() && line_.back() == '\r') line_.pop_back();
+  line_open_ = false;
+  OnSerialLine();
+}
+
+void VerdictBuilder::OnSerialLine() {
+  const double t = double(line_cycle_.count) / kMegaCpuHz;
+  for (Check& c : checks_) {
+    if (c.decided || !c.pattern || !InWindow(t, c.e->from_s, c.e->to_s)) continue;
+    if (!std::regex_search(line_, *c.pattern)) continue;
     ExpectationResult r;
-    switch (e.kind) {
-      case Expectation::Kind::kBound: r = Bound(e, run); break;
-      case Expectation::Kind::kMetric: r = Metric(scenario, e, run); break;
-      case Expectation::Kind::kSerialSeen:
-      case Expectation::Kind::kSerialNotSeen: r = Serial(e, run); break;
-      case Expectation::Kind::kNoEncoderLoss: r = EncoderLoss(run); break;
-      case Expectation::Kind::kNoWatchdogReset:
-        r.measured = double(run.watchdog_resets);
-        r.passed = run.watchdog_resets == 0;
-        r.message = std::to_string(run.watchdog_resets) + " watchdog resets";
-        break;
-      case Expectation::Kind::kOutcome: {
-        const std::string actual(OutcomeName(run.outcome));
-        r.passed = actual == e.outcome;
-        r.message = "outcome " + actual + (run.detail.empty() ? "" : " (" + run.detail + ")") + ", expected " + e.outcome;
-        break;
+    const bool want = c.e->kind == Expectation::Kind::kSerialSeen;
+    r.passed = want;
+    r.message = (want ? "seen at " : "seen, unwanted, at ") + Number(t) + " s: \"" + line_ + "\"";
+    c.decided = std::move(r);
+  }
+}
+
+std::vector<ExpectationResult> VerdictBuilder::Expectations(const RunResult& run) {
+  if (line_open_) {  // the last line, unterminated
+    line_open_ = false;
+    OnSerialLine();
+  }
+  std::vector<ExpectationResult> results;
+  for (const Check& c : checks_) {
+    const Expectation& e = *c.e;
+    ExpectationResult r;
+    if (c.decided) {
+      r = *c.decided;
+    } else {
+      switch (e.kind) {
+        case Expectation::Kind::kBound:
+          if (c.checked == 0) {
+            r.message = "no samples in the window (the run ended at " + Number(end_s_) + " s)";
+          } else {
+            r.passed = true;
+            r.measured = c.worst;
+            r.message = "held at all " + std::to_string(c.checked) + " samples (max |" + e.condition.signal + "| " +
+                        Number(c.worst) + ")";
+          }
+          break;
+        case Expectation::Kind::kMetric: {
+          if (!c.window) {
+            r.message = "no samples in the window";
+            break;
+          }
+          const MetricOut m = c.window->Value(e.metric);
+          const double threshold = DisplayThreshold(e.metric, e.condition.value);
+          r.measured = m.value;
+          r.unit = m.unit;
+          r.passed = Compare(m.value, e.condition.op, threshold);
+          r.message = e.metric + " " + Number(m.value) + " " + m.unit + ", expected " + e.condition.op + " " +
+                      Number(threshold) + " " + m.unit;
+          if (e.to_s && end_s_ + 1e-9 < *e.to_s) r.message += " (the run ended before the window did)";
+          break;
+        }
+        case Expectation::Kind::kSerialSeen:
+        case Expectation::Kind::kSerialNotSeen:
+          r.passed = e.kind == Expectation::Kind::kSerialNotSeen;
+          r.message = std::string(r.passed ? "not seen, as expected" : "never seen") + " (/" + e.pattern + "/)";
+          break;
+        case Expectation::Kind::kNoEncoderLoss: r = EncoderLoss(run); break;
+        case Expectation::Kind::kNoWatchdogReset:
+          r.measured = double(run.watchdog_resets);
+          r.passed = run.watchdog_resets == 0;
+          r.message = std::to_string(run.watchdog_resets) + " watchdog resets";
+          break;
+        case Expectation::Kind::kOutcome: {
+          const std::string actual(OutcomeName(run.outcome));
+          r.passed = actual == e.outcome;
+          r.message =
+              "outcome " + actual + (run.detail.empty() ? "" : " (" + run.detail + ")") + ", expected " + e.outcome;
+          break;
+        }
       }
     }
     r.name = e.name;
@@ -249,11 +335,8 @@ std::vector<ExpectationResult> EvaluateExpectations(const Scenario& scenario, co
   return results;
 }
 
-std::vector<MetricValue> SummaryMetrics(const Scenario& scenario, const RunResult& run) {
-  const double from_s = LastRelease_s(run);
-  const Window w = Extract(run, from_s, std::nullopt);
-  if (w.t.empty()) return {};
-  const double reference = ReferenceAt(scenario, nullptr, from_s, w.x.front());
+std::vector<MetricValue> VerdictBuilder::Summary() const {
+  if (!summary_) return {};
   struct Row {
     const char* metric;
     const char* name;
@@ -272,13 +355,35 @@ std::vector<MetricValue> SummaryMetrics(const Scenario& scenario, const RunResul
       {"saturation_time", "saturation_time_s"},
   };
   std::vector<MetricValue> out;
-  out.push_back({"window_start_s", from_s});
-  out.push_back({"reference_m", reference});
-  for (const Row& row : kRows) out.push_back({row.name, ComputeMetric(row.metric, w, reference, LimitOf(scenario)).value});
+  out.push_back({"window_start_s", summary_from_s_});
+  out.push_back({"reference_m", summary_->reference()});
+  for (const Row& row : kRows) out.push_back({row.name, summary_->Value(row.metric).value});
   return out;
 }
 
+namespace {
+
+// The builder that saw the run, or one fed the run's kept recording now.
+std::shared_ptr<VerdictBuilder> VerdictOf(const Scenario& scenario, const RunResult& run) {
+  if (auto live = std::dynamic_pointer_cast<VerdictBuilder>(run.live_sink)) return live;
+  auto replay = std::make_shared<VerdictBuilder>(scenario);
+  for (const Sample& s : run.samples) replay->OnSample(s);
+  for (const SerialByte& b : run.serial_from_firmware) replay->OnSerialFromFirmware(b);
+  return replay;
+}
+
+}  // namespace
+
+std::vector<ExpectationResult> EvaluateExpectations(const Scenario& scenario, const RunResult& run) {
+  return VerdictOf(scenario, run)->Expectations(run);
+}
+
+std::vector<MetricValue> SummaryMetrics(const Scenario& scenario, const RunResult& run) {
+  return VerdictOf(scenario, run)->Summary();
+}
+
 int ExitCodeFor(const RunResult& run, const std::vector<ExpectationResult>& results) {
+  if (run.outcome == Outcome::kInterrupted) return 128 + run.stop_signal;
   if (IsFirmwareFault(run.outcome)) return 3;
   for (const ExpectationResult& r : results) {
     if (!r.passed) return 1;

@@ -5,7 +5,15 @@
 // engine's recording and on a model-in-the-loop run alike. Samples are
 // assumed in increasing time; crossings are interpolated linearly between
 // samples. "Never" (not settled, not fallen, never reached) is +infinity.
+//
+// Each metric is a meter fed the window's samples one at a time (so a run of
+// any length is measured in constant memory; SteadyStateMeter keeps its last
+// tail_s); the span functions run the meter over the spans.
+#include <cstddef>
+#include <deque>
+#include <limits>
 #include <span>
+#include <utility>
 
 namespace cosim::metrics {
 
@@ -60,5 +68,146 @@ double ControlEffort_n_s(std::span<const double> t, std::span<const double> forc
 // interval to the next one counts). Firmware runs pass the ENA duty and 1:
 // the time the motor is driven flat out.
 double SaturationTime_s(std::span<const double> t, std::span<const double> force_n, double limit_n);
+
+// The meters behind the functions above, in the same order.
+class OvershootMeter {
+ public:
+  explicit OvershootMeter(Step step) : step_(step) {}
+  void Add(double y) noexcept;
+  double value() const noexcept;
+
+ private:
+  Step step_;
+  double beyond_ = 0.0;
+  bool any_ = false;
+};
+
+class UndershootMeter {
+ public:
+  explicit UndershootMeter(Step step) : step_(step) {}
+  void Add(double y) noexcept;
+  double value() const noexcept;
+
+ private:
+  Step step_;
+  double back_ = 0.0;
+};
+
+// The first time the step-normalised progress reaches `level`, interpolated.
+class ReachMeter {
+ public:
+  ReachMeter(Step step, double level) : step_(step), level_(level) {}
+  void Add(double t, double y) noexcept;
+  double time_s() const noexcept { return time_s_; }  // +inf: not (yet) reached
+
+ private:
+  Step step_;
+  double level_;
+  double time_s_ = std::numeric_limits<double>::infinity();
+  bool reached_ = false;
+  bool any_ = false;
+  double last_t_ = 0.0, last_progress_ = 0.0;
+};
+
+class RiseTimeMeter {
+ public:
+  explicit RiseTimeMeter(Step step) : step_(step), at10_(step, 0.1), at90_(step, 0.9) {}
+  void Add(double t, double y) noexcept;
+  double value() const noexcept;
+
+ private:
+  Step step_;
+  ReachMeter at10_, at90_;
+};
+
+class SettlingMeter {
+ public:
+  explicit SettlingMeter(Step step, double band_fraction = 0.02) : step_(step), band_fraction_(band_fraction) {}
+  void Add(double t, double y) noexcept;
+  double value() const noexcept;
+
+ private:
+  double Band() const noexcept { return band_fraction_ * scale_; }
+  Step step_;
+  double band_fraction_;
+  std::size_t count_ = 0;
+  double first_t_ = 0.0;
+  double scale_ = 0.0;  // a zero step's: the largest error so far
+  double last_error_ = 0.0;
+  // The last sample outside the band (as the band stands when it arrives:
+  // for a zero step the band only grows, and the sample that sets it last is
+  // itself outside, so the last one found is the last one outside the final
+  // band) and the sample after it.
+  bool outside_found_ = false, next_pending_ = false;
+  double outside_t_ = 0.0, outside_error_ = 0.0, next_t_ = 0.0, next_error_ = 0.0;
+};
+
+class SteadyStateMeter {
+ public:
+  explicit SteadyStateMeter(double reference, double tail_s = 1.0) : reference_(reference), tail_s_(tail_s) {}
+  void Add(double t, double y);
+  double value() const noexcept;
+
+ private:
+  double reference_;
+  double tail_s_;
+  std::deque<std::pair<double, double>> tail_;  // (t, y) not older than tail_s before the newest
+};
+
+class PeakMeter {
+ public:
+  void Add(double y) noexcept;
+  double value() const noexcept { return peak_; }
+
+ private:
+  double peak_ = 0.0;
+};
+
+class TravelMeter {
+ public:
+  void Add(double y) noexcept;
+  double value() const noexcept { return travel_; }
+
+ private:
+  bool any_ = false;
+  double first_ = 0.0;
+  double travel_ = 0.0;
+};
+
+class FallMeter {
+ public:
+  explicit FallMeter(double fall_angle_rad = 1.5707963267948966) : fall_angle_rad_(fall_angle_rad) {}
+  void Add(double t, double theta_rad) noexcept;
+  double value() const noexcept;
+
+ private:
+  double fall_angle_rad_;
+  bool any_ = false, fell_ = false;
+  double first_t_ = 0.0, last_t_ = 0.0, last_abs_ = 0.0, fell_s_ = 0.0;
+};
+
+class EffortMeter {
+ public:
+  void Add(double t, double force_n) noexcept;
+  double value() const noexcept { return impulse_; }
+
+ private:
+  bool any_ = false;
+  double last_t_ = 0.0, last_f_ = 0.0;
+  double impulse_ = 0.0;
+};
+
+class SaturationMeter {
+ public:
+  explicit SaturationMeter(double limit_n) : limit_n_(limit_n) {}
+  void Add(double t, double force_n) noexcept;
+  double value() const noexcept { return total_; }
+
+ private:
+  double limit_n_;
+  bool any_ = false;
+  double last_t_ = 0.0, last_f_ = 0.0;
+  double total_ = 0.0;
+};
 
 }  // namespace cosim::metrics

@@ -14,8 +14,10 @@
 // engine's Sample rows (plus a `setpoint_m` column), so metrics, verdict,
 // CSV and plots are shared.
 #include <filesystem>
+#include <functional>
 #include <string>
 
+#include "cosim/recording_sink.h"
 #include "cosim/run_result.h"
 #include "cosim/scenario.h"
 
@@ -24,8 +26,11 @@ namespace cosim {
 struct MilOptions {
   std::filesystem::path out_dir;  // empty: no CSV
   std::string file_stem = "run";  // <out_dir>/<stem>.csv
-  bool keep_samples = true;
+  bool keep_samples = true;  // RunResult::samples (memory grows with the run)
+  RecordingSink* sink = nullptr;  // sees every sample as it is made (recording_sink.h); not owned
   bool stop_on_fall = false;  // end the run at the sample where the pendulum has fallen
+  // Polled every simulated ms: nonzero (the signal's number) ends the run with outcome kInterrupted.
+  std::function<int()> stop_requested;
 };
 
 // Throws std::invalid_argument for a scenario that is not `controller: model`

@@ -42,8 +42,8 @@ struct RunSet {
   std::vector<ExpectationResult> trends;
 };
 
-// The exit code of the set: 3 if any run broke, else 1 if any expectation or
-// trend failed, else 0.
+// The exit code of the set: 128 + the signal if one stopped a run, else 3 if
+// any run broke, else 1 if any expectation or trend failed, else 0.
 int CombinedExitCode(const RunSet& set);
 
 // Written atomically (atomic_file.h). Deterministic: no wall-clock times (a

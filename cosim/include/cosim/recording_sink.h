@@ -1,0 +1,17 @@
+#pragma once
+// Something that reads a run's recording as it is made (the verdict), so the
+// run need not keep it: memory then does not grow with the run's length.
+// Samples arrive in time order, the firmware's serial bytes in cycle order.
+#include "cosim/sample.h"
+#include "cosim/serial_port.h"
+
+namespace cosim {
+
+class RecordingSink {
+ public:
+  virtual ~RecordingSink() = default;
+  virtual void OnSample(const Sample& sample) = 0;
+  virtual void OnSerialFromFirmware(const SerialByte& byte) = 0;
+};
+
+}  // namespace cosim
