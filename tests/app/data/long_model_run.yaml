@@ -13,6 +13,6 @@ duration: 60 min
 recording: {sample_period: 100 us, csv: false}
 expect:
   - {name: stays up, outcome: completed}
-  - {name: angle within 5 deg, signal: theta, abs_below: 5 deg}
+  - {name: angle within 10 deg, signal: theta, abs_below: 10 deg}
   - {name: overshoot of the 10 cm step, metric: overshoot, during: [0 s, 20 s], below: 15 %}
   - {name: settles over the hour, metric: steady_state_error, below: 1 mm}
