@@ -152,6 +152,7 @@ Engine::Engine(const Scenario& scenario, EngineOptions options)
 
   // Steps: everything a step names must exist before the run starts.
   for (const TimedStep& step : scenario_.steps) {
+    serial_waits_ = serial_waits_ || std::holds_alternative<WaitSerialStep>(step.action);
     if (const auto* set = std::get_if<SetStep>(&step.action)) {
       std::string name = set->parameter;
       try {
@@ -525,9 +526,26 @@ void Engine::TakeSample(Cycles now) {
 }
 
 void Engine::ForwardSerial() {
-  if (options_.sink == nullptr) return;
-  const auto& bytes = serial_->from_firmware();
-  for (; serial_forwarded_ < bytes.size(); ++serial_forwarded_) options_.sink->OnSerialFromFirmware(bytes[serial_forwarded_]);
+  const auto& out = serial_->from_firmware();
+  const std::size_t out_base = serial_->from_firmware_dropped();
+  for (; serial_forwarded_ < out_base + out.size(); ++serial_forwarded_) {
+    const SerialByte& b = out[serial_forwarded_ - out_base];
+    if (options_.sink != nullptr) options_.sink->OnSerialFromFirmware(b);
+    if (serial_log_) serial_log_->FromFirmware(b);
+  }
+  const auto& in = serial_->to_firmware();
+  const std::size_t in_base = serial_->to_firmware_dropped();
+  for (; serial_in_forwarded_ < in_base + in.size(); ++serial_in_forwarded_) {
+    if (serial_log_) serial_log_->ToFirmware(in[serial_in_forwarded_ - in_base]);
+  }
+  // A byte fed to the firmware is stamped with its timer's cycle, which may
+  // trail the CPU a little: lines are placed up to the previous yield.
+  if (serial_log_) serial_log_->Flush(serial_flushed_);
+  serial_flushed_ = Cycles{avr_->raw()->cycle};
+  if (!options_.keep_samples) {
+    serial_->DropBefore(serial_waits_ ? std::min(serial_forwarded_, serial_cursor_) : serial_forwarded_,
+                        serial_in_forwarded_);
+  }
 }
 
 void Engine::Stop(Outcome outcome, std::string detail, std::optional<FirmwareSite> site) noexcept {
@@ -774,22 +792,25 @@ void Engine::Fault(const FaultStep& step, Cycles now) {
 }
 
 bool Engine::SerialLineMatches(const std::regex& pattern, std::size_t& cursor) {
+  // Run indices: the port has forgotten the bytes before `base` (never past a cursor).
   const auto& bytes = serial_->from_firmware();
+  const std::size_t base = serial_->from_firmware_dropped();
   std::string line;
   std::size_t start = cursor;
-  for (std::size_t i = cursor; i < bytes.size(); ++i) {
-    if (bytes[i].value != '\n') continue;
+  bool found = false;
+  for (std::size_t i = cursor; i < base + bytes.size(); ++i) {
+    if (bytes[i - base].value != '\n') continue;
     line.clear();
-    for (std::size_t j = start; j < i; ++j) line.push_back(char(bytes[j].value));
+    for (std::size_t j = start; j < i; ++j) line.push_back(char(bytes[j - base].value));
     if (!line.empty() && line.back() == '\r') line.pop_back();
     start = i + 1;
     if (std::regex_search(line, pattern)) {
-      cursor = start;
-      return true;
+      found = true;
+      break;
     }
   }
-  cursor = start;
-  return false;
+  cursor = serial_cursor_ = start;
+  return found;
 }
 
 bool Engine::ConditionHolds(const Condition& c) {
@@ -819,6 +840,9 @@ void Engine::OpenRecording() {
   if (options_.out_dir.empty()) return;
   std::filesystem::create_directories(options_.out_dir);
   const auto base = options_.out_dir / options_.file_stem;
+  if (scenario_.recording.serial_log) {
+    serial_log_ = std::make_unique<SerialLogWriter>(std::filesystem::path(base.string() + ".serial.log"), f_cpu_hz_);
+  }
   if (scenario_.recording.csv) {
     csv_ = std::make_unique<CsvRecorder>(std::filesystem::path(base.string() + ".csv"), result_.firmware_columns);
   }
@@ -853,9 +877,9 @@ void Engine::FinishRecording(RunResult& result) {
     vcd_->Commit(result.simulated);
     result.vcd_path = base.string() + ".vcd";
   }
-  if (scenario_.recording.serial_log) {
+  if (serial_log_) {
+    serial_log_->Commit();
     result.serial_log_path = base.string() + ".serial.log";
-    WriteSerialLog(result.serial_log_path, serial_->from_firmware(), serial_->to_firmware(), f_cpu_hz_);
   }
 }
 

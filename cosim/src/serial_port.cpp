@@ -1,5 +1,6 @@
 #include "cosim/serial_port.h"
 
+#include <algorithm>
 #include <cstring>
 #include <stdexcept>
 
@@ -90,6 +91,18 @@ avr_cycle_count_t SerialPort::OnFeed(avr_t* avr, avr_cycle_count_t when, void* s
   avr_raise_irq(port->input_irq_, value);
   (void)avr;
   return when + port->cycles_per_byte();
+}
+
+void SerialPort::DropBefore(std::size_t from_firmware_index, std::size_t to_firmware_index) {
+  // In batches: erasing the front is a move of what is left.
+  const auto drop = [](std::vector<SerialByte>& bytes, std::size_t& dropped, std::size_t index) {
+    const std::size_t n = index > dropped ? std::min(index - dropped, bytes.size()) : 0;
+    if (n < 4096 || n < bytes.size() / 2) return;
+    bytes.erase(bytes.begin(), bytes.begin() + std::ptrdiff_t(n));
+    dropped += n;
+  };
+  drop(tx_, tx_dropped_, from_firmware_index);
+  drop(rx_, rx_dropped_, to_firmware_index);
 }
 
 void SerialPort::RearmAfterReset() noexcept {

@@ -141,3 +141,10 @@ add_test(NAME cli.stale_outputs_are_removed
                  "-DARGS1=--duration;0.2;--vcd;--profile" "-DARGS2=--duration;0.2"
                  "-DSTALE=release_table3_gains.vcd;release_table3_gains.profile.json"
                  -DFRESH=release_table3_gains.csv -P ${CMAKE_CURRENT_SOURCE_DIR}/check_stale.cmake)
+
+# Bounded memory, serial: a minute of a 1 Mbaud flood in a 96 MB address
+# space (the serial log streamed, the verdict reading lines as they come).
+add_test(NAME cli.uart_flood_in_bounded_memory
+         COMMAND sh -c "ulimit -v 98304 && exec \"$0\" run \"$1\" --out \"$2\" --quiet"
+                 $<TARGET_FILE:cosim> ${_data}/uart_flood.yaml ${_out}/uart_flood)
+set_tests_properties(cli.uart_flood_in_bounded_memory PROPERTIES TIMEOUT 300)

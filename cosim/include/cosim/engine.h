@@ -56,6 +56,7 @@
 namespace cosim {
 
 class CsvRecorder;
+class SerialLogWriter;
 class VcdWriter;
 class PinProbe;
 class Engine;
@@ -211,6 +212,7 @@ class Engine final : private StepTarget, private SonarEchoSource {
 
   std::unique_ptr<CsvRecorder> csv_;
   std::unique_ptr<VcdWriter> vcd_;
+  std::unique_ptr<SerialLogWriter> serial_log_;
   std::unique_ptr<PinProbe> probe_;
 
   // Run state.
@@ -236,7 +238,12 @@ class Engine final : private StepTarget, private SonarEchoSource {
   void (*normal_run_)(avr_t*) = nullptr;
   std::size_t log_seen_ = 0;
   double halted_wall_s_ = 0.0;  // spent in OnCpuHalted (a debugger holding the CPU)
-  std::size_t serial_forwarded_ = 0;  // bytes from the firmware given to the sink
+  // The serial bytes (run indices) given to the sink and the log; the port
+  // forgets them unless the result keeps them or a serial wait may read them.
+  std::size_t serial_forwarded_ = 0, serial_in_forwarded_ = 0;
+  std::size_t serial_cursor_ = 0;  // where the last serial wait left off
+  bool serial_waits_ = false;
+  Cycles serial_flushed_{0};  // the log holds every line before this
 
   // The hand and the fall.
   bool holding_ = false;

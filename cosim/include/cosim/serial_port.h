@@ -41,8 +41,13 @@ class SerialPort {
   // After an MCU reset: re-arms the feed for bytes still queued.
   void RearmAfterReset() noexcept;
 
+  // The bytes not yet dropped: from_firmware()[i] is byte from_firmware_dropped() + i of the run.
   const std::vector<SerialByte>& from_firmware() const noexcept { return tx_; }
   const std::vector<SerialByte>& to_firmware() const noexcept { return rx_; }
+  std::size_t from_firmware_dropped() const noexcept { return tx_dropped_; }
+  std::size_t to_firmware_dropped() const noexcept { return rx_dropped_; }
+  // Forgets the bytes before these run indices (they were logged and read).
+  void DropBefore(std::size_t from_firmware_index, std::size_t to_firmware_index);
   std::size_t pending_to_firmware() const noexcept { return pending_.size() - pending_pos_; }
   // The UART's frame time as the firmware set it up [cycles].
   std::uint64_t cycles_per_byte() const noexcept;
@@ -58,6 +63,7 @@ class SerialPort {
   avr_irq_t* input_irq_ = nullptr;
   std::vector<SerialByte> tx_;
   std::vector<SerialByte> rx_;
+  std::size_t tx_dropped_ = 0, rx_dropped_ = 0;
   std::string pending_;
   std::size_t pending_pos_ = 0;
   bool feeding_ = false;
