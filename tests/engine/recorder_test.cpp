@@ -106,5 +106,45 @@ TEST(SerialLog, LinesInCycleOrderWithBothDirections) {
             "150 0.000009375 fw> T,1\n");
 }
 
+// Written as the bytes come (flushed at each "yield"), the log is the file
+// written at once from all of them: ties to the input, a line held back
+// while a line of the other direction that started earlier is still open.
+TEST(SerialLog, WrittenAsTheRunGoesIsTheSameFile) {
+  const auto dir = TempDir("serial_stream");
+  std::vector<SerialByte> out, in;
+  std::uint64_t c = 0;
+  for (int line = 0; line < 300; ++line) {
+    for (char ch : "fw line " + std::to_string(line) + "\r\n") out.push_back({Cycles{c += 7}, std::uint8_t(ch)});
+    if (line % 7 == 0) {
+      std::uint64_t d = c - 40;  // starts inside the firmware's line, ends after it
+      for (char ch : "cmd " + std::to_string(line) + "\n") in.push_back({Cycles{d += 9}, std::uint8_t(ch)});
+    }
+  }
+  out.push_back({Cycles{c + 5}, std::uint8_t('x')});  // an unterminated last line
+  WriteSerialLog(dir / "whole.serial.log", out, in, 16'000'000);
+
+  SerialLogWriter log(dir / "stream.serial.log", 16'000'000);
+  std::size_t i = 0, j = 0;
+  for (std::uint64_t now = 0; i < out.size() || j < in.size(); now += 50) {
+    for (; i < out.size() && out[i].cycle.count < now; ++i) log.FromFirmware(out[i]);
+    for (; j < in.size() && in[j].cycle.count < now; ++j) log.ToFirmware(in[j]);
+    log.Flush(Cycles{now > 50 ? now - 50 : 0});
+  }
+  log.Commit();
+  const std::string whole = ReadFile(dir / "whole.serial.log");
+  EXPECT_GT(whole.size(), 5000u);
+  EXPECT_EQ(ReadFile(dir / "stream.serial.log"), whole);
+}
+
+// A rename that fails (the name is a directory) leaves no partial file.
+TEST(AtomicFile, FailedRenameLeavesNoPartial) {
+  const auto dir = TempDir("atomic_rename");
+  std::filesystem::create_directories(dir / "report.xml");
+  AtomicFile file(dir / "report.xml");
+  file.Write("abc", 3);
+  EXPECT_THROW(file.Commit(), std::runtime_error);
+  EXPECT_FALSE(std::filesystem::exists(dir / "report.xml.partial"));
+}
+
 }  // namespace
 }  // namespace cosim

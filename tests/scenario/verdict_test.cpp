@@ -5,6 +5,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <memory>
 #include <string>
 
 namespace cosim {
@@ -46,6 +48,68 @@ TEST(SummaryMetrics, ModelSaturationIsTheForceAtItsLimit) {
   model.model.force_limit_n = 12.0;
   const RunResult r = Recording({0, 0, 0, 0, 0, 0}, {12.0, -12.0, 11.9, 12.0, 5.0, 12.0});
   EXPECT_NEAR(Metric(SummaryMetrics(model, r), "saturation_time_s"), 3e-3, 1e-12);
+}
+
+// The verdict built while a run records (no samples kept) is the one of the
+// kept recording: every expectation kind and every summary metric, to the bit.
+TEST(VerdictBuilder, LiveEqualsTheKeptRecording) {
+  Scenario sc;
+  sc.controller = Scenario::Controller::kModel;
+  sc.model.force_limit_n = 1.0;
+  RunResult kept;
+  for (int i = 0; i <= 4000; ++i) {
+    Sample s;
+    const double t = 1e-3 * i;
+    s.cycle = Cycles{16'000 * std::uint64_t(i)};
+    s[kColTime_s] = t;
+    s[kColCartPosition_m] = 0.1 * (1.0 - std::exp(-3.0 * t) * std::cos(9.0 * t));
+    s[kColTheta_deg] = 8.0 * std::exp(-t) * std::sin(11.0 * t) + (t > 3.5 ? 100.0 * (t - 3.5) : 0.0);
+    s[kColForce_n] = std::cos(5.0 * t);
+    s[kColHeld] = t < 0.25 ? 1.0 : 0.0;
+    kept.samples.push_back(s);
+  }
+  for (char ch : std::string("boot\r\nT,1\nready\npartial")) {
+    kept.serial_from_firmware.push_back({Cycles{kept.serial_from_firmware.size() * 1000 + 500}, std::uint8_t(ch)});
+  }
+  const auto expect = [&](Expectation::Kind kind, std::string metric, double from_s, std::optional<double> to_s) {
+    Expectation e;
+    e.kind = kind;
+    e.name = metric;
+    e.metric = std::move(metric);
+    e.from_s = from_s;
+    e.to_s = to_s;
+    e.condition = {"cart_position_m", "abs<", 0.2, std::nullopt};
+    e.pattern = "^ready$";
+    sc.expectations.push_back(e);
+  };
+  for (const char* m : {"overshoot", "undershoot", "rise_time", "settling_time", "steady_state_error", "peak_angle",
+                        "peak_force", "max_cart_travel", "time_to_fall", "control_effort", "saturation_time"}) {
+    expect(Expectation::Kind::kMetric, m, 0.5, 5.0);
+  }
+  expect(Expectation::Kind::kBound, "", 0.0, std::nullopt);
+  expect(Expectation::Kind::kBound, "", 4.5, std::nullopt);
+  expect(Expectation::Kind::kSerialSeen, "", 0.0, std::nullopt);
+  expect(Expectation::Kind::kSerialNotSeen, "", 0.0, std::nullopt);
+
+  auto live = std::make_shared<VerdictBuilder>(sc);
+  for (const Sample& s : kept.samples) live->OnSample(s);
+  for (const SerialByte& b : kept.serial_from_firmware) live->OnSerialFromFirmware(b);
+  RunResult streamed;
+  streamed.live_sink = live;
+
+  const auto a = EvaluateExpectations(sc, kept), b = EvaluateExpectations(sc, streamed);
+  ASSERT_EQ(a.size(), b.size());
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    EXPECT_EQ(a[i].message, b[i].message) << a[i].name;
+    EXPECT_EQ(a[i].passed, b[i].passed) << a[i].name;
+    EXPECT_EQ(a[i].measured.has_value(), b[i].measured.has_value()) << a[i].name;
+    if (a[i].measured && b[i].measured && !std::isnan(*a[i].measured)) EXPECT_EQ(*a[i].measured, *b[i].measured);
+  }
+  const auto ma = SummaryMetrics(sc, kept), mb = SummaryMetrics(sc, streamed);
+  ASSERT_EQ(ma.size(), 13u);
+  ASSERT_EQ(ma.size(), mb.size());
+  for (std::size_t i = 0; i < ma.size(); ++i) EXPECT_EQ(ma[i].value, mb[i].value) << ma[i].name;
+  EXPECT_EQ(ma[0].value, 0.25) << "the summary starts at the release";
 }
 
 }  // namespace
