@@ -178,7 +178,9 @@ int RunScenario(const RunOptions& options) {
     } else {
       EngineOptions run_options = engine_options;
       run_options.file_stem = plan.file_stem;
-      run_options.keep_samples = false;
+      // A debug session rewrites the serial log from every byte (its TCP or
+      // replayed input merged in): the port must keep them.
+      run_options.keep_samples = options.debug.any();
       run_options.sink = verdict.get();
       Engine engine(plan.scenario, run_options);
       DebugSession debug(engine, options.debug, run_options);

@@ -3,10 +3,10 @@
 #include <cmath>
 #include <cstdarg>
 #include <cstdio>
-#include <fstream>
 #include <stdexcept>
 
 #include "cosim/atmega2560_vectors.h"
+#include "cosim/atomic_file.h"
 
 namespace cosim {
 
@@ -310,17 +310,9 @@ std::string IsrReportJson(const IsrReport& report, const ElfSymbols* symbols) {
 
 void WriteIsrReportJson(const std::filesystem::path& path, const IsrReport& report, const ElfSymbols* symbols) {
   const std::string text = IsrReportJson(report, symbols);
-  std::filesystem::path temp = path;
-  temp += ".tmp";
-  {
-    std::ofstream out(temp, std::ios::binary | std::ios::trunc);
-    if (!out) throw std::runtime_error(path.string() + ": cannot open for writing");
-    out << text;
-    if (!out.flush()) throw std::runtime_error(path.string() + ": write failed");
-  }
-  std::error_code ec;
-  std::filesystem::rename(temp, path, ec);
-  if (ec) throw std::runtime_error(path.string() + ": cannot rename from " + temp.string() + ": " + ec.message());
+  AtomicFile file(path);  // no temporary file stays behind, even when the rename fails
+  file.Write(text.data(), text.size());
+  file.Commit();
 }
 
 }  // namespace cosim
