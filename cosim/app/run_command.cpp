@@ -166,7 +166,11 @@ int RunScenario(const RunOptions& options) {
   const RunFunction run_one = [&](const PlannedRun& plan) -> RunResult {
     auto verdict = std::make_shared<VerdictBuilder>(plan.scenario);
     RunResult result;
-    if (plan.scenario.controller == Scenario::Controller::kModel) {
+    if (const int signal_number = StopSignal()) {  // a sweep's runs not yet started when it came
+      result.outcome = Outcome::kInterrupted;
+      result.stop_signal = signal_number;
+      result.detail = "not started: stopped by signal " + std::to_string(signal_number);
+    } else if (plan.scenario.controller == Scenario::Controller::kModel) {
       MilOptions mil;
       if (plan.scenario.recording.csv) mil.out_dir = out_dir;
       mil.file_stem = plan.file_stem;
@@ -234,7 +238,7 @@ int RunScenario(const RunOptions& options) {
   std::printf("%sjunit           %s\njson            %s\n", single ? "" : "\n", junit.string().c_str(),
               json.string().c_str());
 
-  if (options.plot || scenario.recording.plot) {
+  if ((options.plot || scenario.recording.plot) && StopSignal() == 0) {
     PlotRequest request;
     request.png = out_dir / (stem + ".png");
     request.title = scenario.name;
