@@ -42,7 +42,11 @@ void AtomicFile::Commit() {
   }
   std::error_code ec;
   std::filesystem::rename(partial_, path_, ec);
-  if (ec) throw InputError(path_.string() + ": cannot rename from " + partial_.string() + " (" + ec.message() + ")");
+  if (ec) {
+    std::error_code ignored;
+    std::filesystem::remove(partial_, ignored);
+    throw InputError(path_.string() + ": cannot rename from " + partial_.string() + " (" + ec.message() + ")");
+  }
 }
 
 }  // namespace cosim

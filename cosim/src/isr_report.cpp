@@ -3,11 +3,11 @@
 #include <cmath>
 #include <cstdarg>
 #include <cstdio>
-#include <fstream>
 #include <stdexcept>
 
 #include "cosim/atmega2560_vectors.h"
 #include "cosim/input_error.h"
+#include "cosim/atomic_file.h"
 
 namespace cosim {
 
@@ -311,17 +311,9 @@ std::string IsrReportJson(const IsrReport& report, const ElfSymbols* symbols) {
 
 void WriteIsrReportJson(const std::filesystem::path& path, const IsrReport& report, const ElfSymbols* symbols) {
   const std::string text = IsrReportJson(report, symbols);
-  std::filesystem::path temp = path;
-  temp += ".tmp";
-  {
-    std::ofstream out(temp, std::ios::binary | std::ios::trunc);
-    if (!out) throw InputError(path.string() + ": cannot open for writing");
-    out << text;
-    if (!out.flush()) throw InputError(path.string() + ": write failed");
-  }
-  std::error_code ec;
-  std::filesystem::rename(temp, path, ec);
-  if (ec) throw InputError(path.string() + ": cannot rename from " + temp.string() + ": " + ec.message());
+  AtomicFile file(path);  // no temporary file stays behind, even when the rename fails
+  file.Write(text.data(), text.size());
+  file.Commit();
 }
 
 }  // namespace cosim

@@ -46,6 +46,7 @@
 #include "cosim/motor_driver.h"
 #include "cosim/plant_config.h"
 #include "cosim/quadrature_encoder.h"
+#include "cosim/recording_sink.h"
 #include "cosim/run_result.h"
 #include "cosim/scenario.h"
 #include "cosim/serial_port.h"
@@ -55,6 +56,7 @@
 namespace cosim {
 
 class CsvRecorder;
+class SerialLogWriter;
 class VcdWriter;
 class PinProbe;
 class Engine;
@@ -102,12 +104,18 @@ struct EngineOptions {
   // A sample with no encoder edge in the last this many cycles is "settled":
   // the firmware's counter must then equal the count sent (the ISR has run).
   std::uint64_t encoder_settle_cycles = 1000;
-  bool keep_samples = true;  // RunResult::samples
+  bool keep_samples = true;  // RunResult::samples and serial bytes (memory grows with the run)
+  // Sees every sample and every byte the firmware sends as the run goes
+  // (recording_sink.h); not owned.
+  RecordingSink* sink = nullptr;
   // How far the plant is planned ahead of the CPU when nothing else is due
   // [quanta]. Longer: fewer wakes; shorter: less work thrown away when the
   // pins change. Outputs depend on it only through the RK4 sub-steps' ends.
   std::uint32_t plan_ahead_quanta = 128;
   std::function<void(const Progress&)> on_progress;  // about once per wall second
+  // Polled where the engine yields: nonzero (the signal's number) ends the
+  // run there with outcome kInterrupted, its files complete.
+  std::function<int()> stop_requested;
 };
 
 class Engine final : private StepTarget, private SonarEchoSource {
@@ -168,6 +176,7 @@ class Engine final : private StepTarget, private SonarEchoSource {
   void OpenRecording();
   void FinishRecording(RunResult& result);
   void Pace(Cycles now, double wall_s);
+  void ForwardSerial();
   bool HaltedByHook();
 
   Scenario scenario_;
@@ -203,6 +212,7 @@ class Engine final : private StepTarget, private SonarEchoSource {
 
   std::unique_ptr<CsvRecorder> csv_;
   std::unique_ptr<VcdWriter> vcd_;
+  std::unique_ptr<SerialLogWriter> serial_log_;
   std::unique_ptr<PinProbe> probe_;
 
   // Run state.
@@ -228,6 +238,12 @@ class Engine final : private StepTarget, private SonarEchoSource {
   void (*normal_run_)(avr_t*) = nullptr;
   std::size_t log_seen_ = 0;
   double halted_wall_s_ = 0.0;  // spent in OnCpuHalted (a debugger holding the CPU)
+  // The serial bytes (run indices) given to the sink and the log; the port
+  // forgets them unless the result keeps them or a serial wait may read them.
+  std::size_t serial_forwarded_ = 0, serial_in_forwarded_ = 0;
+  std::size_t serial_cursor_ = 0;  // where the last serial wait left off
+  bool serial_waits_ = false;
+  Cycles serial_flushed_{0};  // the log holds every line before this
 
   // The hand and the fall.
   bool holding_ = false;
