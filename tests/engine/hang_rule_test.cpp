@@ -19,8 +19,7 @@ RunResult RunFixture(const std::string& name, double duration_s, std::vector<Tim
                      EngineOptions options = {}) {
   Scenario s = test::FirmwareScenario(test::FixtureElf(name), duration_s);
   s.steps = std::move(steps);
-  options.keep_samples = false;
-  Engine engine(s, options);
+  Engine engine(s, options);  // keeps the serial bytes the checks read
   RunResult r = engine.Run();
   return r;
 }

@@ -94,9 +94,9 @@ std::string TestcasesXml(const std::string& suite, const std::filesystem::path& 
   return x;
 }
 
-// A run that broke (exit 3) is reported as an <error>; an outcome the
-// scenario expects is not.
-bool Broke(const RunReport& r) { return r.exit_code == 3; }
+// A run that broke (exit 3) or was stopped by a signal is reported as an
+// <error>; an outcome the scenario expects is not.
+bool Broke(const RunReport& r) { return r.exit_code == 3 || r.outcome == Outcome::kInterrupted; }
 
 int Failures(const std::vector<ExpectationResult>& results) {
   int n = 0;

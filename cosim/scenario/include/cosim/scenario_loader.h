@@ -19,8 +19,6 @@
 
 namespace cosim {
 
-// The longest run a scenario (`duration`) or `cosim run --duration` may ask for.
-inline constexpr double kMaxDuration_s = 24.0 * 3600.0;
 // A scenario file is a page or two of YAML; the cap keeps a runaway or
 // generated file from costing gigabytes (yaml-cpp holds ~60x the text) before
 // it is refused.
