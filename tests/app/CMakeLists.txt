@@ -257,3 +257,10 @@ add_test(NAME cli.uart_flood_in_bounded_memory
          COMMAND sh -c "ulimit -v 98304 && exec \"$0\" run \"$1\" --out \"$2\" --quiet"
                  $<TARGET_FILE:cosim> ${_data}/uart_flood.yaml ${_out}/uart_flood)
 set_tests_properties(cli.uart_flood_in_bounded_memory PROPERTIES TIMEOUT 300)
+
+# An address-space limit (ulimit -v) cannot hold a sanitizer's shadow memory:
+# these three run in the release build only.
+if(CMAKE_CXX_FLAGS MATCHES "-fsanitize=address")
+  set_tests_properties(cli.huge_scenario_exits_2_fast cli.long_run_in_bounded_memory cli.uart_flood_in_bounded_memory
+                       PROPERTIES DISABLED TRUE)
+endif()

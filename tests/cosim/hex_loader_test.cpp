@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <fstream>
 #include <sstream>
@@ -162,6 +163,7 @@ TEST(IntelHex, FixtureGivesWhatSimavrsReaderGave) {
   ASSERT_GT(count, 0);
   for (int i = 0; i < count; ++i) std::memcpy(simavrs.data() + chunks[i].baseaddr, chunks[i].data, chunks[i].size);
   free_ihex_chunks(chunks);
+  std::free(chunks);  // simavr's free_ihex_chunks frees each chunk's data, not the array
   EXPECT_TRUE(ours == simavrs);
   EXPECT_GT(image.end(), 1000u);
 }
