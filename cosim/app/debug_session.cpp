@@ -84,6 +84,7 @@ class DebugSession::Gdb final : public EngineHook {
     }
     std::fprintf(stderr, "gdb: waiting for avr-gdb on 127.0.0.1:%u (avr-gdb %s -ex 'target remote :%u')\n",
                  unsigned(port), engine.scenario().firmware.string().c_str(), unsigned(port));
+    std::fprintf(stderr, "gdb: the run executes one instruction at a time (breakpoints), not in batches\n");
   }
 
   // The CPU stays halted at the reset vector until avr-gdb says continue.

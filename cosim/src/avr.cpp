@@ -11,6 +11,7 @@
 #include "cosim/firmware_image.h"
 #include "cosim/input_error.h"
 #include "cosim/intel_hex.h"
+#include "cosim/instruction_batch.h"
 #include "cosim/terminal_text.h"
 
 extern "C" {
@@ -114,6 +115,11 @@ avr_cycle_count_t Avr::RunUntilTimer(avr_t*, avr_cycle_count_t, void*) noexcept 
   return 0;  // exists only so a sleeping CPU wakes at the requested cycle
 }
 
+void Avr::RequestStop() noexcept {
+  stop_requested_ = true;
+  EndBatch(avr_.get());
+}
+
 bool Avr::stopped() const noexcept {
   const int s = avr_->state;
   return s == cpu_Done || s == cpu_Crashed || s == cpu_Stopped;
@@ -127,7 +133,7 @@ int Avr::RunUntil(Cycles until) {
   }
   int state = avr->state;
   while (avr->cycle < until.count && !stop_requested_) {
-    state = avr_run(avr);
+    state = RunBatch(avr, until.count - avr->cycle);
     if (state == cpu_Done || state == cpu_Crashed || state == cpu_Stopped) break;
   }
   avr_cycle_timer_cancel(avr, &Avr::RunUntilTimer, this);

@@ -8,6 +8,7 @@
 
 #include "cosim/csv_recorder.h"
 #include "cosim/firmware_image.h"
+#include "cosim/instruction_batch.h"
 #include "cosim/pin_probe.h"
 #include "cosim/refused_access.h"
 #include "cosim/serial_log.h"
@@ -221,7 +222,9 @@ RunResult Engine::Run() {
         if (stop_) break;
         continue;
       }
-      const int state = avr_run(avr);
+      const bool batch = options_.batch_instructions && avr->gdb == nullptr;
+      ++result_.simavr_runs;
+      const int state = RunBatch(avr, batch ? kMaxBatchCycles : 1);
       if (state == cpu_Running || state == cpu_Sleeping) continue;
       if ((state == cpu_Stopped || state == cpu_Step || state == cpu_StepDone) && HaltedByHook()) continue;
       const Cycles now{avr->cycle};
@@ -525,6 +528,7 @@ void Engine::Stop(Outcome outcome, std::string detail, std::optional<FirmwareSit
   if (stop_) return;
   stop_ = true;
   yield_ = true;
+  EndBatch(avr_->raw());  // called from inside an instruction (a stack alarm): stop after it
   result_.outcome = outcome;
   try {
     result_.detail = std::move(detail);
@@ -556,6 +560,7 @@ EchoTiming Engine::Ping(Cycles trigger_fall) noexcept {
   } catch (...) {
     if (!error_) error_ = std::current_exception();
     stop_ = yield_ = true;
+    EndBatch(avr_->raw());
   }
   // A dropout fault silences the echo; the noise stream still advances, so
   // the rest of the run sees the same numbers as without the fault.
@@ -575,7 +580,7 @@ void Engine::HandleMcuReset() {
     Stop(Outcome::kWatchdogReset, "the watchdog reset the MCU", SiteHere(now));
     return;
   }
-  avr_run(avr);  // performs the reset, which empties every cycle timer
+  avr_run(avr);  // performs the reset, which empties every cycle timer (and RunBatch sets the limit again)
   const Cycles next = next_wake_;
   avr_cycle_timer_register(avr, next.count > avr->cycle ? next.count - avr->cycle : 0, &Engine::OnWakeTimer, this);
   encoder_->RearmAfterReset();

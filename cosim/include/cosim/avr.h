@@ -48,11 +48,12 @@ class Avr {
   const std::filesystem::path& firmware_path() const noexcept { return firmware_path_; }
 
   // Runs instructions until the cycle counter reaches `until` (the first
-  // instruction boundary at or after it) or the CPU stops (crash, done).
+  // instruction boundary at or after it) or the CPU stops (crash, done),
+  // in batches up to the next cycle timer (instruction_batch.h).
   // Returns simavr's cpu state (cpu_Running, cpu_Sleeping, cpu_Done, cpu_Crashed, ...).
   int RunUntil(Cycles until);
   // Stops the current RunUntil at the next instruction boundary.
-  void RequestStop() noexcept { stop_requested_ = true; }
+  void RequestStop() noexcept;
   bool stopped() const noexcept;
 
   // IRQ of one port pin: port 'A'..'L', bit 0..7. Raising it drives the pin

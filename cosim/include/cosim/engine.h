@@ -107,6 +107,10 @@ struct EngineOptions {
   // [quanta]. Longer: fewer wakes; shorter: less work thrown away when the
   // pins change. Outputs depend on it only through the RK4 sub-steps' ends.
   std::uint32_t plan_ahead_quanta = 128;
+  // Run the firmware up to the next cycle timer per avr_run instead of one
+  // instruction (instruction_batch.h): the same outputs, faster. Off for a
+  // run with simavr's GDB stub, which looks for breakpoints between avr_runs.
+  bool batch_instructions = true;
   std::function<void(const Progress&)> on_progress;  // about once per wall second
 };
 

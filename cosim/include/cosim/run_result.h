@@ -67,6 +67,7 @@ struct RunResult {
   // because the bridge pins changed (see engine.h).
   std::uint64_t engine_wakes = 0;
   std::uint64_t plan_cuts = 0;
+  std::uint64_t simavr_runs = 0;  // avr_run calls: batches of instructions (instruction_batch.h)
 
   // The parts.
   std::uint64_t encoder_edges_sent = 0;
