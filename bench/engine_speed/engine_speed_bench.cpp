@@ -14,7 +14,9 @@
 // (best of `--repeats`), `--only` runs one case (for a profiler).
 //   engine_speed_bench [--seconds S] [--slice-ms MS] [--quantum CYCLES] [--plan-ahead QUANTA] [--held]
 //                      [--bare-echo] [--bare-walk] [--bare-load timer|advance|plant] [--max-substep-us US]
-//                      [--sequential [--repeats N]] [--only bare|engine [--sample]]
+//                      [--sequential [--repeats N]] [--only bare|engine [--sample]] [--single]
+// --single runs both one instruction per avr_run, as before batching
+// (EngineOptions/AvrOptions::batch_instructions off).
 // --sample prints a statistical profile (SIGPROF, 1 per ms of CPU time) of
 // the case --only runs.
 // --bare-echo, --bare-walk, --bare-load and --max-substep-us are diagnostics,
@@ -69,6 +71,7 @@ struct Options {
   std::uint32_t quantum_cycles = 160;  // the scenario default; larger ones show the per-quantum cost
   std::uint32_t plan_ahead_quanta = 0;  // diagnostic: EngineOptions::plan_ahead_quanta (0: its default)
   std::string only;
+  bool single = false;  // one instruction per avr_run in both cases
 };
 
 cosim::Scenario PendulumScenario(const Options& o) {
@@ -110,6 +113,7 @@ std::string Summary(const cosim::RunResult& r) {
 cosim::EngineOptions RunOptions(const Options& o) {
   cosim::EngineOptions options;
   options.keep_samples = true;  // as `cosim run` does: the verdict reads them
+  options.batch_instructions = !o.single;
   if (o.plan_ahead_quanta > 0) options.plan_ahead_quanta = o.plan_ahead_quanta;
   return options;
 }
@@ -221,12 +225,18 @@ class QuantumLoad {
   plant::EncoderEdges edges_;
 };
 
+cosim::AvrOptions BareOptions(bool single) {
+  cosim::AvrOptions options;
+  options.batch_instructions = !single;
+  return options;
+}
+
 // The bare MCU, advanced from inside the engine's run.
 class BareAlongside final : public cosim::EngineHook {
  public:
   BareAlongside(std::uint64_t slice_cycles, bool echo, bool walk, const std::string& load,
-                std::uint32_t quantum_cycles)
-      : bare_(ENGINE_SPEED_ELF), slice_cycles_(slice_cycles) {
+                std::uint32_t quantum_cycles, bool single)
+      : bare_(ENGINE_SPEED_ELF, BareOptions(single)), slice_cycles_(slice_cycles) {
     if (echo || walk) inputs_ = std::make_unique<InputStub>(bare_, walk);
     if (!load.empty()) load_ = std::make_unique<QuantumLoad>(bare_, quantum_cycles, load);
   }
@@ -259,7 +269,7 @@ struct Figures {
 Figures Interleaved(const Options& o) {
   cosim::Engine engine(PendulumScenario(o), RunOptions(o));
   BareAlongside bare(std::uint64_t(o.slice_ms * 1e-3 * kFcpuHz), o.bare_echo, o.bare_walk, o.bare_load,
-                     o.quantum_cycles);
+                     o.quantum_cycles, o.single);
   engine.AddHook(&bare);
   const double start = ProcessCpuSeconds();
   const cosim::RunResult r = engine.Run();
@@ -269,7 +279,7 @@ Figures Interleaved(const Options& o) {
 }
 
 double BareMhz(const Options& o) {
-  cosim::Avr avr(ENGINE_SPEED_ELF);
+  cosim::Avr avr(ENGINE_SPEED_ELF, BareOptions(o.single));
   const cosim::Cycles end{std::uint64_t(std::llround(o.seconds * kFcpuHz))};
   engine_speed::PcSampler sampler;
   if (o.sample) sampler.Start();
@@ -336,6 +346,8 @@ int main(int argc, char** argv) {
       o.bare_echo = true;
     } else if (std::strcmp(argv[i], "--bare-walk") == 0) {
       o.bare_echo = o.bare_walk = true;
+    } else if (std::strcmp(argv[i], "--single") == 0) {
+      o.single = true;
     } else if (std::strcmp(argv[i], "--held") == 0) {
       o.held = true;
     } else if (std::strcmp(argv[i], "--only") == 0 && has_value) {
@@ -345,18 +357,19 @@ int main(int argc, char** argv) {
       std::fprintf(stderr,
                    "usage: %s [--seconds S] [--slice-ms MS] [--quantum CYCLES] [--plan-ahead QUANTA] [--held] [--bare-echo] [--bare-walk]\n"
                    "          [--bare-load timer|advance|plant] [--max-substep-us US] [--sequential [--repeats N]]\n"
-                   "          [--only bare|engine [--sample]]\n",
+                   "          [--only bare|engine [--sample]] [--single]\n",
                    argv[0]);
       return 2;
     }
   }
   try {
     const Figures f = o.sequential ? Sequential(o) : Interleaved(o);
-    std::printf("engine_speed: %.1f simulated s of %s, quantum %u cycles, plant step %s, %s\n", o.seconds,
+    std::printf("engine_speed: %.1f simulated s of %s, quantum %u cycles, plant step %s, %s, %s\n", o.seconds,
                 ENGINE_SPEED_ELF, o.quantum_cycles,
                 o.max_substep_us > 0.0 ? (std::to_string(o.max_substep_us) + " us").c_str() : "preset",
                 o.sequential ? ("sequential, best of " + std::to_string(o.repeats)).c_str()
-                             : ("interleaved every " + std::to_string(int(o.slice_ms)) + " ms simulated").c_str());
+                             : ("interleaved every " + std::to_string(int(o.slice_ms)) + " ms simulated").c_str(),
+                o.single ? "one instruction per avr_run" : "batched to the next cycle timer");
     if (o.only != "engine") {
       std::printf("engine_speed bare simavr (%s): %.1f emulated MHz\n",
                   o.bare_echo || !o.bare_load.empty()

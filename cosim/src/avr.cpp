@@ -53,7 +53,8 @@ void Avr::LoggerThunk(avr_t* avr, int level, const char* format, va_list args) n
   }
 }
 
-Avr::Avr(const std::filesystem::path& firmware, const AvrOptions& options) : firmware_path_(firmware) {
+Avr::Avr(const std::filesystem::path& firmware, const AvrOptions& options)
+    : firmware_path_(firmware), batch_instructions_(options.batch_instructions) {
   static std::once_flag logger_installed;
   std::call_once(logger_installed, [] { avr_global_logger_set(&Avr::LoggerThunk); });
 
@@ -133,7 +134,7 @@ int Avr::RunUntil(Cycles until) {
   }
   int state = avr->state;
   while (avr->cycle < until.count && !stop_requested_) {
-    state = RunBatch(avr, until.count - avr->cycle);
+    state = RunBatch(avr, batch_instructions_ ? until.count - avr->cycle : 1);
     if (state == cpu_Done || state == cpu_Crashed || state == cpu_Stopped) break;
   }
   avr_cycle_timer_cancel(avr, &Avr::RunUntilTimer, this);

@@ -29,6 +29,7 @@ struct AvrLogLine {
 struct AvrOptions {
   std::string mcu = "atmega2560";
   std::uint32_t f_cpu_hz = 16'000'000;
+  bool batch_instructions = true;  // RunUntil: up to the next cycle timer per avr_run (instruction_batch.h)
 };
 
 class Avr {
@@ -75,6 +76,7 @@ class Avr {
   AvrPtr avr_;
   std::vector<AvrLogLine> log_;
   bool stop_requested_ = false;
+  bool batch_instructions_ = true;
 };
 
 }  // namespace cosim
