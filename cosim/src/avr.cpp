@@ -11,6 +11,7 @@
 #include "cosim/firmware_image.h"
 #include "cosim/input_error.h"
 #include "cosim/intel_hex.h"
+#include "cosim/instruction_batch.h"
 #include "cosim/terminal_text.h"
 
 extern "C" {
@@ -52,7 +53,8 @@ void Avr::LoggerThunk(avr_t* avr, int level, const char* format, va_list args) n
   }
 }
 
-Avr::Avr(const std::filesystem::path& firmware, const AvrOptions& options) : firmware_path_(firmware) {
+Avr::Avr(const std::filesystem::path& firmware, const AvrOptions& options)
+    : firmware_path_(firmware), batch_instructions_(options.batch_instructions) {
   static std::once_flag logger_installed;
   std::call_once(logger_installed, [] { avr_global_logger_set(&Avr::LoggerThunk); });
 
@@ -114,6 +116,11 @@ avr_cycle_count_t Avr::RunUntilTimer(avr_t*, avr_cycle_count_t, void*) noexcept 
   return 0;  // exists only so a sleeping CPU wakes at the requested cycle
 }
 
+void Avr::RequestStop() noexcept {
+  stop_requested_ = true;
+  EndBatch(avr_.get());
+}
+
 bool Avr::stopped() const noexcept {
   const int s = avr_->state;
   return s == cpu_Done || s == cpu_Crashed || s == cpu_Stopped;
@@ -127,7 +134,7 @@ int Avr::RunUntil(Cycles until) {
   }
   int state = avr->state;
   while (avr->cycle < until.count && !stop_requested_) {
-    state = avr_run(avr);
+    state = RunBatch(avr, batch_instructions_ ? until.count - avr->cycle : 1);
     if (state == cpu_Done || state == cpu_Crashed || state == cpu_Stopped) break;
   }
   avr_cycle_timer_cancel(avr, &Avr::RunUntilTimer, this);

@@ -29,6 +29,7 @@ struct AvrLogLine {
 struct AvrOptions {
   std::string mcu = "atmega2560";
   std::uint32_t f_cpu_hz = 16'000'000;
+  bool batch_instructions = true;  // RunUntil: up to the next cycle timer per avr_run (instruction_batch.h)
 };
 
 class Avr {
@@ -48,11 +49,12 @@ class Avr {
   const std::filesystem::path& firmware_path() const noexcept { return firmware_path_; }
 
   // Runs instructions until the cycle counter reaches `until` (the first
-  // instruction boundary at or after it) or the CPU stops (crash, done).
+  // instruction boundary at or after it) or the CPU stops (crash, done),
+  // in batches up to the next cycle timer (instruction_batch.h).
   // Returns simavr's cpu state (cpu_Running, cpu_Sleeping, cpu_Done, cpu_Crashed, ...).
   int RunUntil(Cycles until);
   // Stops the current RunUntil at the next instruction boundary.
-  void RequestStop() noexcept { stop_requested_ = true; }
+  void RequestStop() noexcept;
   bool stopped() const noexcept;
 
   // IRQ of one port pin: port 'A'..'L', bit 0..7. Raising it drives the pin
@@ -74,6 +76,7 @@ class Avr {
   AvrPtr avr_;
   std::vector<AvrLogLine> log_;
   bool stop_requested_ = false;
+  bool batch_instructions_ = true;
 };
 
 }  // namespace cosim
