@@ -184,8 +184,10 @@ int RunScenario(const RunOptions& options) {
       EngineOptions run_options = engine_options;
       run_options.file_stem = plan.file_stem;
       // A debug session rewrites the serial log from every byte (its TCP or
-      // replayed input merged in): the port must keep them.
-      run_options.keep_samples = options.debug.any();
+      // replayed input merged in): the port must keep them. No run keeps
+      // its samples: the verdict reads them as they are made.
+      run_options.keep_samples = false;
+      run_options.keep_serial = options.debug.any();
       run_options.sink = verdict.get();
       Engine engine(plan.scenario, run_options);
       DebugSession debug(engine, options.debug, run_options);

@@ -549,7 +549,7 @@ void Engine::ForwardSerial() {
   // trail the CPU a little: lines are placed up to the previous yield.
   if (serial_log_) serial_log_->Flush(serial_flushed_);
   serial_flushed_ = Cycles{avr_->raw()->cycle};
-  if (!options_.keep_samples) {
+  if (!options_.keep_serial) {
     serial_->DropBefore(serial_waits_ ? std::min(serial_forwarded_, serial_cursor_) : serial_forwarded_,
                         serial_in_forwarded_);
   }
@@ -871,7 +871,7 @@ void Engine::OpenRecording() {
 
 void Engine::FinishRecording(RunResult& result) {
   ForwardSerial();
-  if (options_.keep_samples) {
+  if (options_.keep_serial) {
     result.serial_from_firmware = serial_->from_firmware();
     result.serial_to_firmware = serial_->to_firmware();
   }

@@ -104,7 +104,8 @@ struct EngineOptions {
   // A sample with no encoder edge in the last this many cycles is "settled":
   // the firmware's counter must then equal the count sent (the ISR has run).
   std::uint64_t encoder_settle_cycles = 1000;
-  bool keep_samples = true;  // RunResult::samples and serial bytes (memory grows with the run)
+  bool keep_samples = true;  // RunResult::samples (memory grows with the run)
+  bool keep_serial = true;   // RunResult::serial_* and the port's bytes (memory grows with the run)
   // Sees every sample and every byte the firmware sends as the run goes
   // (recording_sink.h); not owned.
   RecordingSink* sink = nullptr;
