@@ -1,21 +1,15 @@
 #include "cosim/intel_hex.h"
 
 #include <algorithm>
-#include <cstdio>
 #include <fstream>
 #include <iterator>
 #include <map>
 
+#include "cosim/hex_text.h"
 #include "cosim/input_error.h"
 
 namespace cosim {
 namespace {
-
-std::string Hex(std::uint32_t value, int digits) {
-  char buffer[16];
-  std::snprintf(buffer, sizeof buffer, "0x%0*X", digits, value);
-  return buffer;
-}
 
 // The line as written, cut and with control bytes shown as '?', for messages.
 std::string Shown(std::string_view line) {
@@ -110,7 +104,7 @@ class Parser {
     for (std::size_t i = 0; i + 1 < b.size(); ++i) sum += b[i];
     const std::uint8_t expected = std::uint8_t(0x100 - (sum & 0xFF));
     if (b.back() != expected) {
-      Fail(n, "expected checksum " + Hex(expected, 2) + ", got " + Hex(b.back(), 2) + " " + Shown(line));
+      Fail(n, "expected checksum " + HexText(expected, 2) + ", got " + HexText(b.back(), 2) + " " + Shown(line));
     }
     const std::uint32_t offset = std::uint32_t(b[1]) << 8 | b[2];
     const std::uint8_t type = b[3];
@@ -128,7 +122,7 @@ class Parser {
       case 0x04: need(2, "an extended linear address record"); base_ = word() << 16; return false;
       case 0x03: need(4, "a start segment address record"); return false;  // an entry point: AVRs start at 0
       case 0x05: need(4, "a start linear address record"); return false;
-      default: Fail(n, "expected a record type 00 to 05, got " + Hex(type, 2));
+      default: Fail(n, "expected a record type 00 to 05, got " + HexText(type, 2));
     }
   }
 
@@ -137,14 +131,14 @@ class Parser {
     // objcopy splits records at 64 KiB boundaries; a wrapping one is corrupt.
     if (offset + bytes.size() > 0x10000) {
       Fail(n, "expected a data record within its 64 KiB segment, got " + std::to_string(bytes.size()) +
-                  " bytes at offset " + Hex(offset, 4));
+                  " bytes at offset " + HexText(offset, 4));
     }
     const std::uint64_t start = std::uint64_t(base_) + offset;
     const std::uint64_t end = start + bytes.size();
     if (end > flash_bytes_) {
-      Fail(n, "expected data inside the " + Hex(flash_bytes_, 5) + " bytes of " + mcu_ + " flash, got " +
-                  std::to_string(bytes.size()) + " bytes at " + Hex(std::uint32_t(start), 5) + ".." +
-                  Hex(std::uint32_t(end - 1), 5));
+      Fail(n, "expected data inside the " + HexText(flash_bytes_, 5) + " bytes of " + mcu_ + " flash, got " +
+                  std::to_string(bytes.size()) + " bytes at " + HexText(std::uint32_t(start), 5) + ".." +
+                  HexText(std::uint32_t(end - 1), 5));
     }
     // Overlap: the record starting at or before `start`, and the one after it.
     auto next = data_.upper_bound(std::uint32_t(start));
@@ -160,8 +154,8 @@ class Parser {
                             const DataRecord& other) const {
     const std::uint64_t from = std::max<std::uint64_t>(start, other_start);
     const std::uint64_t to = std::min<std::uint64_t>(end, other.end) - 1;
-    Fail(n, "expected each flash byte written once, got " + Hex(std::uint32_t(from), 5) + ".." +
-                Hex(std::uint32_t(to), 5) + " also written by line " + std::to_string(other.line));
+    Fail(n, "expected each flash byte written once, got " + HexText(std::uint32_t(from), 5) + ".." +
+                HexText(std::uint32_t(to), 5) + " also written by line " + std::to_string(other.line));
   }
 
   const std::string& file_;
@@ -187,7 +181,7 @@ HexImage ReadIntelHex(const std::filesystem::path& path, std::uint32_t flash_byt
   if (ec) throw InputError(path.string() + ": cannot read the HEX file (" + ec.message() + ")");
   if (size > max_bytes) {
     throw InputError(path.string() + ": expected an Intel HEX file of at most " + std::to_string(max_bytes) +
-                     " bytes for the " + Hex(flash_bytes, 5) + " bytes of " + mcu + " flash, got " +
+                     " bytes for the " + HexText(flash_bytes, 5) + " bytes of " + mcu + " flash, got " +
                      std::to_string(size) + " bytes");
   }
   std::ifstream in(path, std::ios::binary);

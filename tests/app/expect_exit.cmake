@@ -1,0 +1,20 @@
+# Shared by the CLI checks: runs the command line in _command (within
+# TIMEOUT seconds if set), echoes its output and checks its exit code
+# (EXPECT_RC) and a text it must print (EXPECT_OUTPUT). Leaves rc, out, err.
+macro(run_and_expect_exit what)
+  set(_limit)
+  if(TIMEOUT)
+    set(_limit TIMEOUT ${TIMEOUT})
+  endif()
+  execute_process(COMMAND ${_command} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err ${_limit})
+  message("${out}${err}")
+  if(NOT rc STREQUAL "${EXPECT_RC}")
+    message(FATAL_ERROR "${what} exited ${rc}, expected ${EXPECT_RC}")
+  endif()
+  if(DEFINED EXPECT_OUTPUT)
+    string(FIND "${out}${err}" "${EXPECT_OUTPUT}" at)
+    if(at EQUAL -1)
+      message(FATAL_ERROR "the output does not contain: ${EXPECT_OUTPUT}")
+    endif()
+  endif()
+endmacro()
