@@ -5,6 +5,8 @@
 // as with one instruction per avr_run, in far fewer avr_run calls.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <cstring>
 #include <numbers>
 #include <optional>
@@ -118,6 +120,42 @@ Scenario PaperRun(double duration_s) {
   s.steps.push_back(test::At(0.8, HoldStep{3.0 * kDegToRad}));
   s.steps.push_back(test::At(1.0, ReleaseStep{}));
   return s;
+}
+
+// Not our firmware: other pins, a 4 kHz Timer1 PWM, x4 decoding from PIND with
+// its own zero, the control law in a 200 Hz timer handler and a main() that
+// only sleeps; pushed at the tip so the encoder and the bridge both work.
+TEST(InstructionBatch, ForeignTimerDrivenFirmwareIsTheSameInBatchesAndAlive) {
+  Scenario s = test::FirmwareScenario(test::FixtureElf("foreign_rig"), 1.5);
+  s.wiring.encoder_a = {'D', 3, 18};
+  s.wiring.encoder_b = {'D', 2, 19};
+  s.wiring.motor_ena = {'B', 5, 11};
+  s.wiring.motor_in1 = {'A', 2, 24};
+  s.wiring.motor_in2 = {'A', 3, 25};
+  s.wiring.sonar_trig = {'C', 7, 30};
+  s.wiring.sonar_echo = {'C', 6, 31};
+  DisturbStep push;
+  push.force_n = 0.5;
+  push.duration_s = 0.05;
+  push.point = ForcePoint::kPendulumTip;
+  s.steps.push_back(test::At(0.2, push));
+  const Trace single = RunOnce(s, false);
+  const Trace batched = RunOnce(s, true);
+  ExpectSameRun(single, batched);
+  EXPECT_EQ(OutcomeName(batched.result.outcome), "completed") << batched.result.detail;
+  EXPECT_GT(batched.result.encoder_edges_sent, 20u);
+  // The recorded duty is sampled at instants a whole number of 4 kHz periods
+  // apart (issue 15's aliasing): the cart's travel shows the bridge drove it.
+  double travel_m = 0.0;
+  for (const Sample& sample : batched.result.samples) {
+    travel_m = std::max(travel_m, std::abs(sample[kColCartPosition_m]));
+  }
+  EXPECT_GT(travel_m, 1e-3) << "the 4 kHz PWM never moved the cart";
+  const auto ticks = ElfSymbols::Read(test::FixtureElf("foreign_rig")).Find("control_ticks");
+  ASSERT_TRUE(ticks.has_value());
+  const unsigned calls = batched.data[ticks->address] | (batched.data[ticks->address + 1] << 8);
+  EXPECT_NEAR(calls, 300, 1) << "the 200 Hz control handler";
+  EXPECT_LT(batched.result.simavr_runs * 3, single.result.simavr_runs);
 }
 
 TEST(InstructionBatch, PaperFirmwareRunIsTheSameInBatches) {
