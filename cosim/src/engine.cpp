@@ -211,6 +211,8 @@ RunResult Engine::Run() {
   in_wake_ = false;
   if (!stop_) avr_cycle_timer_register(avr, next_wake_.count - avr->cycle, &Engine::OnWakeTimer, this);
 
+  // The GDB stub checks breakpoints between avr_runs: one instruction each.
+  const avr_cycle_count_t batch_cycles = options_.batch_instructions && avr->gdb == nullptr ? kMaxBatchCycles : 1;
   const auto wall_start = std::chrono::steady_clock::now();
   double last_progress_s = 0.0;
   while (!stop_) {
@@ -221,9 +223,8 @@ RunResult Engine::Run() {
         if (stop_) break;
         continue;
       }
-      const bool batch = options_.batch_instructions && avr->gdb == nullptr;
       ++result_.simavr_runs;
-      const int state = RunBatch(avr, batch ? kMaxBatchCycles : 1);
+      const int state = RunBatch(avr, batch_cycles);
       if (state == cpu_Running || state == cpu_Sleeping) continue;
       if ((state == cpu_Stopped || state == cpu_Step || state == cpu_StepDone) && HaltedByHook()) continue;
       const Cycles now{avr->cycle};
