@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 #include <thread>
 
@@ -26,12 +27,17 @@ namespace {
 
 constexpr double kRadToDeg = 180.0 / std::numbers::pi;
 
-// The angle from upright in (-pi, pi]: what a person calls the angle.
+// The angle from upright in [-pi, pi): what a person calls the angle. The
+// hanging pendulum (the plant's -pi) reads -180 from the first sample on.
 double WrapAngle(double theta_rad) {
   double wrapped = std::remainder(theta_rad, 2.0 * std::numbers::pi);
-  if (wrapped <= -std::numbers::pi) wrapped += 2.0 * std::numbers::pi;
+  if (wrapped >= std::numbers::pi) wrapped -= 2.0 * std::numbers::pi;
   return wrapped;
 }
+
+// How often wait conditions on recorded signals are checked: fixed, so that
+// the sample period cannot move the wakes.
+constexpr double kConditionPoll_s = 1e-3;
 
 std::uint64_t SecondsToCycles(double seconds, std::uint32_t f_cpu_hz) {
   return std::uint64_t(std::llround(seconds * double(f_cpu_hz)));
@@ -104,8 +110,7 @@ Engine::Engine(const Scenario& scenario, EngineOptions options)
   plant::State initial;
   initial.cart_pos_m = scenario_.initial.cart_position_m;
   initial.cart_vel_m_per_s = scenario_.initial.cart_velocity_m_per_s;
-  initial.theta_rad = WrapAngle(scenario_.initial.theta_rad);
-  if (initial.theta_rad == std::numbers::pi) initial.theta_rad = -std::numbers::pi;  // hanging reads -1200
+  initial.theta_rad = WrapAngle(scenario_.initial.theta_rad);  // hanging is -pi: the encoder reads -1200
   initial.theta_dot_rad_per_s = scenario_.initial.theta_rate_rad_per_s;
   plant_ = std::make_unique<plant::Plant>(plant_params_, initial);
   encoder_model_ = std::make_unique<plant::Encoder>(sensor_params_.encoder, plant::Rng(scenario_.seed, kEncoderStream));
@@ -121,8 +126,8 @@ Engine::Engine(const Scenario& scenario, EngineOptions options)
   Hcsr04Config sonar_config{w.sonar_trig, w.sonar_echo, sensor_params_.sonar.min_trigger_high_s};
   SonarEchoSource& echo_source = *this;
   sonar_ = std::make_unique<Hcsr04>(*avr_, *pins_, echo_source, sonar_config);
-  motor_ = std::make_unique<MotorDriver>(*avr_, MotorDriverConfig{w.motor_ena, w.motor_in1, w.motor_in2, w.ena_connected},
-                                         quantum_);
+  motor_ = std::make_unique<MotorDriver>(
+      *avr_, MotorDriverConfig{w.motor_ena, w.motor_in1, w.motor_in2, w.ena_connected, w.ena_jumpered}, quantum_);
   motor_->Listen(&Engine::OnBridgeChange, this);
   serial_ = std::make_unique<SerialPort>(*avr_);
 
@@ -179,11 +184,15 @@ Engine::Engine(const Scenario& scenario, EngineOptions options)
       }
     }
   }
-  sequencer_ = std::make_unique<StepSequencer>(scenario_.steps, double(f_cpu_hz_), sample_period_);
+  sequencer_ = std::make_unique<StepSequencer>(scenario_.steps, double(f_cpu_hz_),
+                                               Cycles{SecondsToCycles(kConditionPoll_s, f_cpu_hz_)});
 }
 
 Engine::~Engine() {
-  if (avr_) avr_cycle_timer_cancel(avr_->raw(), &Engine::OnWakeTimer, this);
+  if (avr_) {
+    avr_cycle_timer_cancel(avr_->raw(), &Engine::OnWakeTimer, this);
+    avr_cycle_timer_cancel(avr_->raw(), &Engine::OnSampleTimer, this);
+  }
 }
 
 // ---------------------------------------------------------------------------
@@ -210,6 +219,9 @@ RunResult Engine::Run() {
   Wake(Cycles{0});
   in_wake_ = false;
   if (!stop_) avr_cycle_timer_register(avr, next_wake_.count - avr->cycle, &Engine::OnWakeTimer, this);
+  if (!stop_ && next_sample_ < end_) {
+    avr_cycle_timer_register(avr, next_sample_.count - avr->cycle, &Engine::OnSampleTimer, this);
+  }
 
   // The GDB stub checks breakpoints between avr_runs: one instruction each.
   const avr_cycle_count_t batch_cycles = options_.batch_instructions && avr->gdb == nullptr ? kMaxBatchCycles : 1;
@@ -274,6 +286,7 @@ RunResult Engine::Run() {
     }
   }
   avr_cycle_timer_cancel(avr, &Engine::OnWakeTimer, this);
+  avr_cycle_timer_cancel(avr, &Engine::OnSampleTimer, this);
   if (error_) std::rethrow_exception(error_);
 
   const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
@@ -321,6 +334,23 @@ avr_cycle_count_t Engine::OnWakeTimer(avr_t*, avr_cycle_count_t when, void* self
   return engine->next_wake_.count;
 }
 
+avr_cycle_count_t Engine::OnSampleTimer(avr_t*, avr_cycle_count_t when, void* self) noexcept {
+  auto* engine = static_cast<Engine*>(self);
+  try {
+    engine->TakeSample(Cycles{when});
+  } catch (...) {
+    engine->error_ = std::current_exception();
+    engine->stop_ = true;
+  }
+  if (engine->stop_) {
+    engine->yield_ = true;
+    EndBatch(engine->avr_->raw());
+    return 0;
+  }
+  engine->next_sample_ += engine->sample_period_;
+  return engine->next_sample_ < engine->end_ ? engine->next_sample_.count : 0;  // the end wake takes the last
+}
+
 // From inside simavr: a bridge pin changed in the quantum ending at
 // quantum_end, so the plan is wrong after it.
 void Engine::OnBridgeChange(void* self, Cycles quantum_end) noexcept {
@@ -358,17 +388,19 @@ void Engine::Wake(Cycles now) {
   ++result_.engine_wakes;
   CutPlan(now);
   if (now.count > 0) last_bridge_ = motor_->Quantum(now.count / quantum_.count - 1);
-  if (now >= end_) {
+  if (now.count == 0 || now >= end_) {
     TakeSample(now);
-    result_.simulated = now;
-    Stop(Outcome::kCompleted, "reached the end time", std::nullopt);
-    return;
-  }
-  if (now >= next_sample_) {
-    TakeSample(now);
-    next_sample_ += sample_period_;
+    if (now.count == 0) next_sample_ = sample_period_;
     if (stop_) return;
+    if (now >= end_) {
+      result_.simulated = now;
+      Stop(Outcome::kCompleted, "reached the end time", std::nullopt);
+      return;
+    }
   }
+  FoldWindow(now);
+  have_snapshot_ = false;
+  snapshot_.cycle = now;
   if (now >= sequencer_->next_due()) sequencer_->Poll(now, *this, result_.step_notes);
   if (now >= next_effect_end_) UpdateTimedEffects(now);
   if (holding_) UpdateHand(now);
@@ -412,7 +444,6 @@ void Engine::Plan(Cycles now) {
       horizon = now + quantum_;
     }
   }
-  horizon = std::min(horizon, CeilToQuantum(next_sample_));
   horizon = std::min(horizon, CeilToQuantum(sequencer_->next_due()));
   horizon = std::min(horizon, CeilToQuantum(next_effect_end_));
   horizon = std::min(horizon, CeilToQuantum(end_));
@@ -422,7 +453,7 @@ void Engine::Plan(Cycles now) {
   horizon = std::min(horizon, now + Cycles{max_plan_quanta * quantum_.count});
   horizon = std::max(horizon, now + quantum_);
 
-  const auto input = [](const BridgeQuantum& b) { return plant::AverageBridge{b.ena_duty, b.in1, b.in2}; };
+  const auto input = [](const BridgeQuantum& b) { return ToPlantInput(b); };
   const BridgeQuantum held = motor_->Held();
   const double span_s = double((horizon - now).count) / double(f_cpu_hz_);
   if (last_bridge_ == held || horizon == now + quantum_) {
@@ -447,72 +478,99 @@ void Engine::QueueEncoderEdges(Cycles step_start) {
   }
 }
 
-void Engine::TakeSample(Cycles now) {
-  const plant::State s = plant_->state();
+double Engine::PlanSeconds(Cycles cycle) const noexcept {
+  return double((cycle - step_start_).count) / double(f_cpu_hz_);
+}
+
+void Engine::FoldWindow(Cycles now) {
+  if (!have_sample_) return;
+  const Cycles from = std::max(step_start_, last_sample_.cycle);
+  if (now > from) plant_->ForceRangeAtKnots(PlanSeconds(from), PlanSeconds(now), window_lo_n_, window_hi_n_);
+}
+
+void Engine::FillPlantColumns(Sample& sample, Cycles now, bool period) {
+  const plant::Observation o = plant_->ObserveAt(PlanSeconds(now));
+  const plant::State& s = o.state;
+  const plant::Actuation& a = o.actuation;
   const plant::Disturbance& d = plant_->disturbance();
-  Sample& sample = last_sample_;
   sample.cycle = now;
-  const double theta = WrapAngle(s.theta_rad);
   sample[kColTime_s] = ToSeconds(now, f_cpu_hz_);
   sample[kColCartPosition_m] = s.cart_pos_m;
   sample[kColCartVelocity_m_per_s] = s.cart_vel_m_per_s;
-  sample[kColTheta_deg] = theta * kRadToDeg;
+  sample[kColTheta_deg] = WrapAngle(s.theta_rad) * kRadToDeg;
   sample[kColThetaRate_deg_per_s] = s.theta_dot_rad_per_s * kRadToDeg;
-  sample[kColForce_n] = plant_->actuator_force_n();
-  {
-    const plant::BridgePins pins{last_bridge_.ena_duty > 0.0, last_bridge_.in1, last_bridge_.in2};
-    const plant::BridgeMode mode = plant::Decode(pins);
-    const auto& b = plant_params_.bridge;
-    sample[kColBridge_v] =
-        mode == plant::BridgeMode::kCoast
-            ? plant::CoastTerminalVoltage_v(
-                  b, s.motor_current_a,
-                  plant::BackEmf_v(plant_params_.motor,
-                                   plant::MotorRate_rad_per_s(plant_params_.motor, plant_params_.belt, s.cart_vel_m_per_s)))
-            : plant::DrivenTerminalVoltage_v(b, mode, last_bridge_.ena_duty, s.motor_current_a);
+  sample[kColForce_n] = a.force_n;
+  sample[kColBridge_v] = a.terminal_v;
+  sample[kColMotorCurrent_a] = a.current_a;
+  sample[kColDutyNow] = a.duty;
+  plant::Actuation mean = a;
+  double abs_force_mean_n = std::fabs(a.force_n);
+  double lo_n = a.force_n, hi_n = a.force_n;
+  if (period && have_sample_ && now > last_sample_.cycle) {
+    mean = plant::MeanOver(last_integral_, o.integral, ToSeconds(now - last_sample_.cycle, f_cpu_hz_),
+                           abs_force_mean_n);
+    const Cycles from = std::max(step_start_, last_sample_.cycle);
+    plant_->ForceRangeAtKnots(PlanSeconds(from), PlanSeconds(now), window_lo_n_, window_hi_n_);
+    lo_n = std::min({lo_n, window_lo_n_, last_sample_[kColForce_n]});
+    hi_n = std::max({hi_n, window_hi_n_, last_sample_[kColForce_n]});
   }
-  sample[kColMotorCurrent_a] = s.motor_current_a;
-  sample[kColDuty] = last_bridge_.ena_duty;
-  sample[kColDirection] = last_bridge_.in1 == last_bridge_.in2 ? 0.0 : (last_bridge_.in1 ? 1.0 : -1.0);
+  if (period) last_integral_ = o.integral;
+  sample[kColForceMean_n] = mean.force_n;
+  sample[kColForceAbsMean_n] = abs_force_mean_n;
+  sample[kColForceMin_n] = lo_n;
+  sample[kColForceMax_n] = hi_n;
+  sample[kColBridgeMean_v] = mean.terminal_v;
+  sample[kColMotorCurrentMean_a] = mean.current_a;
+  sample[kColDuty] = mean.duty;
   sample[kColEncoderCountSent] = double(encoder_->count_sent());
   sample[kColEncoderEdgesSent] = double(encoder_->edges_sent());
   sample[kColEchoWidth_us] = ToSeconds(sonar_->last_echo_width(), f_cpu_hz_) * 1e6;
   sample[kColDisturbanceCart_n] = d.cart_force_n;
   sample[kColDisturbancePendulum_n] = d.pendulum_force_n;
   sample[kColHeld] = holding_ ? 1.0 : 0.0;
-
   const avr_t* avr = avr_->raw();
   sample.firmware_count = int(firmware_vars_.size());
   for (std::size_t i = 0; i < firmware_vars_.size(); ++i) {
     sample.firmware[i] = ReadFirmwareVariable(firmware_vars_[i], avr->data, std::uint32_t(avr->ramend) + 1).value_or(0.0);
   }
-  have_sample_ = true;
+}
 
-  // The firmware's counter against the count sent, once no edge is in flight.
-  if (encoder_counter_index_ >= 0) {
-    EncoderCheck& check = result_.encoder_check;
-    check.available = true;
-    const bool settled = encoder_->edges_sent() == 0 ||
-                         (now - encoder_->last_edge()).count >= options_.encoder_settle_cycles;
-    const auto firmware = std::int64_t(sample.firmware[std::size_t(encoder_counter_index_)]);
-    if (settled && !check.synchronised) {
-      if (firmware == encoder_->count_sent()) {
-        check.synchronised = now;
-      } else {
-        ++check.samples_before_sync;
-      }
+void Engine::CheckEncoderCounter(const Sample& sample, Cycles now) {
+  if (encoder_counter_index_ < 0) return;
+  EncoderCheck& check = result_.encoder_check;
+  check.available = true;
+  const bool settled =
+      encoder_->edges_sent() == 0 || (now - encoder_->last_edge()).count >= options_.encoder_settle_cycles;
+  const auto firmware = std::int64_t(sample.firmware[std::size_t(encoder_counter_index_)]);
+  if (settled && !check.synchronised) {
+    if (firmware == encoder_->count_sent()) {
+      check.synchronised = now;
+    } else {
+      ++check.samples_before_sync;
     }
-    if (settled && check.synchronised) {
-      ++check.samples_checked;
-      if (firmware != encoder_->count_sent()) {
-        if (check.mismatches++ == 0) {
-          check.first_mismatch = now;
-          check.first_mismatch_sent = encoder_->count_sent();
-          check.first_mismatch_firmware = firmware;
-        }
+  }
+  if (settled && check.synchronised) {
+    ++check.samples_checked;
+    if (firmware != encoder_->count_sent()) {
+      if (check.mismatches++ == 0) {
+        check.first_mismatch = now;
+        check.first_mismatch_sent = encoder_->count_sent();
+        check.first_mismatch_firmware = firmware;
       }
     }
   }
+}
+
+void Engine::TakeSample(Cycles now) {
+  if (have_sample_ && now <= last_sample_.cycle) return;  // the end wake and a sample timer at one cycle
+  Sample sample;
+  FillPlantColumns(sample, now, true);
+  last_sample_ = sample;
+  window_lo_n_ = std::numeric_limits<double>::infinity();
+  window_hi_n_ = -std::numeric_limits<double>::infinity();
+  have_sample_ = true;
+  CheckEncoderCounter(sample, now);
+  const double theta = sample[kColTheta_deg] / kRadToDeg;
 
   // Falling: only a free pendulum that has been up can fall.
   if (!holding_) {
@@ -615,6 +673,10 @@ void Engine::HandleMcuReset() {
   avr_run(avr);  // performs the reset, which empties every cycle timer (and RunBatch sets the limit again)
   const Cycles next = next_wake_;
   avr_cycle_timer_register(avr, next.count > avr->cycle ? next.count - avr->cycle : 0, &Engine::OnWakeTimer, this);
+  if (next_sample_ < end_) {
+    avr_cycle_timer_register(avr, next_sample_.count > avr->cycle ? next_sample_.count - avr->cycle : 0,
+                             &Engine::OnSampleTimer, this);
+  }
   encoder_->RearmAfterReset();
   sonar_->RearmAfterReset();
   serial_->RearmAfterReset();
@@ -762,7 +824,9 @@ void Engine::Set(const SetStep& step, Cycles) {
     // The plant has no setters: a new one continues from the same state.
     const plant::State state = plant_->state();
     const plant::Disturbance disturbance = plant_->disturbance();
+    const plant::ActuationIntegral integral = plant_->integral();
     plant_ = std::make_unique<plant::Plant>(plant_params_, state);
+    plant_->ContinueIntegral(integral);
     plant_->SetDisturbance(disturbance);
     if (holding_) plant_->Grab(hand_target_rad_);
     return;
@@ -825,14 +889,19 @@ bool Engine::SerialLineMatches(const std::regex& pattern, std::size_t& cursor) {
 
 bool Engine::ConditionHolds(const Condition& c) {
   if (c.pin) return (avr_->PinIrq(c.pin->port, c.pin->bit)->value != 0) == (c.value != 0.0);
-  if (!have_sample_) return false;
+  // The signals at this wake (instant values: a period mean would depend on
+  // the sample period).
+  if (!have_snapshot_) {
+    FillPlantColumns(snapshot_, snapshot_.cycle, false);
+    have_snapshot_ = true;
+  }
   double value = 0.0;
   if (auto column = FindSampleColumn(c.signal)) {
-    value = last_sample_[*column];
+    value = snapshot_[*column];
   } else {
     const auto it = std::find(result_.firmware_columns.begin(), result_.firmware_columns.end(), c.signal);
     if (it == result_.firmware_columns.end()) return false;
-    value = last_sample_.firmware[std::size_t(it - result_.firmware_columns.begin())];
+    value = snapshot_.firmware[std::size_t(it - result_.firmware_columns.begin())];
   }
   if (c.op == "<") return value < c.value;
   if (c.op == "<=") return value <= c.value;

@@ -24,6 +24,14 @@ MotorDriver::~MotorDriver() {
   if (in2_irq_ != nullptr) avr_irq_unregister_notify(in2_irq_, &MotorDriver::OnIn2, this);
 }
 
+plant::AverageBridge ToPlantInput(const BridgeQuantum& q) noexcept {
+  const double net = EffectiveDuty(q);
+  if (net > 0.0) return {net, true, false};
+  if (net < 0.0) return {-net, false, true};
+  const double conducting = q.forward + q.reverse + q.brake;
+  return conducting > 0.0 ? plant::AverageBridge{conducting, true, true} : plant::AverageBridge{};
+}
+
 void MotorDriver::Attach() {
   in1_irq_ = OutputPinIrq(avr_, config_.in1);
   in2_irq_ = OutputPinIrq(avr_, config_.in2);
@@ -31,15 +39,24 @@ void MotorDriver::Attach() {
   in2_ = in2_irq_->value != 0;
   avr_irq_register_notify(in1_irq_, &MotorDriver::OnIn1, this);
   avr_irq_register_notify(in2_irq_, &MotorDriver::OnIn2, this);
-  if (config_.ena_connected) {
+  if (config_.ena_jumpered) {
+    ena_ = true;
+  } else if (config_.ena_connected) {
     ena_irq_ = OutputPinIrq(avr_, config_.ena);
     ena_ = ena_irq_->value != 0;
     avr_irq_register_notify(ena_irq_, &MotorDriver::OnEna, this);
   }
   accounted_ = avr_->cycle / quantum_cycles_;
-  start_ena_ = ena_;
-  start_in1_ = in1_;
-  start_in2_ = in2_;
+  start_mode_ = Mode();
+  booked_ = {};
+  mode_since_ = Cycles{avr_->cycle};
+}
+
+plant::BridgeMode MotorDriver::Mode() const noexcept { return plant::Decode({ena_, in1_, in2_}); }
+
+BridgeQuantum MotorDriver::FromCycles(const ModeCycles& cycles) const noexcept {
+  const double q = double(quantum_cycles_);
+  return {double(cycles[0]) / q, double(cycles[1]) / q, double(cycles[2]) / q};
 }
 
 void MotorDriver::Changing(Cycles now) noexcept {
@@ -53,12 +70,12 @@ void MotorDriver::Changing(Cycles now) noexcept {
     }
     accounted_ = k;
     accounted_changed_ = false;
-    start_ena_ = ena_;
-    start_in1_ = in1_;
-    start_in2_ = in2_;
-    high_cycles_ = 0;
-    high_since_ = Cycles{k * quantum_cycles_};
+    start_mode_ = Mode();
+    booked_ = {};
+    mode_since_ = Cycles{k * quantum_cycles_};
   }
+  booked_[std::size_t(Mode())] += (now - mode_since_).count;
+  mode_since_ = now;
   if (!accounted_changed_) {
     accounted_changed_ = true;
     if (listener_ != nullptr) listener_(listener_context_, Cycles{(k + 1) * quantum_cycles_});
@@ -69,14 +86,8 @@ void MotorDriver::OnEna(avr_irq_t*, std::uint32_t value, void* self) noexcept {
   auto* driver = static_cast<MotorDriver*>(self);
   const bool high = value != 0;
   if (high == driver->ena_) return;
-  const Cycles now{driver->avr_->cycle};
-  driver->Changing(now);
-  if (high) {
-    driver->high_since_ = now;
-    ++driver->ena_rises_;
-  } else {
-    driver->high_cycles_ += (now - driver->high_since_).count;
-  }
+  driver->Changing(Cycles{driver->avr_->cycle});
+  if (high) ++driver->ena_rises_;
   driver->ena_ = high;
 }
 
@@ -96,24 +107,27 @@ void MotorDriver::OnIn2(avr_irq_t*, std::uint32_t value, void* self) noexcept {
 
 BridgeQuantum MotorDriver::Measured() const noexcept {
   const Cycles end{(accounted_ + 1) * quantum_cycles_};
-  std::uint64_t high = high_cycles_;
-  if (ena_ && end > high_since_) high += (end - high_since_).count;
-  BridgeQuantum q;
-  q.ena_duty = std::min(1.0, double(high) / double(quantum_cycles_));
-  q.in1 = in1_;
-  q.in2 = in2_;
-  return q;
+  ModeCycles cycles = booked_;
+  if (end > mode_since_) cycles[std::size_t(Mode())] += (end - mode_since_).count;
+  return FromCycles(cycles);
 }
 
-BridgeQuantum MotorDriver::Uniform(bool ena, bool in1, bool in2) const noexcept {
-  return BridgeQuantum{ena ? 1.0 : 0.0, in1, in2};
+BridgeQuantum MotorDriver::Uniform(plant::BridgeMode mode) noexcept {
+  BridgeQuantum q;
+  switch (mode) {
+    case plant::BridgeMode::kForward: q.forward = 1.0; break;
+    case plant::BridgeMode::kReverse: q.reverse = 1.0; break;
+    case plant::BridgeMode::kBrake: q.brake = 1.0; break;
+    case plant::BridgeMode::kCoast: break;
+  }
+  return q;
 }
 
 BridgeQuantum MotorDriver::Quantum(std::uint64_t k) const noexcept {
   if (k == accounted_) return accounted_changed_ ? Measured() : Held();
   if (k > accounted_) return Held();
   if (have_closed_ && k == closed_index_) return closed_;
-  return Uniform(start_ena_, start_in1_, start_in2_);
+  return Uniform(start_mode_);
 }
 
 }  // namespace cosim

@@ -121,6 +121,11 @@ double Dynamics::QuasiStaticCurrent_a(double cart_vel_m_per_s, const Drive& u) c
   return i;
 }
 
+double EffectiveDuty(const Drive& u) {
+  if (u.kind != Drive::Kind::kBridgeDriven) return 0.0;
+  return u.mode == BridgeMode::kForward ? u.duty : (u.mode == BridgeMode::kReverse ? -u.duty : 0.0);
+}
+
 Evaluation Dynamics::Evaluate(const StateVector& y, const Drive& u, Contact contact) const {
   return EvaluateWith(y, u, contact, TrigAt(y[2]));
 }
@@ -170,40 +175,43 @@ Evaluation Dynamics::EvaluateWith(const StateVector& y, const Drive& u, Contact 
   double actuator_n = 0.0;
   double di_dt = 0.0;
   double extra_mass_kg = 0.0;
+  double terminal_v = 0.0;
+  double current = 0.0;
+  double force_per_current = 0.0;
   if (u.kind == Drive::Kind::kIdealForce) {
     actuator_n = u.force_n;
   } else {
     extra_mass_kg = reflected_mass_kg_;
     // BeltForce_n / BackEmf_v with the drivetrain's constant factors folded in.
     const double motor_rate = motor_rate_per_cart_vel_ * v;
-    double current = y[4];
-    if (quasi_static_) {
-      current = QuasiStaticCurrent_a(v, u);
-    } else {
-      const double emf = p_.motor.torque_constant_n_m_per_a * motor_rate;
-      double terminal_v = 0.0;
-      switch (u.kind) {
-        case Drive::Kind::kBridgeDriven:
-          terminal_v = DrivenTerminalVoltage_v(p_.bridge, u.mode, u.duty, current);
-          break;
-        case Drive::Kind::kBridgeCoast:
-          terminal_v = u.freewheel_sign != 0 ? -u.freewheel_sign * CoastClamp_v(p_.bridge)
-                                             : CoastTerminalVoltage_v(p_.bridge, current, emf);
-          break;
-        default:
-          terminal_v = u.voltage_v;
-          break;
-      }
-      di_dt = (terminal_v - p_.motor.resistance_ohm * current - emf) * inv_inductance_;
+    const double emf = p_.motor.torque_constant_n_m_per_a * motor_rate;
+    current = quasi_static_ ? QuasiStaticCurrent_a(v, u) : y[4];
+    switch (u.kind) {
+      case Drive::Kind::kBridgeDriven:
+        terminal_v = DrivenTerminalVoltage_v(p_.bridge, u.mode, u.duty, current);
+        break;
+      case Drive::Kind::kBridgeCoast:
+        terminal_v = u.freewheel_sign != 0 ? -u.freewheel_sign * CoastClamp_v(p_.bridge)
+                                           : CoastTerminalVoltage_v(p_.bridge, current, emf);
+        break;
+      default:
+        terminal_v = u.voltage_v;
+        break;
     }
+    if (!quasi_static_) di_dt = (terminal_v - p_.motor.resistance_ohm * current - emf) * inv_inductance_;
     const double net = MotorNetTorque_n_m(p_.motor, current, motor_rate);
-    actuator_n = net * (net * motor_rate >= 0.0 ? force_per_torque_motoring_ : force_per_torque_back_driven_);
+    const double per_torque = net * motor_rate >= 0.0 ? force_per_torque_motoring_ : force_per_torque_back_driven_;
+    actuator_n = net * per_torque;
+    force_per_current = p_.motor.torque_constant_n_m_per_a * per_torque;
   }
   q_x += actuator_n;
 
   Evaluation e;
   e.trig = trig;
   e.actuator_force_n = actuator_n;
+  e.terminal_v = terminal_v;
+  e.current_a = current;
+  e.force_per_current_n_per_a = force_per_current;
   if (contact == Contact::kNone) {
     const Accelerations a = SolveAccelerations(cp, extra_mass_kg, s, c, w, q_x, q_th);
     e.dydt << v, a.cart_m_per_s2, w, a.theta_rad_per_s2, di_dt;

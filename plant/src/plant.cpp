@@ -71,6 +71,19 @@ void Plant::SetState(const State& s) {
   trace_.Reset(y_);
   event_count_ = 0;
   Invalidate();
+  const Drive coast;
+  start_actuation_ = ActuationOf(EvaluateHere(coast), coast);
+  start_integral_ = integral_;
+}
+
+void Plant::ContinueIntegral(const ActuationIntegral& from) {
+  integral_ = from;
+  start_integral_ = from;
+  for (std::size_t i = 0; i < trace_.size(); ++i) piece_starts_[i].integral_at_start = piece_starts_[i].integral_at_end = from;
+}
+
+Actuation Plant::ActuationOf(const Evaluation& e, const Drive& u) const {
+  return {e.actuator_force_n, e.terminal_v, e.current_a, EffectiveDuty(u)};
 }
 
 std::optional<EndStop> Plant::contact() const {
@@ -96,6 +109,8 @@ void Plant::Release() {
 
 void Plant::Advance(double dt_s, const ActuatorInput& input) {
   if (!(dt_s > 0.0)) throw std::invalid_argument("Plant::Advance: dt_s must be > 0, got " + std::to_string(dt_s));
+  if (trace_.size() > 0) start_actuation_ = piece_starts_[trace_.size() - 1].at_end;
+  start_integral_ = integral_;
   trace_.Reset(y_);
   event_count_ = 0;
   Continue(dt_s, input);
@@ -116,6 +131,7 @@ void Plant::RewindTo(double t_s) {
   trace_.Truncate(i);
   y_ = piece.y0;
   contact_ = start.contact;
+  integral_ = start.integral_at_start;
   Invalidate();
   while (event_count_ > 0 && events_[event_count_ - 1].t_s > t_s) --event_count_;
   if (t_s > piece.t0_s) {
@@ -126,9 +142,59 @@ void Plant::RewindTo(double t_s) {
   actuator_force_n_ = cached_eval_.actuator_force_n;
 }
 
-void Plant::AppendPiece(const TracePiece& piece, const Drive& u) {
-  piece_starts_[trace_.size()] = {u, contact_};
-  trace_.Append(piece);
+void Plant::AppendPiece(double t0_s, double t1_s, const StateVector& y1, const Evaluation& e0, const Evaluation& e1,
+                        const Drive& u, const ActuationIntegral& increment) {
+  PieceStart& start = piece_starts_[trace_.size()];
+  trace_.Append({t0_s, t1_s, y_, e0.dydt, y1, e1.dydt});
+  start.drive = u;
+  start.contact = contact_;
+  start.integral_at_start = integral_;
+  integral_ += increment;
+  start.integral_at_end = integral_;
+  start.at_end = ActuationOf(e1, u);
+}
+
+Observation Plant::ObserveAt(double t_s) const {
+  constexpr double kSlack_s = 1e-9;
+  const double duration = trace_.duration_s();
+  if (t_s < -kSlack_s || t_s > duration + kSlack_s) {
+    throw std::out_of_range("Plant::ObserveAt: t_s = " + std::to_string(t_s) + " outside the last step [0, " +
+                            std::to_string(duration) + "]");
+  }
+  if (trace_.size() == 0 || t_s <= 0.0) return {FromVector(trace_.start()), start_actuation_, start_integral_};
+  std::size_t i = 0;
+  while (i + 1 < trace_.size() && t_s > trace_[i].t1_s) ++i;
+  const TracePiece& piece = trace_[i];
+  const PieceStart& start = piece_starts_[i];
+  if (t_s >= piece.t1_s) return {FromVector(piece.y1), start.at_end, start.integral_at_end};
+  if (t_s <= piece.t0_s) {
+    if (i == 0) return {FromVector(trace_.start()), start_actuation_, start_integral_};
+    return {FromVector(piece.y0), piece_starts_[i - 1].at_end, start.integral_at_start};
+  }
+  const Drive& u = start.drive;
+  const Evaluation e0 = dyn_.Evaluate(piece.y0, u, start.contact);
+  Stepped st = Rk4(piece.y0, e0, t_s - piece.t0_s, StagesFor(u, piece.y0), start.contact);
+  AfterStep(st.y, piece.y0, u, start.contact);
+  ActuationIntegral integral = start.integral_at_start;
+  integral += st.integral;
+  return {FromVector(st.y), ActuationOf(dyn_.Evaluate(st.y, u, start.contact), u), integral};
+}
+
+void Plant::ForceRangeAtKnots(double t0_s, double t1_s, double& lo_n, double& hi_n) const {
+  for (std::size_t i = 0; i < trace_.size(); ++i) {
+    const double t = trace_[i].t1_s;
+    if (t <= t0_s || t > t1_s) continue;
+    lo_n = std::min(lo_n, piece_starts_[i].at_end.force_n);
+    hi_n = std::max(hi_n, piece_starts_[i].at_end.force_n);
+  }
+}
+
+Drive Plant::StagesFor(const Drive& u, const StateVector& y) const {
+  Drive stages = u;
+  if (u.kind == Drive::Kind::kBridgeCoast && !dyn_.quasi_static() && y[4] != 0.0) {
+    stages.freewheel_sign = y[4] > 0.0 ? 1 : -1;
+  }
+  return stages;
 }
 
 void Plant::Continue(double dt_s, const ActuatorInput& input) {
@@ -214,14 +280,34 @@ void Plant::UpdateContact(const Drive& u) {
 // RK4, which was here before, decays exactly but settles a held drive 0.4 %
 // high at lambda h = 2, and three times too high at lambda h = 20.) With
 // lambda = 0 it is classical RK4.
-StateVector Plant::Rk4(const StateVector& y, const Evaluation& e0, double h_s, const Drive& u) const {
+namespace {
+// Simpson's weights on the four stages: the actuation's integrals over a step
+// of h_s, to the order of the step itself.
+ActuationIntegral StageQuadrature(const Evaluation& e1, const Evaluation& e2, const Evaluation& e3,
+                                  const Evaluation& e4, double h_s, const Drive& u) {
+  const double w = h_s / 6.0;
+  const auto simpson = [&](auto value) { return w * (value(e1) + 2.0 * (value(e2) + value(e3)) + value(e4)); };
+  ActuationIntegral q;
+  q.force_n_s = simpson([](const Evaluation& e) { return e.actuator_force_n; });
+  q.abs_force_n_s = simpson([](const Evaluation& e) { return std::abs(e.actuator_force_n); });
+  q.terminal_v_s = simpson([](const Evaluation& e) { return e.terminal_v; });
+  q.current_a_s = simpson([](const Evaluation& e) { return e.current_a; });
+  q.duty_s = h_s * EffectiveDuty(u);
+  return q;
+}
+}  // namespace
+
+Plant::Stepped Plant::Rk4(const StateVector& y, const Evaluation& e0, double h_s, const Drive& u, Contact contact,
+                          bool refine) const {
   const double lambda = dyn_.CurrentDecayRate_per_s(u);
   const StateVector& f0 = e0.dydt;
   if (lambda == 0.0) {
-    const StateVector k2 = dyn_.Evaluate(y + 0.5 * h_s * f0, u, contact_).dydt;
-    const StateVector k3 = dyn_.Evaluate(y + 0.5 * h_s * k2, u, contact_).dydt;
-    const StateVector k4 = dyn_.Evaluate(y + h_s * k3, u, contact_).dydt;
-    return y + (h_s / 6.0) * (f0 + 2.0 * (k2 + k3) + k4);
+    const Evaluation e2 = dyn_.Evaluate(y + 0.5 * h_s * f0, u, contact);
+    const Evaluation e3 = dyn_.Evaluate(y + 0.5 * h_s * e2.dydt, u, contact);
+    const Evaluation e4 = dyn_.Evaluate(y + h_s * e3.dydt, u, contact);
+    Stepped step{y + (h_s / 6.0) * (f0 + 2.0 * (e2.dydt + e3.dydt) + e4.dydt), StageQuadrature(e0, e2, e3, e4, h_s, u)};
+    if (refine && DrivetrainTurns(e0, e2, e3, e4)) RefineForce(y, e0, h_s, u, contact, step.integral);
+    return step;
   }
   const double z = -lambda * h_s;
   const double expm1_half = std::expm1(0.5 * z);
@@ -237,19 +323,83 @@ StateVector Plant::Rk4(const StateVector& y, const Evaluation& e0, double h_s, c
   const double n1 = residual(f0, y);
   StateVector y2 = y + 0.5 * h_s * f0;
   y2[4] = e_half * y[4] + q * n1;
-  const StateVector k2 = dyn_.Evaluate(y2, u, contact_).dydt;
+  const Evaluation e2 = dyn_.Evaluate(y2, u, contact);
+  const StateVector& k2 = e2.dydt;
   const double n2 = residual(k2, y2);
   StateVector y3 = y + 0.5 * h_s * k2;
   y3[4] = e_half * y[4] + q * n2;
-  const StateVector k3 = dyn_.Evaluate(y3, u, contact_).dydt;
+  const Evaluation e3 = dyn_.Evaluate(y3, u, contact);
+  const StateVector& k3 = e3.dydt;
   const double n3 = residual(k3, y3);
   StateVector y4 = y + h_s * k3;
   y4[4] = e_half * y2[4] + q * (2.0 * n3 - n1);
-  const StateVector k4 = dyn_.Evaluate(y4, u, contact_).dydt;
+  const Evaluation e4 = dyn_.Evaluate(y4, u, contact);
+  const StateVector& k4 = e4.dydt;
   const double n4 = residual(k4, y4);
   StateVector y1 = y + (h_s / 6.0) * (f0 + 2.0 * (k2 + k3) + k4);
   y1[4] = e_full * y[4] + h_s * (w1 * n1 + 2.0 * w23 * (n2 + n3) + w4 * n4);
-  return y1;
+
+  ActuationIntegral integral = StageQuadrature(e0, e2, e3, e4, h_s, u);
+  // Over a step of several time constants the stages' currents are a poor
+  // quadrature of an exponential (4 % of the transient at lambda h = 3.5). From
+  // i' = -lambda i + n: lambda * integral(i) = integral(n) - (i1 - i0), where n
+  // (source, back-EMF, knee) is smooth; the force and terminal voltage, nearly
+  // linear in the current, take the same correction.
+  constexpr double kStiff = 0.5;
+  if (lambda * h_s > kStiff) {
+    const double current_a_s = ((h_s / 6.0) * (n1 + 2.0 * (n2 + n3) + n4) - (y1[4] - y[4])) / lambda;
+    const double correction_a_s = current_a_s - integral.current_a_s;
+    integral.current_a_s = current_a_s;
+    // The force per current changes where the drivetrain turns from motoring
+    // to back-driven (its efficiency then divides instead of multiplies):
+    // the stages' mean, as Simpson weighs them.
+    const double force_per_current =
+        (e0.force_per_current_n_per_a + 2.0 * (e2.force_per_current_n_per_a + e3.force_per_current_n_per_a) +
+         e4.force_per_current_n_per_a) /
+        6.0;
+    const double force_n_s = correction_a_s * force_per_current;
+    integral.force_n_s += force_n_s;
+    if (e0.actuator_force_n * e4.actuator_force_n > 0.0) {
+      integral.abs_force_n_s += e0.actuator_force_n > 0.0 ? force_n_s : -force_n_s;
+    }
+    if (u.kind == Drive::Kind::kBridgeDriven) {
+      integral.terminal_v_s -= correction_a_s * BridgeDropSlope_ohm(params().bridge, 0.5 * (y[4] + y1[4]));
+    }
+  }
+  if (refine && DrivetrainTurns(e0, e2, e3, e4)) RefineForce(y, e0, h_s, u, contact, integral);
+  return {y1, integral};
+}
+
+// The drivetrain turned from motoring to back-driven (or back) inside the
+// step: the force jumps there by the gearbox's efficiency squared, which the
+// four stages cannot place.
+bool Plant::DrivetrainTurns(const Evaluation& e1, const Evaluation& e2, const Evaluation& e3, const Evaluation& e4) {
+  const double k = e1.force_per_current_n_per_a;
+  return e2.force_per_current_n_per_a != k || e3.force_per_current_n_per_a != k || e4.force_per_current_n_per_a != k;
+}
+
+// The force's integrals again, by composite Simpson on the step's own states
+// at 2 kRefine points (the step integrated to each): the jump then costs at
+// most 1/(2 kRefine) of what it cost the stages. Rare (the cart's speed or
+// the motor's net torque passing zero), so its cost does not matter.
+void Plant::RefineForce(const StateVector& y, const Evaluation& e0, double h_s, const Drive& u, Contact contact,
+                        ActuationIntegral& integral) const {
+  constexpr int kRefine = 16;
+  const double h = h_s / (2 * kRefine);
+  double force_n_s = 0.0, abs_force_n_s = 0.0;
+  for (int j = 0; j <= 2 * kRefine; ++j) {
+    const double weight = (j == 0 || j == 2 * kRefine) ? 1.0 : (j % 2 == 1 ? 4.0 : 2.0);
+    double force_n = e0.actuator_force_n;
+    if (j > 0) {
+      StateVector at = Rk4(y, e0, j * h, u, contact, false).y;
+      AfterStep(at, y, u, contact);
+      force_n = dyn_.Evaluate(at, u, contact).actuator_force_n;
+    }
+    force_n_s += weight * force_n;
+    abs_force_n_s += weight * std::abs(force_n);
+  }
+  integral.force_n_s = force_n_s * h / 3.0;
+  integral.abs_force_n_s = abs_force_n_s * h / 3.0;
 }
 
 // Clamping the current at the end of the step in which it crossed zero would
@@ -292,28 +442,28 @@ Freewheel FreewheelFrom(double i0_a, const Evaluation& e0, double lambda_per_s) 
 }  // namespace
 
 std::optional<double> Plant::PredictedFlybackEnd_s(const Evaluation& e0, double h_s, const Drive& stages,
-                                                   StateVector& y_end) const {
+                                                   Stepped& end) const {
   const Freewheel f = FreewheelFrom(y_[4], e0, dyn_.CurrentDecayRate_per_s(stages));
   double hc = ExactCrossing_s(f);
   for (int iter = 0; iter < 4; ++iter) {
     if (!(hc > 0.0 && hc < h_s)) return std::nullopt;
-    y_end = Rk4(y_, e0, hc, stages);
-    if (CrossingFound(f, y_end[4])) return hc;
-    hc = NewtonStep_s(f, hc, y_end[4]);
+    end = Rk4(y_, e0, hc, stages, contact_);
+    if (CrossingFound(f, end.y[4])) return hc;
+    hc = NewtonStep_s(f, hc, end.y[4]);
   }
   return std::nullopt;
 }
 
 double Plant::FlybackEnd_s(const Evaluation& e0, double h_s, double current_end_a, const Drive& stages,
-                           StateVector& y_end) const {
+                           Stepped& end) const {
   const Freewheel f = FreewheelFrom(y_[4], e0, dyn_.CurrentDecayRate_per_s(stages));
   double lo = 0.0, hi = h_s, i_lo = f.i0_a, i_hi = current_end_a;
   double hc = h_s * i_lo / (i_lo - i_hi);
   if (const double exact_s = ExactCrossing_s(f); exact_s > 0.0 && exact_s < h_s) hc = exact_s;
   int side = 0;
   for (int iter = 0;; ++iter) {
-    y_end = Rk4(y_, e0, hc, stages);
-    const double i = y_end[4];
+    end = Rk4(y_, e0, hc, stages, contact_);
+    const double i = end.y[4];
     if (CrossingFound(f, i) || iter == 5) break;
     // Illinois' regula falsi keeps the bracket; Newton steps inside it.
     if (i * i_lo > 0.0) {
@@ -334,7 +484,7 @@ double Plant::FlybackEnd_s(const Evaluation& e0, double h_s, double current_end_
   return hc;
 }
 
-void Plant::AfterStep(StateVector& y, const StateVector& y_before, const Drive& u) const {
+void Plant::AfterStep(StateVector& y, const StateVector& y_before, const Drive& u, Contact contact) const {
   if (u.kind != Drive::Kind::kIdealForce) {
     if (dyn_.quasi_static()) {
       y[4] = dyn_.QuasiStaticCurrent_a(y[1], u);
@@ -342,9 +492,9 @@ void Plant::AfterStep(StateVector& y, const StateVector& y_before, const Drive& 
       y[4] = 0.0;  // the flyback diodes block: the freewheel current stops at zero
     }
   }
-  if (contact_ != Contact::kNone) {
+  if (contact != Contact::kNone) {
     const TrackParams& t = params().track;
-    y[0] = contact_ == Contact::kMax ? t.max_cart_pos_m : t.min_cart_pos_m;
+    y[0] = contact == Contact::kMax ? t.max_cart_pos_m : t.min_cart_pos_m;
     y[1] = 0.0;
   }
 }
@@ -375,18 +525,17 @@ void Plant::Substep(double t0_s, double h_s, const Drive& u) {
     // Late in a pathological chatter between release and re-impact, stay on the stop.
     if (split < kMaxSplits / 2) UpdateContact(u);
     const Evaluation e0 = EvaluateHere(u);
-    const StateVector& f0 = e0.dydt;
     const double h = t_end - t;
     // A freewheel current keeps its clamp through the step's stages; where it
     // would cross zero the step is split below.
-    const bool freewheeling = u.kind == Drive::Kind::kBridgeCoast && !dyn_.quasi_static() && y_[4] != 0.0;
-    Drive stages = u;
-    if (freewheeling) stages.freewheel_sign = y_[4] > 0.0 ? 1 : -1;
+    const Drive stages = StagesFor(u, y_);
+    const bool freewheeling = stages.freewheel_sign != 0;
     // The diodes block from the zero crossing on: the step ends there.
-    const auto end_flyback = [&](double hc, StateVector& yc) {
+    const auto end_flyback = [&](double hc, Stepped& end) {
+      StateVector& yc = end.y;
       yc[4] = 0.0;
-      AfterStep(yc, y_, u);
-      AppendPiece({t, t + hc, y_, f0, yc, dyn_.Evaluate(yc, u, contact_).dydt}, u);
+      AfterStep(yc, y_, u, contact_);
+      AppendPiece(t, t + hc, yc, e0, dyn_.Evaluate(yc, u, contact_), u, end.integral);
       y_ = yc;
       t += hc;
       Invalidate();
@@ -394,47 +543,49 @@ void Plant::Substep(double t0_s, double h_s, const Drive& u) {
     if (freewheeling && split + 1 < kMaxSplits) {
       // Straight to the crossing when it is due inside the step, without the
       // whole step first; unless the cart reaches a stop before it.
-      StateVector yc;
-      if (const std::optional<double> hc = PredictedFlybackEnd_s(e0, h, stages, yc)) {
-        if (contact_ != Contact::kNone || (yc[0] <= track.max_cart_pos_m && yc[0] >= track.min_cart_pos_m)) {
-          end_flyback(*hc, yc);
+      Stepped end;
+      if (const std::optional<double> hc = PredictedFlybackEnd_s(e0, h, stages, end)) {
+        if (contact_ != Contact::kNone || (end.y[0] <= track.max_cart_pos_m && end.y[0] >= track.min_cart_pos_m)) {
+          end_flyback(*hc, end);
           continue;
         }
       }
     }
-    StateVector y1 = Rk4(y_, e0, h, stages);
+    Stepped step = Rk4(y_, e0, h, stages, contact_);
+    StateVector& y1 = step.y;
     const double current_end_a = y1[4];  // before AfterStep clamps it
     const bool flyback_ends = freewheeling && y_[4] * current_end_a < 0.0;
-    AfterStep(y1, y_, u);
+    AfterStep(y1, y_, u, contact_);
     const bool past_max = y1[0] > track.max_cart_pos_m;
     const bool past_min = y1[0] < track.min_cart_pos_m;
     if (contact_ == Contact::kNone && (past_max || past_min)) {
       const double limit = past_max ? track.max_cart_pos_m : track.min_cart_pos_m;
       double hc = h * CrossingFraction(y_, y1, h, limit, past_max);
       // Newton on the RK4 step length: yc is always the state at hc.
-      StateVector yc = y_;
+      Stepped end{y_, {}};
+      StateVector& yc = end.y;
       for (int iter = 0; hc > 0.0; ++iter) {
-        yc = Rk4(y_, e0, hc, stages);
-        AfterStep(yc, y_, u);
+        end = Rk4(y_, e0, hc, stages, contact_);
+        AfterStep(yc, y_, u, contact_);
         const double miss = yc[0] - limit;
         if (std::abs(miss) < 1e-13 || yc[1] == 0.0 || iter == 4) break;
         hc = std::clamp(hc - miss / yc[1], 0.0, h);
       }
       if (hc <= 0.0) yc = y_;
       yc[0] = limit;
-      if (hc > 0.0) AppendPiece({t, t + hc, y_, f0, yc, dyn_.Evaluate(yc, u, contact_).dydt}, u);
+      if (hc > 0.0) AppendPiece(t, t + hc, yc, e0, dyn_.Evaluate(yc, u, contact_), u, end.integral);
       y_ = yc;
       t += hc;
       Impact(y_, past_max ? EndStop::kMax : EndStop::kMin, t, split >= kMaxSplits / 4);
       continue;
     }
     if (flyback_ends && split + 1 < kMaxSplits) {
-      StateVector yc;
-      end_flyback(FlybackEnd_s(e0, h, current_end_a, stages, yc), yc);
+      Stepped end;
+      end_flyback(FlybackEnd_s(e0, h, current_end_a, stages, end), end);
       continue;
     }
     const Evaluation e1 = dyn_.Evaluate(y1, u, contact_);
-    AppendPiece({t, t_end, y_, f0, y1, e1.dydt}, u);
+    AppendPiece(t, t_end, y1, e0, e1, u, step.integral);
     y_ = y1;
     Remember(e1, u);
     t = t_end;

@@ -24,9 +24,9 @@ double AverageDuty(Avr& avr, MotorDriver& driver, double seconds, BridgeQuantum*
   for (std::uint64_t k = first; k < first + quanta; ++k) {
     avr.RunUntil(Cycles{(k + 1) * kQuantum.count});
     const BridgeQuantum q = driver.Quantum(k);
-    EXPECT_GE(q.ena_duty, 0.0);
-    EXPECT_LE(q.ena_duty, 1.0);
-    sum += q.ena_duty;
+    EXPECT_GE(q.forward, 0.0);
+    EXPECT_LE(q.forward + q.reverse + q.brake, 1.0);
+    sum += EffectiveDuty(q);
     if (last) *last = q;
   }
   return sum / double(quanta);
@@ -40,8 +40,8 @@ TEST(MotorDriver, FastPwmDutyIsOcrPlusOneOver256) {
   // 100 periods of 976.6 Hz: whole periods, so the average is the duty.
   const double duty = AverageDuty(avr, driver, 100.0 / 976.5625, &last);
   EXPECT_NEAR(duty, 65.0 / 256.0, 0.5 / 256.0);
-  EXPECT_TRUE(last.in1);
-  EXPECT_FALSE(last.in2);
+  EXPECT_EQ(last.reverse, 0.0);  // IN1 high, IN2 low: forward or coast only
+  EXPECT_EQ(last.brake, 0.0);
   EXPECT_GT(driver.ena_rises(), 95u);
 }
 
@@ -86,12 +86,11 @@ TEST(MotorDriver, TellsOncePerQuantumWithAChangeAndAnswersForItAfterwards) {
   const std::uint64_t k = heard.ends.back().count / kQuantum.count - 1;
   avr.RunUntil(heard.ends.back() + kQuantum);
   const BridgeQuantum changed = driver.Quantum(k);
-  EXPECT_GT(changed.ena_duty, 0.0);
-  EXPECT_LT(changed.ena_duty, 1.0);
-  EXPECT_TRUE(changed.in1);
-  EXPECT_FALSE(changed.in2);
+  EXPECT_GT(changed.forward, 0.0);
+  EXPECT_LT(changed.forward, 1.0);
+  EXPECT_EQ(changed.reverse + changed.brake, 0.0);
   const BridgeQuantum after = driver.Quantum(k + 1);
-  EXPECT_EQ(after.ena_duty, driver.ena() ? 1.0 : 0.0);
+  EXPECT_EQ(after.forward, driver.ena() ? 1.0 : 0.0);
   EXPECT_EQ(after, driver.Held());
 }
 

@@ -50,7 +50,7 @@ TEST(CsvRecorder, HeaderAndExactNumbers) {
   Sample s;
   s[kColTime_s] = 0.001;
   s[kColTheta_deg] = 0.1 + 0.2;  // not 0.3: the file must say so
-  s[kColDirection] = -1.0;
+  s[kColDutyNow] = -1.0;
   s[kColEncoderCountSent] = -1200.0;
   s.firmware[0] = -1199.0;
   s.firmware_count = 1;

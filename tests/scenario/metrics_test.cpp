@@ -92,8 +92,20 @@ TEST(Metrics, DisturbanceSettlingUsesPeakDeviation) {
 }
 
 TEST(Metrics, PeaksTravelFallEffort) {
+  // Samples of the mean |sin| over each period before them: the exact integral
+  // of |sin| between samples (-cos), so the sum is exact at any spacing.
+  const auto abs_sin_integral = [](double t) {
+    const double half_turns = std::floor(t / std::numbers::pi);
+    return 2.0 * half_turns + (1.0 - std::cos(t - half_turns * std::numbers::pi));
+  };
+  std::vector<double> times, means;
+  for (int i = 0; i <= 7; ++i) {
+    const double t = i * (2.0 * std::numbers::pi / 7.0);
+    times.push_back(t);
+    means.push_back(i == 0 ? 0.0 : (abs_sin_integral(t) - abs_sin_integral(times[i - 1])) / (t - times[i - 1]));
+  }
+  EXPECT_NEAR(ControlEffort_n_s(times, means), 4.0, 1e-12);  // integral of |sin| over a turn
   const Series s = Sample([](double t) { return std::sin(t); }, 2.0 * std::numbers::pi, 1e-5);
-  EXPECT_NEAR(ControlEffort_n_s(s.t, s.y), 4.0, 1e-6);  // integral of |sin| over a period
   EXPECT_NEAR(PeakAbs(s.y), 1.0, 1e-9);
   const Series x = Sample([](double t) { return 0.07 + 0.1 * std::sin(t); }, 6.0, 1e-4);
   EXPECT_NEAR(MaxTravel(x.y), 0.1, 1e-8);
@@ -103,14 +115,17 @@ TEST(Metrics, PeaksTravelFallEffort) {
   EXPECT_TRUE(std::isinf(TimeToFall_s(up.t, up.y)));
 }
 
-TEST(Metrics, SaturationTimeCountsHeldSamples) {
-  // 12 N for the first 51 ms of a 1 kHz record, then 5 N.
+TEST(Metrics, SaturationTimeCountsThePeriodsBeforeSaturatedSamples) {
+  // A 1 kHz record of period means: 12 N over the first 51 ms, then 5 N; the
+  // first sample's value covers nothing.
   std::vector<double> t, f;
   for (int i = 0; i <= 1000; ++i) {
     t.push_back(i * 1e-3);
-    f.push_back(i < 51 ? -12.0 : 5.0);
+    f.push_back(i <= 51 ? -12.0 : 5.0);
   }
   EXPECT_NEAR(SaturationTime_s(t, f, 12.0), 0.051, 1e-12);
+  // A period at 99.8 % is not flat out.
+  EXPECT_EQ(SaturationTime_s(std::vector<double>{0.0, 1e-3}, std::vector<double>{1.0, 0.998}, 1.0), 0.0);
 }
 
 }  // namespace

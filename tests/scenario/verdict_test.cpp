@@ -1,6 +1,6 @@
 // The summary metrics' actuator limit: the model controller's force limit,
-// or for the firmware its motor driven flat out (ENA duty 1), whatever force
-// that gives at the cart's speed.
+// or for the firmware its motor driven flat out (effective duty 1 over a
+// sample period), whatever force that gives at the cart's speed.
 #include "cosim/verdict.h"
 
 #include <gtest/gtest.h>
@@ -12,7 +12,8 @@
 namespace cosim {
 namespace {
 
-// 1 ms samples; duty and force per sample.
+// 1 ms samples; the period means of duty and force per sample (each over the
+// millisecond before it).
 RunResult Recording(const std::vector<double>& duty, const std::vector<double>& force_n) {
   RunResult r;
   for (std::size_t i = 0; i < duty.size(); ++i) {
@@ -20,7 +21,8 @@ RunResult Recording(const std::vector<double>& duty, const std::vector<double>& 
     s.cycle = Cycles{16'000 * i};
     s[kColTime_s] = 1e-3 * double(i);
     s[kColDuty] = duty[i];
-    s[kColForce_n] = force_n[i];
+    s[kColForce_n] = s[kColForceMean_n] = s[kColForceMin_n] = s[kColForceMax_n] = force_n[i];
+    s[kColForceAbsMean_n] = std::abs(force_n[i]);
     r.samples.push_back(s);
   }
   return r;
@@ -37,8 +39,9 @@ double Metric(const std::vector<MetricValue>& metrics, const std::string& name) 
 TEST(SummaryMetrics, FirmwareSaturationIsTheMotorFlatOutNotAForce) {
   Scenario firmware;
   firmware.controller = Scenario::Controller::kFirmware;
-  // Full duty for 3 of 5 intervals, at forces far from any 12 N; then 40 N at part duty.
-  const RunResult r = Recording({1.0, 1.0, 0.5, 1.0, 0.9, 0.2}, {2.0, 1.0, 3.0, 0.5, 40.0, 40.0});
+  // Full duty (either way) over 3 of 5 periods, at forces far from any 12 N;
+  // then 40 N at part duty. The first sample covers no period.
+  const RunResult r = Recording({1.0, -1.0, 0.5, 1.0, 0.998, 1.0}, {40.0, 1.0, 3.0, 0.5, 40.0, 2.0});
   EXPECT_NEAR(Metric(SummaryMetrics(firmware, r), "saturation_time_s"), 3e-3, 1e-12);
 }
 
@@ -46,7 +49,7 @@ TEST(SummaryMetrics, ModelSaturationIsTheForceAtItsLimit) {
   Scenario model;
   model.controller = Scenario::Controller::kModel;
   model.model.force_limit_n = 12.0;
-  const RunResult r = Recording({0, 0, 0, 0, 0, 0}, {12.0, -12.0, 11.9, 12.0, 5.0, 12.0});
+  const RunResult r = Recording({0, 0, 0, 0, 0, 0}, {5.0, -12.0, 11.9, 12.0, 5.0, 12.0});
   EXPECT_NEAR(Metric(SummaryMetrics(model, r), "saturation_time_s"), 3e-3, 1e-12);
 }
 

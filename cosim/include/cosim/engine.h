@@ -16,14 +16,20 @@
 // boundary (the plant rewound exactly, the edges queued after it dropped)
 // before anything else. At a wake T:
 //   1. the plan is cut at T; the quantum that ended at T is read back;
-//   2. a sample is recorded when due (the plant's state at T);
-//   3. scenario steps due at T run (hand, disturbances, serial input, faults);
+//   2. (nothing for the recording: see below)
+//   3. scenario steps due at T run (hand, disturbances, serial input, faults;
+//      wait conditions are polled every millisecond on the state at T);
 //   4. the plant is planned from T: one quantum on what was measured, then
 //      on the pins as they are; its encoder edges are queued; the sonar
 //      answers triggers on its own timer, from the plan at the trigger's cycle;
 //   5. the fault monitor looks at PC and SP and applies the hang rule.
 // The outputs are those of advancing the plant every quantum, to the RK4
 // sub-step (integrator.max_substep_s) the plan takes.
+// Samples have their own cycle timer and end no plan: a sample at t reads the
+// plan holding t (final by then: a cut comes at the end of the quantum the
+// CPU is in, or later), so recording, at any period, never moves the plan's
+// knots and never changes the trajectory. Its period values are the plant's
+// exact integrals between two samples (plant/actuation.h).
 // About every millisecond of simulated time the engine leaves simavr's loop
 // to check the wall clock, pace to real time (--realtime only), report
 // progress and let hooks run. No threads, no sleeping unless pacing.
@@ -111,8 +117,10 @@ struct EngineOptions {
   RecordingSink* sink = nullptr;
   // How far the plant is planned ahead of the CPU when nothing else is due
   // [quanta]. Longer: fewer wakes; shorter: less work thrown away when the
-  // pins change. Outputs depend on it only through the RK4 sub-steps' ends.
-  std::uint32_t plan_ahead_quanta = 128;
+  // pins change. Outputs depend on it only through the RK4 sub-steps' ends
+  // (FirmwarePlanAhead: at 100, the paper firmware's balance stays within
+  // 1.2 mm of waking every quantum; measured 9.3 mm at 128).
+  std::uint32_t plan_ahead_quanta = 100;
   // Run the firmware up to the next cycle timer per avr_run instead of one
   // instruction (instruction_batch.h): the same outputs, faster. Off for a
   // run with simavr's GDB stub, which looks for breakpoints between avr_runs.
@@ -162,6 +170,7 @@ class Engine final : private StepTarget, private SonarEchoSource {
   EchoTiming Ping(Cycles trigger_fall) noexcept override;
 
   static avr_cycle_count_t OnWakeTimer(avr_t* avr, avr_cycle_count_t when, void* self) noexcept;
+  static avr_cycle_count_t OnSampleTimer(avr_t* avr, avr_cycle_count_t when, void* self) noexcept;
   static void OnBridgeChange(void* self, Cycles quantum_end) noexcept;
   static void OnStackAlarm(void* self, const DetectedFault& fault) noexcept;
   void Wake(Cycles now);
@@ -169,6 +178,13 @@ class Engine final : private StepTarget, private SonarEchoSource {
   void Plan(Cycles now);
   Cycles CeilToQuantum(Cycles c) const noexcept;
   void TakeSample(Cycles now);
+  // The plant's columns of a sample at `now` inside the plan; `period`: the
+  // means and extremes since the last sample, else the instant values.
+  void FillPlantColumns(Sample& sample, Cycles now, bool period);
+  // Folds the plan's knots since the last sample into the window's extremes.
+  void FoldWindow(Cycles now);
+  double PlanSeconds(Cycles cycle) const noexcept;
+  void CheckEncoderCounter(const Sample& sample, Cycles now);
   void QueueEncoderEdges(Cycles step_start);
   void UpdateHand(Cycles now);
   void UpdateTimedEffects(Cycles now);
@@ -224,6 +240,12 @@ class Engine final : private StepTarget, private SonarEchoSource {
   RunResult result_;
   Sample last_sample_;
   bool have_sample_ = false;
+  // The window since the last sample: the integrals there, the force's extremes
+  // at the knots of plans since folded.
+  plant::ActuationIntegral last_integral_;
+  double window_lo_n_ = 0.0, window_hi_n_ = 0.0;
+  Sample snapshot_;  // the state at the last wake, for wait conditions
+  bool have_snapshot_ = false;
   BridgeQuantum last_bridge_;
   Cycles step_start_{0};  // the plan's start: the plant's last step begins here
   Cycles plan_end_{0};

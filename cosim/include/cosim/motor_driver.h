@@ -1,18 +1,23 @@
 #pragma once
-// The L298N's logic inputs as the firmware drives them: the PWM high time
-// actually seen on ENA over each quantum and the IN1/IN2 levels. It measures
-// pin edges, so it is indifferent to how the firmware makes the waveform
-// (hardware PWM, bit-banging, digitalWrite).
+// The L298N's logic inputs as the firmware drives them: over each quantum,
+// the time the bridge spent in each mode of its truth table (plant/l298n.h),
+// whichever pins the PWM is on: ENA chopped with IN1/IN2 fixed, ENA high
+// (or jumpered) with IN1 or IN2 chopped (drive/brake), or IN1/IN2 in
+// anti-phase (locked anti-phase). It measures pin edges, so it is
+// indifferent to how the firmware makes the waveform (hardware PWM,
+// bit-banging, digitalWrite).
 //
 // Quanta are the cycle ranges [k q, (k+1) q). Nothing runs per quantum: the
 // driver accounts the edges as they come, tells a listener the first time
 // the pins change inside a quantum (the engine's plan assumed they would
 // not), and answers for a quantum once it is over.
+#include <array>
 #include <cstdint>
 
 #include "cosim/avr.h"
 #include "cosim/edge_predictor.h"
 #include "cosim/scenario.h"
+#include "plant/actuator_input.h"
 
 namespace cosim {
 
@@ -23,15 +28,24 @@ struct MotorDriverConfig {
   // false: the ENA wire is cut. The L298's enable input sinks 30-100 uA when
   // high (datasheet I_iH), so an open input settles low: the bridge is off.
   bool ena_connected = true;
+  // The module's ENA jumper: ENA tied high, the `ena` pin not read.
+  bool ena_jumpered = false;
 };
 
-// What the bridge's inputs did over one quantum.
+// What the bridge did over one quantum: the fraction of it spent in each
+// mode (coast the rest).
 struct BridgeQuantum {
-  double ena_duty = 0.0;  // ENA high time / quantum length, [0, 1]
-  bool in1 = false;       // levels at the end of the quantum
-  bool in2 = false;
+  double forward = 0.0;
+  double reverse = 0.0;
+  double brake = 0.0;
   friend bool operator==(const BridgeQuantum&, const BridgeQuantum&) = default;
 };
+
+// The effective duty (plant/actuation.h): forward minus reverse time.
+inline double EffectiveDuty(const BridgeQuantum& q) noexcept { return q.forward - q.reverse; }
+// The plant's averaged bridge for a quantum: the net drive as a duty in its
+// direction; conducting with no net drive is braking; otherwise coast.
+plant::AverageBridge ToPlantInput(const BridgeQuantum& q) noexcept;
 
 class MotorDriver {
  public:
@@ -54,7 +68,7 @@ class MotorDriver {
   // before it if the pins have changed since.
   BridgeQuantum Quantum(std::uint64_t k) const noexcept;
   // The pins now, as a quantum with no change would see them.
-  BridgeQuantum Held() const noexcept { return Uniform(ena_, in1_, in2_); }
+  BridgeQuantum Held() const noexcept { return Uniform(Mode()); }
 
   bool ena() const noexcept { return ena_; }
   bool in1() const noexcept { return in1_; }
@@ -67,10 +81,15 @@ class MotorDriver {
   static void OnEna(avr_irq_t* irq, std::uint32_t value, void* self) noexcept;
   static void OnIn1(avr_irq_t* irq, std::uint32_t value, void* self) noexcept;
   static void OnIn2(avr_irq_t* irq, std::uint32_t value, void* self) noexcept;
-  // Moves the accounting to the quantum holding `now` and marks it changed.
+  // Moves the accounting to the quantum holding `now`, marks it changed and
+  // books the time since the last edge to the mode the pins were in.
   void Changing(Cycles now) noexcept;
   BridgeQuantum Measured() const noexcept;  // the accounted quantum, to its end
-  BridgeQuantum Uniform(bool ena, bool in1, bool in2) const noexcept;
+  plant::BridgeMode Mode() const noexcept;  // of the pins now
+  static BridgeQuantum Uniform(plant::BridgeMode mode) noexcept;
+  // Cycles per mode (forward, reverse, brake, coast) in the accounted quantum.
+  using ModeCycles = std::array<std::uint64_t, 4>;
+  BridgeQuantum FromCycles(const ModeCycles& cycles) const noexcept;
 
   avr_t* avr_;
   MotorDriverConfig config_;
@@ -87,9 +106,9 @@ class MotorDriver {
   // The quantum edges were last seen in.
   std::uint64_t accounted_ = 0;
   bool accounted_changed_ = false;
-  bool start_ena_ = false, start_in1_ = false, start_in2_ = false;  // levels at its start
-  std::uint64_t high_cycles_ = 0;
-  Cycles high_since_{0};
+  plant::BridgeMode start_mode_ = plant::BridgeMode::kCoast;  // at its start
+  ModeCycles booked_{};  // its time up to mode_since_
+  Cycles mode_since_{0};
   // The changed quantum before it.
   bool have_closed_ = false;
   std::uint64_t closed_index_ = 0;

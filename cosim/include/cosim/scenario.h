@@ -35,7 +35,12 @@ struct Wiring {
   PinRef motor_in2{'A', 1, 23};
   PinRef sonar_trig{'A', 2, 24};
   PinRef sonar_echo{'A', 3, 25};
-  bool ena_connected = true;  // false: the ENA wire is cut (sensitivity check)
+  // false: the ENA wire is cut; the L298's enable input then settles low and
+  // the bridge is off (a sensitivity check).
+  bool ena_connected = true;
+  // `motor_ena: high`: the module's ENA jumper ties ENA high; the firmware
+  // sets speed and direction with IN1/IN2 alone (motor_ena is unused).
+  bool ena_jumpered = false;
 };
 
 // Where a disturbance force acts.

@@ -138,29 +138,16 @@ void FallMeter::Add(double t, double theta_rad) noexcept {
 
 double FallMeter::value() const noexcept { return fell_ ? fell_s_ : kInf; }
 
-void EffortMeter::Add(double t, double force_n) noexcept {
-  if (any_) {
-    const double a = last_f_;
-    const double b = force_n;
-    const double dt = t - last_t_;
-    if (a * b >= 0.0) {
-      impulse_ += 0.5 * (std::abs(a) + std::abs(b)) * dt;
-    } else {
-      // |F| of a linear segment through zero: two triangles.
-      const double f = std::abs(a) / (std::abs(a) + std::abs(b));
-      impulse_ += 0.5 * std::abs(a) * f * dt + 0.5 * std::abs(b) * (1.0 - f) * dt;
-    }
-  }
+void EffortMeter::Add(double t, double abs_force_mean_n) noexcept {
+  if (any_) impulse_ += abs_force_mean_n * (t - last_t_);
   any_ = true;
   last_t_ = t;
-  last_f_ = force_n;
 }
 
-void SaturationMeter::Add(double t, double force_n) noexcept {
-  if (any_ && std::abs(last_f_) >= 0.999 * limit_n_) total_ += t - last_t_;
+void SaturationMeter::Add(double t, double period_value) noexcept {
+  if (any_ && std::abs(period_value) >= 0.999 * limit_) total_ += t - last_t_;
   any_ = true;
   last_t_ = t;
-  last_f_ = force_n;
 }
 
 // The span forms.
@@ -213,15 +200,15 @@ double TimeToFall_s(std::span<const double> t, std::span<const double> theta_rad
   return m.value();
 }
 
-double ControlEffort_n_s(std::span<const double> t, std::span<const double> force_n) {
+double ControlEffort_n_s(std::span<const double> t, std::span<const double> abs_force_mean_n) {
   EffortMeter m;
-  for (std::size_t i = 0; i < force_n.size(); ++i) m.Add(t[i], force_n[i]);
+  for (std::size_t i = 0; i < abs_force_mean_n.size(); ++i) m.Add(t[i], abs_force_mean_n[i]);
   return m.value();
 }
 
-double SaturationTime_s(std::span<const double> t, std::span<const double> force_n, double limit_n) {
-  SaturationMeter m(limit_n);
-  for (std::size_t i = 0; i < force_n.size(); ++i) m.Add(t[i], force_n[i]);
+double SaturationTime_s(std::span<const double> t, std::span<const double> period_value, double limit) {
+  SaturationMeter m(limit);
+  for (std::size_t i = 0; i < period_value.size(); ++i) m.Add(t[i], period_value[i]);
   return m.value();
 }
 

@@ -1,7 +1,9 @@
 #include "cosim/mil_runner.h"
 
 #include <chrono>
+#include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numbers>
 #include <stdexcept>
 
@@ -18,8 +20,12 @@ constexpr double kCpuHz = 16'000'000.0;
 constexpr double kDegPerRad = 180.0 / std::numbers::pi;
 constexpr double kFallAngleRad = std::numbers::pi / 2;
 
-// Plant (5) + controller (4) states as one vector for RK4.
-using Augmented = Eigen::Matrix<double, 9, 1>;
+// Plant (5) + controller (4) states + the integrals of F and |F| (2) as one
+// vector for RK4 (which makes Simpson's rule of the last two: the recording's
+// period means are exact for a held force and to RK4's order otherwise).
+using Augmented = Eigen::Matrix<double, 11, 1>;
+constexpr int kForceIntegral = 9;
+constexpr int kAbsForceIntegral = 10;
 
 class MilRun final : private StepTarget {
  public:
@@ -40,7 +46,8 @@ class MilRun final : private StepTarget {
                          : 0;
     total_steps_ = std::uint64_t(std::llround(scenario.duration_s / h_s_));
     const InitialState& i = scenario.initial;
-    y_ << i.cart_position_m, i.cart_velocity_m_per_s, i.theta_rad, i.theta_rate_rad_per_s, 0.0, 0.0, 0.0, 0.0, 0.0;
+    y_ << i.cart_position_m, i.cart_velocity_m_per_s, i.theta_rad, i.theta_rate_rad_per_s, 0.0, 0.0, 0.0, 0.0, 0.0,
+        0.0, 0.0;
   }
 
   RunResult Run() {
@@ -109,13 +116,16 @@ class MilRun final : private StepTarget {
     drive.force_n = control_every_ > 0 ? held_force_n_ : Force(y);
     const plant::StateVector plant_state = y.head<5>();
     Augmented d;
-    d.head<5>() = dyn_->Evaluate(plant_state, drive, plant::Contact::kNone).dydt;
+    const plant::Evaluation e = dyn_->Evaluate(plant_state, drive, plant::Contact::kNone);
+    d.head<5>() = e.dydt;
     if (control_every_ > 0) {
-      d.tail<4>().setZero();
+      d.segment<4>(5).setZero();
     } else {
       const ControllerState c = controller_.Derivatives(Controller(y), Measure(y), setpoint_m_);
-      d.tail<4>() << c.angle.integral, c.angle.filtered, c.position.integral, c.position.filtered;
+      d.segment<4>(5) << c.angle.integral, c.angle.filtered, c.position.integral, c.position.filtered;
     }
+    d[kForceIntegral] = e.actuator_force_n;
+    d[kAbsForceIntegral] = std::abs(e.actuator_force_n);
     return d;
   }
 
@@ -130,9 +140,14 @@ class MilRun final : private StepTarget {
     if (control_every_ > 0) {
       // Exact (first-order-hold) update of the sampled controller over the step.
       const ControllerState c = controller_.Advance(Controller(y0), Measure(y0), Measure(y_), setpoint_m_, h);
-      y_.tail<4>() << c.angle.integral, c.angle.filtered, c.position.integral, c.position.filtered;
+      y_.segment<4>(5) << c.angle.integral, c.angle.filtered, c.position.integral, c.position.filtered;
     }
+    const double force = CurrentForce();
+    window_lo_n_ = std::min(window_lo_n_, force);
+    window_hi_n_ = std::max(window_hi_n_, force);
   }
+
+  double CurrentForce() const { return control_every_ > 0 ? held_force_n_ : Force(y_); }
 
   Sample MakeSample(Cycles now) const {
     Sample s;
@@ -142,9 +157,17 @@ class MilRun final : private StepTarget {
     s[kColCartVelocity_m_per_s] = y_[1];
     s[kColTheta_deg] = y_[2] * kDegPerRad;
     s[kColThetaRate_deg_per_s] = y_[3] * kDegPerRad;
-    const double force = control_every_ > 0 ? held_force_n_ : Force(y_);
+    const double force = CurrentForce();
     s[kColForce_n] = force;
-    s[kColDirection] = force > 0 ? 1.0 : (force < 0 ? -1.0 : 0.0);
+    s[kColForceMean_n] = s[kColForceAbsMean_n] = s[kColForceMin_n] = s[kColForceMax_n] = force;
+    s[kColForceAbsMean_n] = std::abs(force);
+    if (have_sample_ && now > last_sample_.cycle) {
+      const double span_s = ToSeconds(now - last_sample_.cycle, kCpuHz);
+      s[kColForceMean_n] = (y_[kForceIntegral] - last_integral_n_s_) / span_s;
+      s[kColForceAbsMean_n] = (y_[kAbsForceIntegral] - last_abs_integral_n_s_) / span_s;
+      s[kColForceMin_n] = std::min({force, window_lo_n_, last_sample_[kColForce_n]});
+      s[kColForceMax_n] = std::max({force, window_hi_n_, last_sample_[kColForce_n]});
+    }
     // The count an ideal 600 ppr x4 encoder would show, upright = 0.
     s[kColEncoderCountSent] = std::floor(y_[2] / (2.0 * std::numbers::pi) * 2400.0);
     s[kColDisturbanceCart_n] = dyn_->disturbance.cart_force_n;
@@ -157,6 +180,11 @@ class MilRun final : private StepTarget {
 
   void Record(Cycles now) {
     const Sample s = MakeSample(now);
+    have_sample_ = true;
+    last_integral_n_s_ = y_[kForceIntegral];
+    last_abs_integral_n_s_ = y_[kAbsForceIntegral];
+    window_lo_n_ = std::numeric_limits<double>::infinity();
+    window_hi_n_ = -std::numeric_limits<double>::infinity();
     if (csv_) csv_->Add(s);
     if (options_.keep_samples) result_.samples.push_back(s);
     if (options_.sink != nullptr) options_.sink->OnSample(s);
@@ -252,6 +280,10 @@ class MilRun final : private StepTarget {
   std::uint64_t total_steps_ = 0;
   Augmented y_;
   double held_force_n_ = 0.0;
+  // The window since the last sample (the recording's period columns).
+  bool have_sample_ = false;
+  double last_integral_n_s_ = 0.0, last_abs_integral_n_s_ = 0.0;
+  double window_lo_n_ = 0.0, window_hi_n_ = 0.0;
   std::optional<Cycles> cart_force_until_;
   std::optional<Cycles> pendulum_force_until_;
   bool was_up_ = false;

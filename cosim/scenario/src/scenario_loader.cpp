@@ -97,8 +97,17 @@ void ReadWiring(const YamlContext& ctx, const YAML::Node& node, Wiring& wiring) 
   for (const Slot& slot : slots) {
     if (!map.Has(slot.key)) continue;
     const YAML::Node value = map.Get(slot.key);
+    // The L298N module's ENA jumper: ENA tied to +5 V, speed by PWM on IN1/IN2.
+    if (slot.pin == &wiring.motor_ena && value.IsScalar() && value.Scalar() == "high") {
+      wiring.ena_jumpered = true;
+      continue;
+    }
     const auto pin = value.IsScalar() ? MegaPinByName(value.Scalar()) : std::nullopt;
-    if (!pin) ctx.Expected(value, "an Arduino Mega pin (0-53 or A0-A15) for " + Backticked(map.Field(slot.key)));
+    if (!pin) {
+      ctx.Expected(value, std::string("an Arduino Mega pin (0-53 or A0-A15)") +
+                              (slot.pin == &wiring.motor_ena ? " or `high` (the ENA jumper)" : "") + " for " +
+                              Backticked(map.Field(slot.key)));
+    }
     if (pin->arduino_pin <= 1) {
       ctx.Expected(value, "a pin other than 0 and 1 (UART0 RX/TX, the serial port) for " +
                               Backticked(map.Field(slot.key)));
@@ -106,10 +115,14 @@ void ReadWiring(const YamlContext& ctx, const YAML::Node& node, Wiring& wiring) 
     *slot.pin = *pin;
   }
   if (map.Has("ena_connected")) wiring.ena_connected = detail::ReadBool(ctx, map.Get("ena_connected"), "wiring.ena_connected");
+  if (wiring.ena_jumpered && map.Has("ena_connected")) {
+    ctx.Fail(map.Get("ena_connected"), "expected no `ena_connected` with `motor_ena: high` (the jumper ties ENA high)");
+  }
   // Two signals on one pin cannot both be driven/observed.
   for (std::size_t i = 0; i < std::size(slots); ++i) {
     for (std::size_t j = 0; j < i; ++j) {
-      if (slots[i].pin->arduino_pin != slots[j].pin->arduino_pin) continue;
+      const bool jumper = wiring.ena_jumpered && (slots[i].pin == &wiring.motor_ena || slots[j].pin == &wiring.motor_ena);
+      if (jumper || slots[i].pin->arduino_pin != slots[j].pin->arduino_pin) continue;
       const std::string_view key = map.Has(slots[i].key) ? slots[i].key : slots[j].key;
       const std::string_view other = key == slots[i].key ? slots[j].key : slots[i].key;
       const YAML::Node at = map.Has(key) ? map.Get(key) : node;

@@ -51,9 +51,9 @@ struct MetricOut {
   double value;
   std::string unit;
 };
-// The actuator's limit: the model's force limit, or for firmware the bridge's
-// enable at 100 % duty (the motor flat out: a DC motor's force has no fixed
-// limit, it falls with speed).
+// The actuator's limit: the model's force limit, or for firmware the bridge
+// at 100 % effective duty (the motor flat out: a DC motor's force has no
+// fixed limit, it falls with speed).
 struct ActuatorLimit {
   bool by_duty;
   double force_limit_n;
@@ -78,18 +78,18 @@ class WindowMeters {
     const double t = s[kColTime_s];
     const double x = s[kColCartPosition_m];
     const double theta_rad = s[kColTheta_deg] / kDegPerRad;
-    const double force = s[kColForce_n];
+    const double peak_force = std::max(std::abs(s[kColForceMin_n]), std::abs(s[kColForceMax_n]));
     overshoot_.Add(x);
     undershoot_.Add(x);
     rise_.Add(t, x);
     settling_.Add(t, x);
     steady_.Add(t, x);
     angle_.Add(theta_rad);
-    force_.Add(force);
+    force_.Add(peak_force);
     travel_.Add(x);
     fall_.Add(t, theta_rad);
-    effort_.Add(t, force);
-    saturation_.Add(t, limit_.by_duty ? s[kColDuty] : force);
+    effort_.Add(t, s[kColForceAbsMean_n]);
+    saturation_.Add(t, limit_.by_duty ? s[kColDuty] : s[kColForceAbsMean_n]);
   }
 
   double reference() const noexcept { return reference_; }

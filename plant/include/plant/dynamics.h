@@ -42,7 +42,15 @@ struct Evaluation {
   Trig trig;
   double actuator_force_n;  ///< belt or ideal force on the cart
   double wall_force_n;      ///< force the stop puts on the cart (0 when free)
+  double terminal_v;        ///< voltage the bridge puts on the motor terminals (0: ideal actuator)
+  double current_a;         ///< the armature current used (the quasi-static one where it is not a state)
+  /// d(actuator_force_n)/d(current_a) at fixed speed: how a better estimate
+  /// of the current's integral corrects the force's.
+  double force_per_current_n_per_a;
 };
+
+/// The effective duty a drive applies (actuation.h): +duty forward, -duty reverse, else 0.
+double EffectiveDuty(const Drive& u);
 
 struct HandState {
   bool holding = false;

@@ -13,6 +13,7 @@
 #include <optional>
 #include <span>
 
+#include "plant/actuation.h"
 #include "plant/actuator_input.h"
 #include "plant/dynamics.h"
 #include "plant/plant_params.h"
@@ -21,6 +22,13 @@
 #include "plant/track.h"
 
 namespace plant {
+
+/// The plant at one instant, as a meter would read it.
+struct Observation {
+  State state;
+  Actuation actuation;
+  ActuationIntegral integral;  ///< since the plant was built
+};
 
 class Plant {
  public:
@@ -49,6 +57,20 @@ class Plant {
   /// The last step; last_step().StateAt(t_s) interpolates inside it.
   const StepTrace& last_step() const { return trace_; }
   State StateAt(double t_s) const { return trace_.StateAt(t_s); }
+  /// The plant at t_s [s] since the last step's start. The piece holding t_s
+  /// is integrated again from its start to t_s (as RewindTo does, but nothing
+  /// changes): exact to the integrator's order also where the current moves
+  /// fast inside a long sub-step, which the Hermite of StateAt is not. At a
+  /// knot, the actuation of the piece that ends there (the drive just before).
+  /// Throws std::out_of_range more than 1 ns outside the step.
+  Observation ObserveAt(double t_s) const;
+  /// The lowest and highest actuator force at the knots in (t0_s, t1_s] of
+  /// the last step; lo/hi are left alone where there is none.
+  void ForceRangeAtKnots(double t0_s, double t1_s, double& lo_n, double& hi_n) const;
+  /// The actuation integrals at the end of the last step.
+  const ActuationIntegral& integral() const { return integral_; }
+  /// A plant rebuilt mid-run (new parameters) continues the old one's integrals.
+  void ContinueIntegral(const ActuationIntegral& from);
   /// End-stop hits during the last step, in time order.
   std::span<const EndStopEvent> end_stop_events() const { return {events_.data(), event_count_}; }
   /// The stop the cart rests against, if any.
@@ -69,19 +91,31 @@ class Plant {
   const PlantParams& params() const { return dyn_.params(); }
 
  private:
+  // One RK4 step: the state, and the actuation's integrals over it.
+  struct Stepped {
+    StateVector y;
+    ActuationIntegral integral;
+  };
   void Integrate(double t0_s, double t1_s, const Drive& u);
   void Substep(double t0_s, double h_s, const Drive& u);
-  StateVector Rk4(const StateVector& y, const Evaluation& e0, double h_s, const Drive& u) const;
+  // refine: the force's integrals exact also across the drivetrain's turn (RefineForce).
+  Stepped Rk4(const StateVector& y, const Evaluation& e0, double h_s, const Drive& u, Contact contact,
+              bool refine = true) const;
+  static bool DrivetrainTurns(const Evaluation& e1, const Evaluation& e2, const Evaluation& e3, const Evaluation& e4);
+  void RefineForce(const StateVector& y, const Evaluation& e0, double h_s, const Drive& u, Contact contact,
+                   ActuationIntegral& integral) const;
+  // The drive the RK4 stages use from y: a freewheel keeps its clamp's polarity.
+  Drive StagesFor(const Drive& u, const StateVector& y) const;
   // The step length in (0, h_s) at which a freewheel current from y_ reaches
   // zero, given the RK4 step over h_s that took it to current_end_a; y_end is
   // the RK4 state there.
   double FlybackEnd_s(const Evaluation& e0, double h_s, double current_end_a, const Drive& stages,
-                      StateVector& y_end) const;
+                      Stepped& end) const;
   // The same without that step: Newton from the crossing the start state
   // predicts; none if it is not inside (0, h_s) or does not settle.
   std::optional<double> PredictedFlybackEnd_s(const Evaluation& e0, double h_s, const Drive& stages,
-                                              StateVector& y_end) const;
-  void AfterStep(StateVector& y, const StateVector& y_before, const Drive& u) const;
+                                              Stepped& end) const;
+  void AfterStep(StateVector& y, const StateVector& y_before, const Drive& u, Contact contact) const;
   void Impact(StateVector& y, EndStop stop, double t_s, bool force_inelastic);
   const Evaluation& EvaluateHere(const Drive& u);
   // e is dy/dt at y_ under u and the present contact.
@@ -93,13 +127,24 @@ class Plant {
   StateVector y_;
   Contact contact_ = Contact::kNone;
   StepTrace trace_;
-  // The input and contact each piece of trace_ was integrated with (RewindTo).
+  // The input and contact each piece of trace_ was integrated with
+  // (RewindTo, ObserveAt), the integrals at its ends and the actuation at its end.
   struct PieceStart {
     Drive drive;
     Contact contact = Contact::kNone;
+    ActuationIntegral integral_at_start;
+    ActuationIntegral integral_at_end;
+    Actuation at_end;
   };
   std::array<PieceStart, StepTrace::kMaxPieces> piece_starts_{};
-  void AppendPiece(const TracePiece& piece, const Drive& u);
+  // e0 and e1 are the evaluations at the piece's ends under u.
+  void AppendPiece(double t0_s, double t1_s, const StateVector& y1, const Evaluation& e0, const Evaluation& e1,
+                   const Drive& u, const ActuationIntegral& increment);
+  Actuation ActuationOf(const Evaluation& e, const Drive& u) const;
+  // The step's start: the actuation there under the drive before it.
+  Actuation start_actuation_;
+  ActuationIntegral start_integral_;
+  ActuationIntegral integral_;
   std::array<EndStopEvent, kMaxEventsPerStep> events_{};
   std::size_t event_count_ = 0;
   double actuator_force_n_ = 0.0;

@@ -61,13 +61,17 @@ double MaxTravel(std::span<const double> y);
 double TimeToFall_s(std::span<const double> t, std::span<const double> theta_rad,
                     double fall_angle_rad = 1.5707963267948966);
 
-// Integral of |F| dt (trapezoidal), in N s: the impulse the actuator spends.
-double ControlEffort_n_s(std::span<const double> t, std::span<const double> force_n);
+// Integral of |F| dt, in N s: the impulse the actuator spends. Each sample
+// carries the mean of |F| over the period before it (the recording's
+// force_abs_mean_n, from the plant's exact integral), so the sum is exact.
+double ControlEffort_n_s(std::span<const double> t, std::span<const double> abs_force_mean_n);
 
-// Total time with |F| >= 0.999 * limit (sample-and-hold: each sample's
-// interval to the next one counts). Firmware runs pass the ENA duty and 1:
-// the time the motor is driven flat out.
-double SaturationTime_s(std::span<const double> t, std::span<const double> force_n, double limit_n);
+// Total time of the sample periods whose mean |value| >= 0.999 * limit (each
+// sample's value covers the interval before it). Firmware runs pass the
+// bridge's effective duty (the recording's duty) and 1: the periods in which
+// the motor was driven flat out, whichever pins carried the PWM; model runs
+// pass the mean |F| and the actuator's force limit.
+double SaturationTime_s(std::span<const double> t, std::span<const double> period_value, double limit);
 
 // The meters behind the functions above, in the same order.
 class OvershootMeter {
@@ -188,25 +192,25 @@ class FallMeter {
 
 class EffortMeter {
  public:
-  void Add(double t, double force_n) noexcept;
+  void Add(double t, double abs_force_mean_n) noexcept;
   double value() const noexcept { return impulse_; }
 
  private:
   bool any_ = false;
-  double last_t_ = 0.0, last_f_ = 0.0;
+  double last_t_ = 0.0;
   double impulse_ = 0.0;
 };
 
 class SaturationMeter {
  public:
-  explicit SaturationMeter(double limit_n) : limit_n_(limit_n) {}
-  void Add(double t, double force_n) noexcept;
+  explicit SaturationMeter(double limit) : limit_(limit) {}
+  void Add(double t, double period_value) noexcept;
   double value() const noexcept { return total_; }
 
  private:
-  double limit_n_;
+  double limit_;
   bool any_ = false;
-  double last_t_ = 0.0, last_f_ = 0.0;
+  double last_t_ = 0.0;
   double total_ = 0.0;
 };
 
