@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include "cosim/atmega2560_vectors.h"
+#include "cosim/loop_detection.h"
 #include "cosim/vcd_writer.h"
 
 namespace cosim::app {
@@ -50,9 +51,12 @@ ProfileHook::ProfileHook(Engine& engine, const std::string& loop_symbol)
   if (engine.symbols().all().empty()) {
     throw std::invalid_argument("--profile needs the firmware as an ELF (vector and variable names): " + firmware);
   }
-  if (!loop_symbol.empty()) {
+  if (loop_symbol.empty()) {
+    calls_.emplace(engine.avr(), engine.symbols(), std::nullopt, true);
+  } else {
     if (const auto function = FindFunction(engine.symbols(), loop_symbol)) {
-      entries_.emplace(engine.avr(), function->address, loop_symbol);
+      calls_.emplace(engine.avr(), engine.symbols(), function->address, false);
+      loop_function_ = loop_symbol;
     } else if (const auto data = engine.symbols().Find(loop_symbol); data && !data->is_function) {
       changes_.emplace(engine.avr(), SramVariable::FromSymbol(engine.symbols(), loop_symbol));
     } else {
@@ -92,7 +96,7 @@ void ProfileHook::OnYield(Engine&, Cycles now) {
 }
 
 void ProfileHook::OnMcuReset(Engine&, Cycles) {
-  if (entries_) entries_->RearmAfterReset();
+  if (calls_) calls_->RearmAfterReset();
   if (changes_) changes_->RearmAfterReset();
 }
 
@@ -108,7 +112,20 @@ void ProfileHook::OnVcdOpen(Engine& engine, VcdWriter& vcd) {
 void ProfileHook::OnFinish(Engine& engine, RunResult&) {
   if (integrity_) integrity_->Check(Cycles{engine.avr().raw()->cycle});
   report_.profile = profiler_.Snapshot();
-  report_.loop = entries_ ? entries_->Summary() : changes_ ? changes_->Summary() : trig_.Summary();
+  if (changes_) {
+    report_.loop = changes_->Summary();
+    report_.loop->how_found = "named with --profile-loop (a variable)";
+  } else if (!loop_function_.empty()) {
+    LoopTiming& loop = report_.loop.emplace();
+    loop.source = "entries into " + loop_function_;
+    loop.how_found = "named with --profile-loop";
+    loop.edges = calls_->timed_entries();
+    loop.period = calls_->TimedPeriod();
+    loop.jitter_cycles = loop.period.count ? loop.period.max_cycles - loop.period.min_cycles : 0;
+    loop.execution = calls_->TimedExecution();
+  } else {
+    report_.loop = DetectLoop();
+  }
   if (integrity_) report_.encoder = integrity_->report();
   profiler_.SetObserver(nullptr);
   vcd_ = nullptr;  // the engine commits it next
@@ -132,11 +149,102 @@ int ProfileHook::VcdId(int vector) const noexcept {
 // High from the handler's first instruction to the end of RETI: the
 // "duration" the table reports. Both are the current cycle when called.
 void ProfileHook::OnIsrEntered(const IsrEvent& e) noexcept {
+  if (e.vector >= 0 && std::size_t(e.vector) < handler_starts_.size()) {
+    HandlerStarts& h = handler_starts_[std::size_t(e.vector)];
+    if (h.seen) h.periods.Add((e.handler_start - h.last).count);
+    h.seen = true;
+    h.last = e.handler_start;
+  }
   if (vcd_ && VcdId(e.vector) >= 0) vcd_->Change(e.handler_start, VcdId(e.vector), 1);
 }
 
 void ProfileHook::OnIsrReturned(const IsrEvent& e) noexcept {
   if (vcd_ && VcdId(e.vector) >= 0) vcd_->Change(e.reti_end, VcdId(e.vector), 0);
+}
+
+}  // namespace cosim::app
+
+namespace cosim::app {
+
+// The candidates for loop_detection.h's rule, from what the run recorded.
+LoopTiming ProfileHook::DetectLoop() const {
+  const std::uint32_t f = engine_.avr().f_cpu_hz();
+  const bool arduino_millis = engine_.symbols().Find("timer0_millis").has_value();
+  std::vector<const FunctionCalls*> calls = calls_->MainLineCalls();
+
+  std::vector<LoopCandidate> isrs;
+  for (const VectorTiming& v : report_.profile.vectors) {
+    if (v.name.rfind("TIMER", 0) != 0 || std::size_t(v.vector) >= handler_starts_.size()) continue;
+    LoopCandidate c;
+    c.kind = LoopCandidate::Kind::kTimerIsr;
+    c.name = v.name;
+    c.detail = v.handler;
+    c.entries = v.duration.count;
+    c.work_cycles = v.duration.mean_cycles;
+    Shape(handler_starts_[std::size_t(v.vector)].periods, kIsrPeriodTolerance, 0, c);
+    if (v.name == "TIMER0_OVF" && arduino_millis) c.excluded = "the Arduino core's millis() tick";
+    isrs.push_back(std::move(c));
+  }
+  std::vector<LoopCandidate> functions;
+  const auto slack = static_cast<std::uint64_t>(kMillisTickSlack_s * f);
+  for (const FunctionCalls* fc : calls) {
+    if (!fc->main_line) continue;
+    LoopCandidate c;
+    c.kind = LoopCandidate::Kind::kFunction;
+    c.name = fc->function;
+    c.detail = "called from " + fc->called_from;
+    c.entries = fc->entries;
+    c.depth = fc->depth;
+    c.work_cycles = fc->execution.Summary().mean_cycles;
+    Shape(fc->periods, kFunctionPeriodTolerance, slack, c);
+    functions.push_back(std::move(c));
+  }
+  LoopCandidate pin;
+  pin.kind = LoopCandidate::Kind::kPin;
+  const LoopTiming trig = trig_.Summary();
+  pin.name = std::string("P") + trig.port + std::to_string(trig.bit);
+  pin.detail = "the sonar TRIG pin, rising edges";
+  pin.entries = trig.edges;
+  Shape(trig_.periods(), kFunctionPeriodTolerance, slack, pin);
+
+  const LoopDetection d = DetectControlLoop(isrs, functions, pin, f);
+  LoopTiming loop;
+  loop.how_found = d.reason;
+  loop.considered = d.considered;
+  if (!d.chosen) {
+    loop.found = false;
+    loop.source = "none";
+    return loop;
+  }
+  const LoopCandidate& c = *d.chosen;
+  switch (c.kind) {
+    case LoopCandidate::Kind::kPin:
+      loop = trig;
+      loop.how_found = d.reason;
+      loop.considered = d.considered;
+      return loop;
+    case LoopCandidate::Kind::kTimerIsr: {
+      loop.source = c.name + " ISR" + (c.detail.empty() ? "" : ", " + c.detail);
+      for (const FunctionCalls* fc : calls) {
+        if (!fc->main_line && !c.detail.empty() && fc->function == c.detail) {
+          loop.execution = CallTracker::Execution(*fc);
+        }
+      }
+      break;
+    }
+    case LoopCandidate::Kind::kFunction:
+      loop.source = "entries into " + c.name + ", " + c.detail;
+      for (const FunctionCalls* fc : calls) {
+        if (fc->main_line && fc->function == c.name && "called from " + fc->called_from == c.detail) {
+          loop.execution = CallTracker::Execution(*fc);
+        }
+      }
+      break;
+  }
+  loop.edges = c.entries;
+  loop.period = c.period;
+  loop.jitter_cycles = c.period.count ? c.period.max_cycles - c.period.min_cycles : 0;
+  return loop;
 }
 
 }  // namespace cosim::app

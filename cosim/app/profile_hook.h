@@ -1,15 +1,21 @@
 #pragma once
 // What `cosim run --profile` rides along with the engine: the ISR profiler,
 // the encoder integrity check (the firmware's counter by ELF symbol against
-// the edges the encoder part sends), the control-loop timer (the sonar TRIG
-// pin, or --profile-loop's function or variable) and, with --vcd, one
+// the edges the encoder part sends), the control loop and, with --vcd, one
 // signal per interrupt vector the firmware handles.
+//
+// The control loop is --profile-loop's function (its period and execution
+// time, from the call tracker) or variable (its changes); without one, it is
+// found (loop_detection.h) among the timer ISRs' handler starts, the calls
+// the call tracker saw outside ISRs, and, as a named fallback, the sonar
+// TRIG pin's rising edges.
 #include <array>
 #include <cstdint>
 #include <optional>
 #include <string>
 #include <vector>
 
+#include "cosim/call_tracker.h"
 #include "cosim/encoder_integrity.h"
 #include "cosim/engine.h"
 #include "cosim/isr_profiler.h"
@@ -43,11 +49,19 @@ class ProfileHook final : public EngineHook, private IsrObserver {
   void OnIsrEntered(const IsrEvent& e) noexcept override;
   void OnIsrReturned(const IsrEvent& e) noexcept override;
   int VcdId(int vector) const noexcept;
+  LoopTiming DetectLoop() const;
 
   Engine& engine_;
   IsrProfiler profiler_;
   LoopTimer trig_;
-  std::optional<FunctionEntryTimer> entries_;
+  std::optional<CallTracker> calls_;
+  std::string loop_function_;  // --profile-loop's function as named
+  struct HandlerStarts {
+    bool seen = false;
+    Cycles last;
+    CycleHistogram periods;
+  };
+  std::array<HandlerStarts, 64> handler_starts_{};  // by vector
   std::optional<VariableChangeTimer> changes_;
   std::optional<SramVariable> counter_;
   std::optional<EncoderIntegrity> integrity_;

@@ -7,7 +7,7 @@ namespace cosim {
 
 void CycleHistogram::Add(std::uint64_t cycles) noexcept {
   try {
-    if (cycles < kDenseLimit) {
+    if (cycles < dense_limit_) {
       if (cycles >= dense_.size()) dense_.resize(std::max<std::size_t>(cycles + 1, dense_.size() * 2), 0);
       ++dense_[cycles];
     } else {
@@ -39,6 +39,13 @@ std::uint64_t CycleHistogram::Quantile(double fraction) const {
     if (seen >= rank) return v;
   }
   return max_;
+}
+
+std::uint64_t CycleHistogram::CountBetween(std::uint64_t lo, std::uint64_t hi) const {
+  std::uint64_t n = 0;
+  for (std::uint64_t v = lo; v <= hi && v < dense_.size(); ++v) n += dense_[v];
+  for (auto it = sparse_.lower_bound(lo); it != sparse_.end() && it->first <= hi; ++it) n += it->second;
+  return n;
 }
 
 CycleStats CycleHistogram::Summary() const {

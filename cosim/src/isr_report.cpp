@@ -156,6 +156,46 @@ void StretchJson(Json& j, const char* key, const IrqOffStretch& s, std::uint32_t
   j.Close('}');
 }
 
+std::string StatsLine(const char* label, const CycleStats& s, std::uint32_t f) {
+  return Format("  %s: min %llu / mean %.1f / p99 %llu / max %llu cycles = %.2f / %.2f / %.2f / %.2f us\n", label,
+                static_cast<unsigned long long>(s.min_cycles), s.mean_cycles,
+                static_cast<unsigned long long>(s.p99_cycles), static_cast<unsigned long long>(s.max_cycles),
+                Us(double(s.min_cycles), f), Us(s.mean_cycles, f), Us(double(s.p99_cycles), f),
+                Us(double(s.max_cycles), f));
+}
+
+std::string FormatLoop(const LoopTiming& l, std::uint32_t f) {
+  std::string out;
+  if (!l.found) {
+    out += "control loop: " + l.how_found + "\n";
+    for (const std::string& c : l.considered) out += "  closest: " + c + "\n";
+    return out;
+  }
+  const std::string source = l.source.empty() ? Format("P%c%d rising edges", l.port, l.bit) : l.source;
+  out += Format("control loop (%s): %llu periods, mean %.1f cycles (%.2f us, %.2f Hz)\n", source.c_str(),
+                static_cast<unsigned long long>(l.period.count), l.period.mean_cycles, Us(l.period.mean_cycles, f),
+                l.period.mean_cycles > 0 ? f / l.period.mean_cycles : 0.0);
+  out += Format("  min %llu / p99 %llu / max %llu cycles; jitter %llu cycles (%.2f us) peak to peak, %.2f us rms\n",
+                static_cast<unsigned long long>(l.period.min_cycles),
+                static_cast<unsigned long long>(l.period.p99_cycles),
+                static_cast<unsigned long long>(l.period.max_cycles),
+                static_cast<unsigned long long>(l.jitter_cycles), Us(double(l.jitter_cycles), f),
+                Us(l.period.stddev_cycles, f));
+  if (!l.how_found.empty()) out += "  why this source: " + l.how_found + "\n";
+  if (l.execution) {
+    const ExecutionTiming& e = *l.execution;
+    out += Format("  execution, entry -> return, over %llu calls (ISRs that interrupt it included):\n",
+                  static_cast<unsigned long long>(e.with_isrs.count));
+    out += StatsLine("with ISRs   ", e.with_isrs, f);
+    out += StatsLine("without ISRs", e.without_isrs, f);
+    out += Format("  %llu calls interrupted by an ISR, %llu recursive entries (inside the outer call's time), %llu unfinished\n",
+                  static_cast<unsigned long long>(e.interrupted_calls),
+                  static_cast<unsigned long long>(e.recursive_entries), static_cast<unsigned long long>(e.unfinished));
+  }
+  for (const std::string& c : l.considered) out += "  also periodic: " + c + "\n";
+  return out;
+}
+
 }  // namespace
 
 std::string FormatIsrReportTable(const IsrReport& report, const ElfSymbols* symbols) {
@@ -200,20 +240,7 @@ std::string FormatIsrReportTable(const IsrReport& report, const ElfSymbols* symb
   out += Format("  total %.3f%% of the time; reset to first SEI: %llu cycles\n",
                 window > 0 ? 100.0 * double(p.irq_off_cycles) / window : 0.0,
                 static_cast<unsigned long long>(p.boot_irq_off_cycles));
-  if (report.loop) {
-    const LoopTiming& l = *report.loop;
-    const std::string source =
-        l.source.empty() ? Format("P%c%d rising edges", l.port, l.bit) : l.source;
-    out += Format("control loop (%s): %llu periods, mean %.1f cycles (%.2f us, %.2f Hz)\n", source.c_str(),
-                  static_cast<unsigned long long>(l.period.count), l.period.mean_cycles,
-                  Us(l.period.mean_cycles, f), l.period.mean_cycles > 0 ? f / l.period.mean_cycles : 0.0);
-    out += Format("  min %llu / p99 %llu / max %llu cycles; jitter %llu cycles (%.2f us) peak to peak, %.2f us rms\n",
-                  static_cast<unsigned long long>(l.period.min_cycles),
-                  static_cast<unsigned long long>(l.period.p99_cycles),
-                  static_cast<unsigned long long>(l.period.max_cycles),
-                  static_cast<unsigned long long>(l.jitter_cycles), Us(double(l.jitter_cycles), f),
-                  Us(l.period.stddev_cycles, f));
-  }
+  if (report.loop) out += FormatLoop(*report.loop, f);
   if (report.encoder) {
     const EncoderIntegrityReport& e = *report.encoder;
     out += Format("encoder: %llu edges sent, expected count %lld, firmware %lld%s", static_cast<unsigned long long>(e.edges_sent),
@@ -277,9 +304,25 @@ std::string IsrReportJson(const IsrReport& report, const ElfSymbols* symbols) {
     } else {
       j.Str("source", l.source);
     }
+    j.Bool("found", l.found).Str("how_found", l.how_found);
     j.UInt("edges", l.edges);
     StatsJson(j, "period", l.period, f);
-    j.UInt("jitter_cycles", l.jitter_cycles).Num("jitter_us", Us(double(l.jitter_cycles), f)).Close('}');
+    j.UInt("jitter_cycles", l.jitter_cycles).Num("jitter_us", Us(double(l.jitter_cycles), f));
+    if (l.execution) {
+      const ExecutionTiming& e = *l.execution;
+      j.Open("execution", '{').Bool("isrs_inside_included", true);
+      StatsJson(j, "with_isrs", e.with_isrs, f);
+      StatsJson(j, "without_isrs", e.without_isrs, f);
+      j.UInt("interrupted_calls", e.interrupted_calls)
+          .UInt("recursive_entries", e.recursive_entries)
+          .UInt("unfinished", e.unfinished)
+          .Close('}');
+    } else {
+      j.Null("execution");
+    }
+    j.Open("considered", '[');
+    for (const std::string& c : l.considered) j.Str(nullptr, c);
+    j.Close(']').Close('}');
   } else {
     j.Null("loop");
   }

@@ -22,6 +22,12 @@ class CycleHistogram {
  public:
   static constexpr std::uint64_t kDenseLimit = 1u << 18;
 
+  // `dense_limit`: values below it are counted in the flat array (up to 4
+  // bytes each), the rest in the map; a smaller limit suits the many small
+  // histograms of a call tracker.
+  CycleHistogram() noexcept = default;
+  explicit CycleHistogram(std::uint64_t dense_limit) noexcept : dense_limit_(dense_limit) {}
+
   // noexcept: called from simavr hooks; a sample that cannot be stored
   // (out of memory) is counted in dropped() instead.
   void Add(std::uint64_t cycles) noexcept;
@@ -29,9 +35,12 @@ class CycleHistogram {
   std::uint64_t count() const noexcept { return count_; }
   // The smallest value v with at least `fraction` of the samples <= v.
   std::uint64_t Quantile(double fraction) const;
+  // How many samples lie in [lo, hi].
+  std::uint64_t CountBetween(std::uint64_t lo, std::uint64_t hi) const;
   CycleStats Summary() const;
 
  private:
+  std::uint64_t dense_limit_ = kDenseLimit;
   std::vector<std::uint32_t> dense_;
   std::map<std::uint64_t, std::uint64_t> sparse_;
   std::uint64_t count_ = 0;

@@ -4,21 +4,30 @@
 // sends once per loop). The pin IRQ is raised during the instruction that
 // writes the port, so each edge is stamped with that instruction's cycle.
 #include <cstdint>
+#include <optional>
 #include <string>
+#include <vector>
 
 #include "cosim/avr.h"
+#include "cosim/call_tracker.h"
 #include "cosim/cycle_histogram.h"
 #include "cosim/sram_variable.h"
 
 namespace cosim {
 
 struct LoopTiming {
-  std::string source;  // "entries into F", "changes of V"; empty: rising edges of the pin
+  // "entries into F", "changes of V", "TIMER3_COMPA (__vector_32)"; empty:
+  // rising edges of the pin
+  std::string source;
   char port = 'A';
   int bit = 0;
+  bool found = true;                // false: no loop; how_found says why
+  std::string how_found;            // why this source was taken as the loop (empty: not told)
+  std::vector<std::string> considered;  // the other periodic candidates, one line each
   std::uint64_t edges = 0;
   CycleStats period;                // between successive rising edges
   std::uint64_t jitter_cycles = 0;  // max - min period
+  std::optional<ExecutionTiming> execution;  // a function or ISR: entry -> return
 };
 
 class LoopTimer {
@@ -32,6 +41,7 @@ class LoopTimer {
   // Forgets the periods so far (e.g. after start-up); the next edge starts anew.
   void Restart() noexcept;
   LoopTiming Summary() const;
+  const CycleHistogram& periods() const noexcept { return periods_; }
 
  private:
   static void OnPin(avr_irq_t* irq, std::uint32_t value, void* param) noexcept;
