@@ -111,12 +111,12 @@ class DebugSession::Gdb final : public EngineHook {
 
 void AddDebugOptions(CLI::App* run, DebugOptions& options) {
   run->add_flag("--profile", options.profile,
-                "ISR timing, encoder integrity and loop timing: a table, <out>/<name>.profile.json, "
-                "and with --vcd one signal per interrupt vector");
+                "ISR timing, encoder integrity and the control loop (found from the steady timer ISR or "
+                "main-line call that drives it, and why): a table, <out>/<name>.profile.json, "
+                "and with --vcd one signal per interrupt vector; slows the run about 3x");
   run->add_option("--profile-loop", options.profile_loop,
-                  "with --profile: control-loop timing from entries into this function, or changes of this "
-                  "variable (ELF symbol, e.g. serialEventRun: each pass of loop()) instead of the sonar TRIG pin; "
-                  "slows the run");
+                  "with --profile: the control loop is this function (its period and execution time entry -> "
+                  "return) or the changes of this variable (ELF symbol, e.g. serialEventRun: each pass of loop())");
   run->add_option("--serial-tcp", options.serial_tcp,
                   "carry UART0 over TCP at [HOST:]PORT (default host 127.0.0.1); use --realtime to type into it");
   run->add_option("--serial-replay", options.serial_replay,

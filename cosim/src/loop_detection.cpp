@@ -7,7 +7,13 @@
 namespace cosim {
 namespace {
 
-bool Steady(const LoopCandidate& c) { return c.period.count >= kMinPeriods && c.steady_share >= kSteadyShare; }
+// A burst of calls (a print loop) has most periods alike and short, and
+// long gaps between bursts: its mean lies far above its median.
+bool Steady(const LoopCandidate& c) {
+  const double median = double(c.median_period_cycles);
+  return c.period.count >= kMinPeriods && c.steady_share >= kSteadyShare &&
+         std::abs(c.period.mean_cycles - median) <= kMeanOffMedian * median;
+}
 
 bool SamePeriod(const LoopCandidate& a, const LoopCandidate& b) {
   const double pa = double(a.median_period_cycles), pb = double(b.median_period_cycles);
@@ -46,7 +52,9 @@ void Shape(const CycleHistogram& periods, double relative, std::uint64_t absolut
     out.steady_share = 0.0;
     return;
   }
-  const auto slack = static_cast<std::uint64_t>(relative * double(out.median_period_cycles)) + absolute_cycles;
+  // The absolute slack (a millis() tick) never more than half the period.
+  const auto slack = static_cast<std::uint64_t>(relative * double(out.median_period_cycles)) +
+                     std::min(absolute_cycles, out.median_period_cycles / 2);
   const std::uint64_t lo = out.median_period_cycles > slack ? out.median_period_cycles - slack : 0;
   out.steady_share = double(periods.CountBetween(lo, out.median_period_cycles + slack)) / double(out.period.count);
 }

@@ -95,7 +95,11 @@ TEST(CosimRunProfile, TableJsonAndOneVcdSignalPerVector) {
   EXPECT_NE(out.find("INT4          __vector_5"), std::string::npos) << out;
   EXPECT_NE(out.find("TIMER0_OVF"), std::string::npos) << out;
   EXPECT_NE(out.find("longest with interrupts disabled"), std::string::npos) << out;
-  EXPECT_NE(out.find("control loop (PA2 rising edges)"), std::string::npos) << out;
+  // Not the sonar TRIG pin: held by hand, the paper firmware does not
+  // balance, and its steadiest main-line activity is the 50 Hz telemetry
+  // print (a call inside main, where loop() is inlined).
+  EXPECT_EQ(out.find("control loop (PA2 rising edges)"), std::string::npos) << out;
+  EXPECT_NE(out.find("why this source: "), std::string::npos) << out;
   std::smatch m;
   ASSERT_TRUE(std::regex_search(out, m, std::regex(R"(encoder: (\d+) edges sent, .*exact at all (\d+) settled)")))
       << out;
@@ -168,6 +172,103 @@ TEST(CosimRunProfile, LoopTimingFromAFunctionsEntries) {
   EXPECT_EQ(bad.Wait(kRunTimeout), 2);
   EXPECT_NE(bad.err().find("--profile-loop: the firmware has no function or variable 'NoSuchFunction'"), std::string::npos)
       << bad.err();
+}
+
+// The loop's period and execution time from the table's lines.
+struct LoopLines {
+  std::string source;
+  double hz = 0;
+  std::uint64_t with_min = 0, with_p99 = 0, with_max = 0, without_min = 0, without_max = 0;
+  double with_mean = 0;
+  std::uint64_t interrupted = 0, calls = 0;
+};
+
+LoopLines ParseLoop(const std::string& out) {
+  LoopLines l;
+  std::smatch m;
+  if (std::regex_search(out, m, std::regex(R"(control loop \((.*)\): \d+ periods, mean [0-9.]+ cycles \([0-9.]+ us, ([0-9.]+) Hz\))"))) {
+    l.source = m[1];
+    l.hz = std::stod(m[2]);
+  }
+  if (std::regex_search(out, m, std::regex(R"(over (\d+) calls)"))) l.calls = std::stoull(m[1]);
+  if (std::regex_search(out, m, std::regex(R"(with ISRs   : min (\d+) / mean ([0-9.]+) / p99 (\d+) / max (\d+) cycles)"))) {
+    l.with_min = std::stoull(m[1]);
+    l.with_mean = std::stod(m[2]);
+    l.with_p99 = std::stoull(m[3]);
+    l.with_max = std::stoull(m[4]);
+  }
+  if (std::regex_search(out, m, std::regex(R"(without ISRs: min (\d+) / mean [0-9.]+ / p99 \d+ / max (\d+) cycles)"))) {
+    l.without_min = std::stoull(m[1]);
+    l.without_max = std::stoull(m[2]);
+  }
+  if (std::regex_search(out, m, std::regex(R"((\d+) calls interrupted by an ISR)"))) l.interrupted = std::stoull(m[1]);
+  return l;
+}
+
+// Issue 15: a firmware whose loop is a 200 Hz Timer3 handler (and whose
+// sonar TRIG pin never moves) was reported at the TRIG pin's rate.
+TEST(CosimRunProfile, FindsATimerDrivenLoopFromItsIsr) {
+  const TestDir dir;
+  const fs::path scenario = WriteScenario(dir, "rig", FixtureElf("foreign_rig"), "2 s",
+                                          "wiring: {encoder_a: 18, encoder_b: 19, motor_ena: 11, motor_in1: 24, "
+                                          "motor_in2: 25, sonar_trig: 30, sonar_echo: 31}\n");
+  ChildProcess run(Cosim(scenario, dir / "out", {"--profile"}), dir / "cosim");
+  ASSERT_EQ(run.Wait(kRunTimeout), 0) << run.out() << run.err();
+  const std::string out = run.out();
+  const LoopLines l = ParseLoop(out);
+  EXPECT_EQ(l.source, "TIMER3_COMPA ISR, __vector_32") << out;
+  EXPECT_NEAR(l.hz, 200.0, 2.0) << out;
+  EXPECT_NE(out.find("why this source: the only timer ISR entered at a steady period"), std::string::npos) << out;
+  // Its execution is the ISR table's duration of TIMER3_COMPA.
+  std::smatch m;
+  ASSERT_TRUE(std::regex_search(out, m, std::regex(R"(TIMER3_COMPA +__vector_32 +(\d+) \| +\d+ +[0-9.]+ +\d+ +\d+ cy \| +(\d+) +[0-9.]+ +\d+ +(\d+) cy)")))
+      << out;
+  EXPECT_EQ(l.calls, std::stoull(m[1]));
+  EXPECT_EQ(l.with_min, std::stoull(m[2]));
+  EXPECT_EQ(l.with_max, std::stoull(m[3]));
+  const std::string json = ReadFile(dir / "out" / "rig.profile.json");
+  EXPECT_NE(json.find("\"source\":\"TIMER3_COMPA ISR, __vector_32\",\"found\":true"), std::string::npos) << json;
+}
+
+TEST(CosimRunProfile, FindsAMillisDrivenLoopFromTheStepItCalls) {
+  const TestDir dir;
+  const fs::path scenario = WriteScenario(dir, "ml", FixtureElf("millis_loop"), "3 s");
+  ChildProcess run(Cosim(scenario, dir / "out", {"--profile"}), dir / "cosim");
+  ASSERT_EQ(run.Wait(kRunTimeout), 0) << run.out() << run.err();
+  const std::string out = run.out();
+  const LoopLines l = ParseLoop(out);
+  EXPECT_EQ(l.source.rfind("entries into controlStep, called from main+0x", 0), 0u) << out;
+  EXPECT_NEAR(l.hz, 200.0, 2.0) << "a 5 ms millis() deadline\n" << out;
+  EXPECT_NE(out.find("no timer ISR ran at a steady period but TIMER0_OVF (the Arduino core's millis() tick)"),
+            std::string::npos) << out;
+  // The 4 Hz status print does more per call but is not the loop.
+  EXPECT_NE(out.find("also periodic: printStatus"), std::string::npos) << out;
+  EXPECT_EQ(l.without_min, 20'027u) << "20000 cycles of delay + 27 (call_tracker_test.cpp)";
+}
+
+TEST(CosimRunProfile, ExecutionTimeOfANamedFunction) {
+  const TestDir dir;
+  const fs::path scenario = WriteScenario(dir, "named", FixtureElf("millis_loop"), "1 s");
+  ChildProcess run(Cosim(scenario, dir / "out", {"--profile", "--profile-loop", "controlStep"}), dir / "cosim");
+  ASSERT_EQ(run.Wait(kRunTimeout), 0) << run.out() << run.err();
+  const std::string out = run.out();
+  const LoopLines l = ParseLoop(out);
+  EXPECT_EQ(l.source, "entries into controlStep") << out;
+  EXPECT_NE(out.find("why this source: named with --profile-loop"), std::string::npos) << out;
+  EXPECT_NEAR(l.hz, 200.0, 2.0) << out;
+  EXPECT_NEAR(double(l.calls), 200.0, 2.0) << out;
+  EXPECT_GT(l.with_min, 0u);
+  EXPECT_LE(double(l.with_min), l.with_mean);
+  EXPECT_LE(l.with_mean, double(l.with_p99));
+  EXPECT_LE(l.with_p99, l.with_max);
+  // The code's 20027 cycles, plus one Timer0 tick (~100 cycles) inside every call.
+  EXPECT_EQ(l.without_min, 20'027u);
+  EXPECT_EQ(l.without_max, 20'027u);
+  EXPECT_GT(l.with_min, 20'027u + 50);
+  EXPECT_LT(l.with_max, 20'027u + 400);
+  EXPECT_EQ(l.interrupted, l.calls);
+  const std::string json = ReadFile(dir / "out" / "named.profile.json");
+  EXPECT_NE(json.find("\"execution\":{\"isrs_inside_included\":true,\"with_isrs\":{\"count\":"), std::string::npos) << json;
 }
 
 TEST(CosimRunProfile, NotForTheModelController) {

@@ -2,15 +2,17 @@
 // Which of the firmware's periodic activities is its control loop, and why:
 // the rule `cosim run --profile` applies when no --profile-loop is given.
 //
-// 1. A timer ISR entered at a steady period (90 % of its periods within 5 %
-//    of the median, at least 10 periods), the Arduino core's millis() tick
+// Steady: at least 10 periods, 90 % of them within the tolerance of the
+// median, and the mean within 10 % of the median (not a burst).
+// 1. A timer ISR entered at a steady period (tolerance 5 % of the median),
+//    the Arduino core's millis() tick
 //    (TIMER0_OVF in an ELF with timer0_millis) excepted: the one with the
 //    most work per call. If a main-line function runs at that same period
 //    (within 2 %) with more work per call, the ISR only paces it (sets a
 //    flag) and the function is the loop.
 // 2. Else a function entered outside ISRs at a steady period of at least
-//    100 us (90 % of its periods within 5 % of the median plus 1.1 ms: a
-//    millis() deadline moves by one 1.024 ms tick): the most frequent; among
+//    100 us (tolerance 5 % of the median plus 1.1 ms, at most half the
+//    median: a millis() deadline moves by one 1.024 ms tick): the most frequent; among
 //    those at that period, the one with the most work per call (the step
 //    itself rather than what it calls).
 // 3. Else the sonar TRIG pin's rising edges, if steady as in 2, named as a
@@ -61,5 +63,6 @@ inline constexpr double kSteadyShare = 0.90;
 inline constexpr std::uint64_t kMinPeriods = 10;
 inline constexpr double kMinFunctionPeriod_s = 100e-6;
 inline constexpr double kSamePeriod = 0.02;
+inline constexpr double kMeanOffMedian = 0.10;
 
 }  // namespace cosim
