@@ -15,6 +15,7 @@
 #include "debug_session.h"
 #include "cosim/engine.h"
 #include "cosim/mil_runner.h"
+#include "cosim/run_notes.h"
 #include "cosim/run_report.h"
 #include "cosim/scenario_loader.h"
 #include "cosim/sweep.h"
@@ -65,10 +66,14 @@ void PrintSummary(const Scenario& s, const RunResult& r) {
   std::printf("max |angle|     %.2f deg (free pendulum, after the last release)\n", r.max_abs_theta_deg);
   if (r.fell_at_s) std::printf("fell            at t = %.3f s\n", *r.fell_at_s);
   std::printf("final           cart %.4f m, angle %.2f deg, %" PRIu64 " end-stop hits\n", r.final_cart_position_m,
-              r.final_theta_deg, r.end_stop_hits);
+              r.final_theta_deg, r.end_stops.count);
+  if (r.end_stops.count > 0) {
+    std::printf("end stops       %s%s\n", DescribeEndStopHits(r.end_stops.count, r.end_stops.first).c_str(),
+                s.controller == Scenario::Controller::kModel ? " (crossings: the model's cart has no stops)" : "");
+  }
   if (s.controller == Scenario::Controller::kModel) {
     std::printf("sensors         exact (model controller: no firmware, encoder or sonar)\n");
-    for (const auto& note : r.step_notes) std::printf("note            %s\n", note.c_str());
+    for (const auto& note : RunNotes(r)) std::printf("note            %s\n", note.c_str());
     if (!r.csv_path.empty()) std::printf("file            %s\n", r.csv_path.string().c_str());
     return;
   }
@@ -81,10 +86,11 @@ void PrintSummary(const Scenario& s, const RunResult& r) {
     std::printf(" (no firmware counter symbol '%s')", s.recording.encoder_counter_symbol.c_str());
   }
   std::printf("\n");
-  std::printf("sonar           %" PRIu64 " echoes, %" PRIu64 " triggers ignored while busy\n", r.sonar_measurements,
-              r.sonar_ignored_triggers);
+  std::printf("sonar           %" PRIu64 " echoes, %" PRIu64 " triggers ignored while busy, %" PRIu64
+              " sooner than its %.4g ms echo cycle\n",
+              r.sonar_measurements, r.sonar_ignored_triggers, r.sonar_early_triggers, r.sonar_min_cycle_s * 1e3);
   if (r.watchdog_resets > 0) std::printf("watchdog        %" PRIu64 " resets\n", r.watchdog_resets);
-  for (const auto& note : r.step_notes) std::printf("note            %s\n", note.c_str());
+  for (const auto& note : RunNotes(r)) std::printf("note            %s\n", note.c_str());
   for (const auto& m : r.emulator_messages) std::printf("simavr          %s\n", m.c_str());
   for (const auto* path : {&r.csv_path, &r.vcd_path, &r.serial_log_path}) {
     if (!path->empty()) std::printf("file            %s\n", path->string().c_str());
@@ -221,6 +227,7 @@ int RunScenario(const RunOptions& options) {
     set.runs.push_back(MakeRunReport(plan.scenario, result, plan.label));
     PrintMetrics(set.runs.back().metrics);
     PrintExpectations(set.runs.back().results);
+    PrintUncheckedEndStops(set.runs.back());
     metrics_per_run.push_back(set.runs.back().metrics);
   }
   if (scenario.sweep) {

@@ -21,4 +21,10 @@ void PrintExpectations(const std::vector<ExpectationResult>& results) {
   }
 }
 
+void PrintUncheckedEndStops(const RunReport& report) {
+  if (report.end_stops.count == 0 || report.end_stops_checked) return;
+  std::printf("NOTE            %s; no expectation checks them (max_end_stop_hits)\n",
+              DescribeEndStopHits(report.end_stops.count, report.end_stops.first).c_str());
+}
+
 }  // namespace cosim::app

@@ -118,7 +118,8 @@ Engine::Engine(const Scenario& scenario, EngineOptions options)
   pins_ = std::make_unique<InputPins>(*avr_);
   encoder_ = std::make_unique<QuadratureEncoder>(*avr_, *pins_,
                                                  QuadratureEncoderConfig{w.encoder_a, w.encoder_b, power_on_count});
-  Hcsr04Config sonar_config{w.sonar_trig, w.sonar_echo, sensor_params_.sonar.min_trigger_high_s};
+  Hcsr04Config sonar_config{w.sonar_trig, w.sonar_echo, sensor_params_.sonar.min_trigger_high_s,
+                            sensor_params_.sonar.min_cycle_s, sensor_params_.sonar.lockout_s};
   SonarEchoSource& echo_source = *this;
   sonar_ = std::make_unique<Hcsr04>(*avr_, *pins_, echo_source, sonar_config);
   motor_ = std::make_unique<MotorDriver>(*avr_, MotorDriverConfig{w.motor_ena, w.motor_in1, w.motor_in2, w.ena_connected},
@@ -299,6 +300,12 @@ RunResult Engine::Run() {
   }
   result_.sonar_measurements = sonar_->measurements();
   result_.sonar_ignored_triggers = sonar_->ignored_triggers();
+  result_.sonar_early_triggers = sonar_->early_triggers();
+  result_.sonar_lockout_ignored_triggers = sonar_->lockout_ignored_triggers();
+  result_.sonar_min_cycle_s = sensor_params_.sonar.min_cycle_s;
+  if (const auto shortest = sonar_->shortest_trigger_interval()) {
+    result_.sonar_shortest_trigger_interval_s = ToSeconds(*shortest, f_cpu_hz_);
+  }
   for (EngineHook* hook : hooks_) hook->OnFinish(*this, result_);
   FinishRecording(result_);
   return std::move(result_);
@@ -395,7 +402,13 @@ void Engine::CutPlan(Cycles at) {
   } else {
     plan_quanta_ = std::min<std::uint64_t>(options_.plan_ahead_quanta, 2 * plan_quanta_);
   }
-  result_.end_stop_hits += plant_->end_stop_events().size();
+  // The plan is final up to here: its hits stay.
+  for (const plant::EndStopEvent& event : plant_->end_stop_events()) {
+    const EndStopHit hit{ToSeconds(step_start_, f_cpu_hz_) + event.t_s, event.stop == plant::EndStop::kMax,
+                         event.impact_speed_m_per_s};
+    result_.end_stops.Add(hit, options_.keep_samples);
+    if (options_.sink != nullptr) options_.sink->OnEndStopHit(hit);
+  }
 }
 
 void Engine::Plan(Cycles now) {
@@ -774,6 +787,8 @@ void Engine::Set(const SetStep& step, Cycles) {
   } else if (name.find("sonar.") != std::string::npos) {
     sonar_model_ = std::make_unique<plant::Hcsr04Model>(sensor_params_.sonar,
                                                         plant::Rng(scenario_.seed, kSonarStream + 16 * ++set_count_));
+    sonar_->SetTiming(sensor_params_.sonar.min_trigger_high_s, sensor_params_.sonar.min_cycle_s,
+                      sensor_params_.sonar.lockout_s);
   }
 }
 

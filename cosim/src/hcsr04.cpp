@@ -1,5 +1,7 @@
 #include "cosim/hcsr04.h"
 
+#include <cstdint>
+
 extern "C" {
 #include <simavr/avr_ioport.h>
 #include <simavr/sim_cycle_timers.h>
@@ -8,8 +10,17 @@ extern "C" {
 namespace cosim {
 
 Hcsr04::Hcsr04(Avr& avr, InputPins& pins, SonarEchoSource& source, const Hcsr04Config& config)
-    : avr_(avr.raw()), pins_(pins), source_(source), config_(config) {
-  min_trigger_cycles_ = FromSeconds(config.min_trigger_s, avr.f_cpu_hz()).count;
+    : avr_(avr.raw()), f_cpu_hz_(double(avr.f_cpu_hz())), pins_(pins), source_(source), config_(config) {
+  SetTiming(config.min_trigger_s, config.min_cycle_s, config.lockout_s);
+}
+
+void Hcsr04::SetTiming(double min_trigger_s, double min_cycle_s, double lockout_s) {
+  config_.min_trigger_s = min_trigger_s;
+  config_.min_cycle_s = min_cycle_s;
+  config_.lockout_s = lockout_s;
+  min_trigger_cycles_ = FromSeconds(min_trigger_s, f_cpu_hz_).count;
+  min_cycle_cycles_ = FromSeconds(min_cycle_s, f_cpu_hz_).count;
+  lockout_cycles_ = FromSeconds(lockout_s, f_cpu_hz_).count;
 }
 
 Hcsr04::~Hcsr04() {
@@ -34,10 +45,21 @@ void Hcsr04::OnTrig(avr_irq_t*, std::uint32_t value, void* self) noexcept {
     return;
   }
   if ((now - sonar->trig_rise_).count < sonar->min_trigger_cycles_) return;  // too short: not a trigger
+  // Since the last answered trigger; none before the first.
+  const std::uint64_t since = sonar->last_answered_ ? (now - *sonar->last_answered_).count : UINT64_MAX;
+  if (sonar->last_answered_ && (!sonar->shortest_interval_ || since < sonar->shortest_interval_->count)) {
+    sonar->shortest_interval_ = Cycles{since};
+  }
+  if (since < sonar->min_cycle_cycles_) ++sonar->early_triggers_;
   if (sonar->phase_ != Phase::kIdle) {
     ++sonar->ignored_triggers_;
     return;
   }
+  if (since < sonar->lockout_cycles_) {
+    ++sonar->lockout_ignored_triggers_;
+    return;
+  }
+  sonar->last_answered_ = now;
   const EchoTiming echo = sonar->source_.Ping(now);
   sonar->pending_width_ = Cycles{echo.width.count > 0 ? echo.width.count : 1};
   sonar->phase_ = Phase::kBurst;

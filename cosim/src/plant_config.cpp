@@ -90,6 +90,8 @@ const std::vector<Field<SensorParams>>& SensorFields() {
       Double<S>("sonar.jitter_sigma_s", [](S& s) -> double& { return s.sonar.jitter_sigma_s; }),
       Double<S>("sonar.outlier_probability", [](S& s) -> double& { return s.sonar.outlier_probability; }),
       Double<S>("sonar.dropout_probability", [](S& s) -> double& { return s.sonar.dropout_probability; }),
+      Double<S>("sonar.min_cycle_s", [](S& s) -> double& { return s.sonar.min_cycle_s; }),
+      Double<S>("sonar.lockout_s", [](S& s) -> double& { return s.sonar.lockout_s; }),
       Double<S>("hand.max_rate_rad_per_s", [](S& s) -> double& { return s.hand_max_rate_rad_per_s; }),
   };
   return fields;

@@ -34,6 +34,8 @@ Hcsr04Model::Hcsr04Model(const Hcsr04Params& params, Rng rng) : params_(params),
   Check(params_.jitter_sigma_s >= 0.0, "jitter_sigma_s", ">= 0", params_.jitter_sigma_s);
   Check(Probability(params_.outlier_probability), "outlier_probability", "in [0, 1]", params_.outlier_probability);
   Check(Probability(params_.dropout_probability), "dropout_probability", "in [0, 1]", params_.dropout_probability);
+  Check(params_.min_cycle_s >= 0.0, "min_cycle_s", ">= 0", params_.min_cycle_s);
+  Check(params_.lockout_s >= 0.0, "lockout_s", ">= 0", params_.lockout_s);
 }
 
 double Hcsr04Model::Quantise(double width_s) const {

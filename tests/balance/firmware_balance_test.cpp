@@ -101,7 +101,7 @@ TEST(DampedPositionLoop, StaysUpThirtySecondsInsideTheTrackAndCountsEveryEdge) {
   EXPECT_EQ(r.outcome, Outcome::kCompleted) << r.detail;
   EXPECT_FALSE(r.fell_at_s);
   EXPECT_NEAR(r.simulated_s, 32.0, 1e-9);
-  EXPECT_EQ(r.end_stop_hits, 0u);
+  EXPECT_EQ(r.end_stops.count, 0u);
   double worst_theta_deg = 0.0, min_cm = 1e9, max_cm = -1e9, last_5s_sum_cm = 0.0;
   int last_5s_samples = 0;
   for (const Sample& s : r.samples) {

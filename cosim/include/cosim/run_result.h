@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "cosim/cycles.h"
+#include "cosim/end_stop_hit.h"
 #include "cosim/sample.h"
 #include "cosim/serial_port.h"
 
@@ -68,7 +69,10 @@ struct RunResult {
   double final_cart_position_m = 0.0;
   double final_theta_deg = 0.0;
   std::optional<double> fell_at_s;
-  std::uint64_t end_stop_hits = 0;
+  // Every hit is counted; the first few are kept with their times. A model
+  // controller run has no stops: there a hit is the cart reaching a stop's
+  // position from inside the track (mil_runner.h).
+  EndStopLog end_stops;
   // How often the engine woke up, and how many of those cut a plan short
   // because the bridge pins changed (see engine.h).
   std::uint64_t engine_wakes = 0;
@@ -82,7 +86,11 @@ struct RunResult {
   std::uint64_t encoder_changes_dropped = 0;
   EncoderCheck encoder_check;
   std::uint64_t sonar_measurements = 0;
-  std::uint64_t sonar_ignored_triggers = 0;
+  std::uint64_t sonar_ignored_triggers = 0;         // while the module was busy (ECHO high)
+  std::uint64_t sonar_early_triggers = 0;           // sooner than its echo cycle after an answered one (hcsr04.h)
+  std::uint64_t sonar_lockout_ignored_triggers = 0;  // idle, but inside its lockout: not answered
+  double sonar_min_cycle_s = 0.0;                   // that cycle
+  std::optional<double> sonar_shortest_trigger_interval_s;  // from an answered trigger to the next one
   std::uint64_t watchdog_resets = 0;
   std::vector<FirmwareSite> watchdog_reset_sites;
 

@@ -112,6 +112,7 @@ struct Expectation {
     kNoEncoderLoss,   // firmware's counter == edges sent at every sample
     kNoWatchdogReset,
     kOutcome,         // the run's outcome name equals `outcome`
+    kEndStopHits,     // the cart hit the end stops at most max_end_stop_hits times in the window
   } kind = Kind::kOutcome;
   std::string name;  // shown in JUnit
   Condition condition;
@@ -120,6 +121,7 @@ struct Expectation {
   std::string metric;
   std::string pattern;
   std::string outcome = "completed";
+  std::uint64_t max_end_stop_hits = 0;
   // Metrics on the cart position: the reference it steps to (unset: the
   // model controller's setpoint, or the position at the window start).
   std::optional<double> reference_m;

@@ -11,7 +11,8 @@ namespace {
 std::string Backticked(std::string_view s) { return "`" + std::string(s) + "`"; }
 
 const std::vector<std::string_view> kKinds = {
-    "signal", "metric", "serial_seen", "serial_not_seen", "no_encoder_loss", "no_watchdog_reset", "outcome"};
+    "signal", "metric", "serial_seen", "serial_not_seen", "no_encoder_loss", "no_watchdog_reset", "outcome",
+    "max_end_stop_hits"};
 const std::vector<std::string_view> kOutcomes = {
     "completed", "fell", "crashed", "hung", "watchdog_reset", "wall_clock_limit"};
 
@@ -88,7 +89,7 @@ void ReadExpectations(const YamlContext& ctx, const YAML::Node& node, const Load
     }
     if (kind.empty()) {
       ctx.Fail(node[i], "expected one of signal, metric, serial_seen, serial_not_seen, no_encoder_loss, "
-                        "no_watchdog_reset, outcome in " + map.Where() + ", got none");
+                        "no_watchdog_reset, outcome, max_end_stop_hits in " + map.Where() + ", got none");
     }
     const bool takes_comparison = kind == "signal" || kind == "metric";
     if (!takes_comparison) {
@@ -146,6 +147,11 @@ void ReadExpectations(const YamlContext& ctx, const YAML::Node& node, const Load
       const YAML::Node v = map.Get(kind);
       if (!(v.IsScalar() && v.Scalar() == "true")) ctx.Expected(v, "true for " + Backticked(map.Field(kind)));
       what = kind;
+    } else if (kind == "max_end_stop_hits") {
+      // A count, not a comparison: `max_end_stop_hits: 0` is "never hits a stop".
+      e.kind = Expectation::Kind::kEndStopHits;
+      e.max_end_stop_hits = ReadUnsigned(ctx, map.Get(kind), map.Field(kind));
+      what = "at most " + std::to_string(e.max_end_stop_hits) + " end-stop hits";
     } else {
       e.kind = Expectation::Kind::kOutcome;
       e.outcome = ReadChoice(ctx, map.Get("outcome"), map.Field("outcome"), kOutcomes);

@@ -73,7 +73,9 @@ class MilRun final : private StepTarget {
         last_step = k;
         break;
       }
+      const Augmented before = y_;
       Step();
+      WatchEndStops(before, ToSeconds(now, kCpuHz));
     }
     if (csv_) csv_->Commit();
     result_.simulated = Cycles{last_step * step_.count};
@@ -172,6 +174,24 @@ class MilRun final : private StepTarget {
     } else if (was_up_ && !result_.fell_at_s) {
       result_.fell_at_s = ToSeconds(now, kCpuHz);
     }
+  }
+
+  // The model's cart has no rail (ideal actuator, as in the paper's Simulink
+  // model): it passes the stops. A hit is the cart crossing a stop's position
+  // from inside the track, so `max_end_stop_hits` asks whether the rig's cart
+  // would have hit one; its time and speed are interpolated in the step.
+  void WatchEndStops(const Augmented& before, double step_start_s) {
+    const plant::TrackParams& track = params_.track;
+    const double x0 = before[0], x1 = y_[0];
+    const bool far = x0 <= track.max_cart_pos_m && x1 > track.max_cart_pos_m;
+    const bool near = x0 >= track.min_cart_pos_m && x1 < track.min_cart_pos_m;
+    if (!far && !near) return;
+    const double stop_m = far ? track.max_cart_pos_m : track.min_cart_pos_m;
+    const double fraction = (stop_m - x0) / (x1 - x0);
+    const double speed = std::abs(before[1] + fraction * (y_[1] - before[1]));
+    const EndStopHit hit{step_start_s + fraction * h_s_, far, speed};
+    result_.end_stops.Add(hit, options_.keep_samples);
+    if (options_.sink != nullptr) options_.sink->OnEndStopHit(hit);
   }
 
   void ExpireEffects(Cycles now) {

@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include "cosim/atomic_file.h"
+#include "cosim/run_notes.h"
 #include "cosim/utf8.h"
 
 namespace cosim {
@@ -78,6 +79,17 @@ std::string ExpectationJson(const ExpectationResult& e) {
          ", \"message\": " + JsonString(e.message) + ", \"line\": " + std::to_string(e.source_line) + "}";
 }
 
+std::string EndStopHitsJson(const EndStopLog& log) {
+  std::string j = "{\"count\": " + std::to_string(log.count) + ", \"first\": [";
+  for (std::size_t k = 0; k < log.first.size(); ++k) {
+    const EndStopHit& hit = log.first[k];
+    j += std::string(k == 0 ? "" : ", ") + "{\"t_s\": " + JsonNumber(hit.t_s) + ", \"stop\": " +
+         (hit.far_stop ? "\"far\"" : "\"near\"") + ", \"impact_speed_m_per_s\": " +
+         JsonNumber(hit.impact_speed_m_per_s) + "}";
+  }
+  return j + "]}";
+}
+
 std::string TestcasesXml(const std::string& suite, const std::filesystem::path& file,
                          const std::vector<ExpectationResult>& results) {
   std::string x;
@@ -118,7 +130,13 @@ RunReport MakeRunReport(const Scenario& scenario, const RunResult& run, std::str
   r.wall_s = run.wall_s;
   r.results = EvaluateExpectations(scenario, run);
   r.metrics = SummaryMetrics(scenario, run);
-  r.notes = run.step_notes;
+  r.notes = RunNotes(run);
+  r.end_stops.count = run.end_stops.count;
+  for (const EndStopHit& hit : run.end_stops.first) {
+    if (r.end_stops.first.size() == EndStopLog::kKept) break;
+    r.end_stops.first.push_back(hit);
+  }
+  for (const Expectation& e : scenario.expectations) r.end_stops_checked |= e.kind == Expectation::Kind::kEndStopHits;
   r.csv_path = run.csv_path;
   r.exit_code = ExitCodeFor(scenario, run, r.results);
   return r;
@@ -155,6 +173,14 @@ std::string JUnitXml(const RunSet& set) {
     x += "  <testsuite name=\"" + suite + "\" tests=\"" + std::to_string(r.results.size() + (fault ? 1 : 0)) +
          "\" failures=\"" + std::to_string(Failures(r.results)) + "\" errors=\"" + std::to_string(fault ? 1 : 0) +
          "\" file=\"" + XmlEscape(r.scenario_file.string()) + "\">\n";
+    x += "    <properties>\n      <property name=\"end_stop_hits\" value=\"" + std::to_string(r.end_stops.count) +
+         "\"/>\n";
+    if (!r.end_stops.first.empty()) {
+      char first[32];
+      std::snprintf(first, sizeof first, "%.6f", r.end_stops.first.front().t_s);
+      x += "      <property name=\"first_end_stop_hit_s\" value=\"" + std::string(first) + "\"/>\n";
+    }
+    x += "    </properties>\n";
     if (fault) {
       x += "    <testcase classname=\"" + suite + "\" name=\"run\">\n";
       x += "      <error type=\"" + std::string(OutcomeName(r.outcome)) + "\" message=\"" + XmlEscape(r.outcome_detail) +
@@ -191,6 +217,7 @@ std::string JsonSummary(const RunSet& set) {
     j += "      \"exit_code\": " + std::to_string(r.exit_code) + ",\n";
     j += "      \"simulated_s\": " + JsonNumber(r.simulated_s) + ",\n";
     j += "      \"csv\": " + JsonString(r.csv_path.string()) + ",\n";
+    j += "      \"end_stop_hits\": " + EndStopHitsJson(r.end_stops) + ",\n";
     j += "      \"metrics\": {";
     for (std::size_t k = 0; k < r.metrics.size(); ++k) {
       j += (k == 0 ? "\n" : ",\n");

@@ -48,6 +48,10 @@ constexpr std::array kSonar{
     ParameterSpec{"jitter", "sonar.jitter_sigma_s", D::kTime, 0.0, 1e-2, false},
     ParameterSpec{"outlier_probability", "sonar.outlier_probability", D::kDimensionless, 0.0, 1.0, false},
     ParameterSpec{"dropout_probability", "sonar.dropout_probability", D::kDimensionless, 0.0, 1.0, false},
+    // The module's echo cycle (datasheet: 60 ms trigger to trigger): sooner pings are noted;
+    // a ping sooner than `lockout` after the last answered one gets no echo (cosim/hcsr04.h).
+    ParameterSpec{"echo_cycle", "sonar.min_cycle_s", D::kTime, 0.0, 1.0, false},
+    ParameterSpec{"lockout", "sonar.lockout_s", D::kTime, 0.0, 1.0, false},
 };
 
 // The hand that holds and releases the pendulum: how fast it moves it.

@@ -147,6 +147,31 @@ ActuatorLimit LimitOf(const Scenario& s) {
   return {!model, model ? s.model.force_limit_n : 0.0};
 }
 
+// What a bound's message reports: the sample nearest its limit. An upper
+// bound (below, at_most) its maximum, a lower bound (above, at_least) its
+// minimum, abs_below the maximum |v|, abs_above the minimum |v|.
+bool IsLowerBound(const std::string& op) { return op == ">" || op == ">=" || op == "abs>"; }
+bool IsAbsBound(const std::string& op) { return op == "abs<" || op == "abs>"; }
+double BoundValue(const std::string& op, double v) { return IsAbsBound(op) ? std::abs(v) : v; }
+double BoundWorst(const std::string& op, double worst, double v) {
+  const double value = BoundValue(op, v);
+  return IsLowerBound(op) ? std::min(worst, value) : std::max(worst, value);
+}
+std::string BoundWorstName(const std::string& op, const std::string& signal) {
+  const std::string what = IsAbsBound(op) ? "|" + signal + "|" : signal;
+  return (IsLowerBound(op) ? "min " : "max ") + what;
+}
+
+ExpectationResult EndStopHits(const Expectation& e, std::uint64_t hits, const std::vector<EndStopHit>& first) {
+  ExpectationResult r;
+  r.measured = double(hits);
+  r.passed = hits <= e.max_end_stop_hits;
+  r.message = std::to_string(hits) + (hits == 1 ? " end-stop hit" : " end-stop hits") + ", expected at most " +
+              std::to_string(e.max_end_stop_hits);
+  if (hits > 0) r.message += "; " + ListEndStopHits(hits, first);
+  return r;
+}
+
 ExpectationResult EncoderLoss(const RunResult& run) {
   ExpectationResult r;
   const EncoderCheck& c = run.encoder_check;
@@ -188,16 +213,19 @@ struct VerdictBuilder::Check {
   // Bounds.
   std::optional<SampleColumn> column;
   std::size_t checked = 0;
-  double worst = 0.0;
+  double worst = 0.0;  // the value nearest the limit so far (BoundWorst)
   // Metrics.
   std::optional<WindowMeters> window;
   // Serial lines.
   std::optional<std::regex> pattern;
+  // End-stop hits in the window, the first few kept for the message.
+  std::uint64_t end_stop_hits = 0;
+  std::vector<EndStopHit> first_hits;
 };
 
 VerdictBuilder::VerdictBuilder(const Scenario& scenario) : scenario_(scenario) {
   for (const Expectation& e : scenario_.expectations) {
-    Check c{&e, {}, {}, 0, 0.0, {}, {}};
+    Check c{&e, {}, {}, 0, 0.0, {}, {}, 0, {}};
     if (e.kind == Expectation::Kind::kBound) c.column = FindSampleColumn(e.condition.signal);
     if (e.kind == Expectation::Kind::kSerialSeen || e.kind == Expectation::Kind::kSerialNotSeen) {
       c.pattern.emplace(e.pattern, std::regex::ECMAScript);
@@ -230,8 +258,8 @@ void VerdictBuilder::OnSample(const Sample& s) {
     if (c.decided || !InWindow(t, e.from_s, e.to_s)) continue;
     if (e.kind == Expectation::Kind::kBound) {
       const double v = c.column ? s[*c.column] : std::numeric_limits<double>::quiet_NaN();
+      c.worst = c.checked == 0 ? BoundValue(e.condition.op, v) : BoundWorst(e.condition.op, c.worst, v);
       ++c.checked;
-      c.worst = std::max(c.worst, std::abs(v));
       if (!Compare(v, e.condition.op, e.condition.value)) {
         ExpectationResult r;
         r.message = e.condition.signal + " = " + Number(v) + " at " + Number(t) + " s, expected " + e.condition.op +
@@ -246,6 +274,14 @@ void VerdictBuilder::OnSample(const Sample& s) {
       }
       c.window->Add(s);
     }
+  }
+}
+
+void VerdictBuilder::OnEndStopHit(const EndStopHit& hit) {
+  for (Check& c : checks_) {
+    if (c.e->kind != Expectation::Kind::kEndStopHits || !InWindow(hit.t_s, c.e->from_s, c.e->to_s)) continue;
+    ++c.end_stop_hits;
+    if (c.first_hits.size() < EndStopLog::kKept) c.first_hits.push_back(hit);
   }
 }
 
@@ -296,8 +332,8 @@ std::vector<ExpectationResult> VerdictBuilder::Expectations(const RunResult& run
           } else {
             r.passed = true;
             r.measured = c.worst;
-            r.message = "held at all " + std::to_string(c.checked) + " samples (max |" + e.condition.signal + "| " +
-                        Number(c.worst) + ")";
+            r.message = "held at all " + std::to_string(c.checked) + " samples (" +
+                        BoundWorstName(e.condition.op, e.condition.signal) + " " + Number(c.worst) + ")";
           }
           break;
         case Expectation::Kind::kMetric: {
@@ -326,6 +362,7 @@ std::vector<ExpectationResult> VerdictBuilder::Expectations(const RunResult& run
           r.passed = run.watchdog_resets == 0;
           r.message = std::to_string(run.watchdog_resets) + " watchdog resets";
           break;
+        case Expectation::Kind::kEndStopHits: r = EndStopHits(e, c.end_stop_hits, c.first_hits); break;
         case Expectation::Kind::kOutcome: {
           const std::string actual(OutcomeName(run.outcome));
           r.passed = actual == e.outcome;
@@ -376,6 +413,7 @@ std::shared_ptr<VerdictBuilder> VerdictOf(const Scenario& scenario, const RunRes
   auto replay = std::make_shared<VerdictBuilder>(scenario);
   for (const Sample& s : run.samples) replay->OnSample(s);
   for (const SerialByte& b : run.serial_from_firmware) replay->OnSerialFromFirmware(b);
+  for (const EndStopHit& hit : run.end_stops.first) replay->OnEndStopHit(hit);  // all of them: keep_samples
   return replay;
 }
 

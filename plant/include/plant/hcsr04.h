@@ -33,8 +33,14 @@ struct Hcsr04Params {
   double outlier_probability = 0.0;
   /// Probability that the echo is lost (no-echo pulse) [-]. Default 0.
   double dropout_probability = 0.0;
-  /// Shortest trigger-to-trigger period the datasheet recommends [s]: 60 ms.
+  /// The module's echo cycle [s]: the shortest trigger-to-trigger period. Datasheet
+  /// (Elec Freaks HC-SR04): "we suggest to use over 60ms measurement cycle, in order to
+  /// prevent trigger signal to the echo signal": 60 ms. Advice, not a lockout: the cosim
+  /// counts and notes the triggers sooner than this (cosim/hcsr04.h); 0: none counted.
   double min_cycle_s = 60e-3;
+  /// A trigger sooner than this after the last answered one gets no answer [s] (a module
+  /// that keeps a cycle). Default 0: the module answers whenever its ECHO is low.
+  double lockout_s = 0.0;
 };
 
 /// Noise for a rig on a bench: 10 us jitter (~1.7 mm), 1 % outliers, 0.5 % dropouts (assumed).

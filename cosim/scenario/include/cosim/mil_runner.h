@@ -3,7 +3,9 @@
 // (model_controller.h) instead of firmware, as the paper's Simulink
 // simulation was: ideal force actuator, exact sensors, no rail end stops
 // (the Simscape model has no rail: a track too short shows as a cart travel
-// beyond it, see the expectations). The closed loop - plant, PID filter and
+// beyond it, see the expectations; the run counts as an end-stop hit each
+// time the cart crosses plant.track_min/track_max from inside, so
+// `max_end_stop_hits` asks whether the rig's cart would have hit one). The closed loop - plant, PID filter and
 // integrator states - is one ODE integrated by fixed-step RK4 (Simulink's
 // ode4) at model.integration_step_s; with model.sample_time_s > 0 the
 // controller instead samples every that long (rounded to whole steps) and

@@ -25,7 +25,11 @@ struct RunReport {
   double wall_s = 0.0;
   std::vector<ExpectationResult> results;
   std::vector<MetricValue> metrics;
-  std::vector<std::string> notes;
+  std::vector<std::string> notes;  // run_notes.h
+  // The cart's end-stop hits over the whole run (the first EndStopLog::kKept
+  // with their times), and whether an expectation limits them.
+  EndStopLog end_stops;
+  bool end_stops_checked = false;
   std::filesystem::path csv_path;
   int exit_code = 0;
 };
