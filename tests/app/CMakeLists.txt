@@ -264,3 +264,32 @@ if(CMAKE_CXX_FLAGS MATCHES "-fsanitize=address")
   set_tests_properties(cli.huge_scenario_exits_2_fast cli.long_run_in_bounded_memory cli.uart_flood_in_bounded_memory
                        PROPERTIES DISABLED TRUE)
 endif()
+
+# End stops: a `max_end_stop_hits` expectation fails with the hit's time
+# (a model run counts the cart crossing a track end); without one, a run
+# that hit a stop still says so after its PASS lines.
+add_test(NAME cli.end_stop_hits_fail_the_expectation
+         COMMAND ${CMAKE_COMMAND} -DCOSIM=$<TARGET_FILE:cosim> -DSCENARIO=${_data}/end_stop_model.yaml
+                 -DOUT=${_out}/end_stop_model -DEXPECT_RC=1
+                 "-DEXPECT_OUTPUT=FAIL            never at a stop: 1 end-stop hit, expected at most 0; first at 0.4500 s (far stop, 1 m/s)"
+                 -DEXPECT_FILE=${_out}/end_stop_model/end_stop_model.json
+                 "-DEXPECT_IN_FILE=\"end_stop_hits\": {\"count\": 1, \"first\": [{\"t_s\": 0.45" -P ${_check})
+add_test(NAME cli.unchecked_end_stop_hits_are_noted
+         COMMAND ${CMAKE_COMMAND} -DCOSIM=$<TARGET_FILE:cosim> -DSCENARIO=${_data}/end_stop_unchecked.yaml
+                 -DOUT=${_out}/end_stop_unchecked -DEXPECT_RC=0
+                 "-DEXPECT_OUTPUT=NOTE            1 end-stop hit, first at 0.4500 s (far stop, 1 m/s); no expectation checks them (max_end_stop_hits)"
+                 -DEXPECT_FILE=${_out}/end_stop_unchecked/end_stop_unchecked.junit.xml
+                 "-DEXPECT_IN_FILE=<property name=\"end_stop_hits\" value=\"1\"/>" -P ${_check})
+# A sonar pinged every 10 ms: the run notes the pings sooner than the 60 ms
+# echo cycle; with a lockout, also the pings that got no echo.
+add_test(NAME cli.fast_sonar_pings_are_noted
+         COMMAND ${CMAKE_COMMAND} -DCOSIM=$<TARGET_FILE:cosim> -DSCENARIO=${_data}/fast_ping.yaml
+                 -DOUT=${_out}/fast_ping -DEXPECT_RC=0
+                 "-DEXPECT_OUTPUT=note            sonar pinged 99 times sooner than its 60 ms echo cycle (shortest interval 9.21 ms); 0 pings got no echo"
+                 -DEXPECT_FILE=${_out}/fast_ping/fast_ping.json "-DEXPECT_IN_FILE=\"notes\": [\"sonar pinged " -P ${_check})
+add_test(NAME cli.sonar_lockout_leaves_fast_pings_unanswered
+         COMMAND ${CMAKE_COMMAND} -DCOSIM=$<TARGET_FILE:cosim> -DSCENARIO=${_data}/fast_ping_lockout.yaml
+                 -DOUT=${_out}/fast_ping_lockout -DEXPECT_RC=0
+                 "-DEXPECT_OUTPUT=sonar           16 echoes, 0 triggers ignored while busy, 84 sooner than its 60 ms echo cycle"
+                 -DEXPECT_FILE=${_out}/fast_ping_lockout/fast_ping_lockout.json
+                 "-DEXPECT_IN_FILE=84 pings got no echo (0 while ECHO was high, 84 inside the lockout)" -P ${_check})

@@ -321,6 +321,33 @@ TEST_F(LoaderTest, ModelRunsRejectFirmwareOnlyThings) {
             "`model.gains.kd_angle`, got none");
 }
 
+TEST_F(LoaderTest, EndStopExpectation) {
+  const Scenario s = Load(std::string(kHead) + "expect:\n  - {max_end_stop_hits: 0}\n"
+                                               "  - {name: few late, max_end_stop_hits: 3, from: 2 s}\n");
+  ASSERT_EQ(s.expectations.size(), 2u);
+  EXPECT_EQ(s.expectations[0].kind, Expectation::Kind::kEndStopHits);
+  EXPECT_EQ(s.expectations[0].max_end_stop_hits, 0u);
+  EXPECT_EQ(s.expectations[0].name, "at most 0 end-stop hits");
+  EXPECT_EQ(s.expectations[1].max_end_stop_hits, 3u);
+  EXPECT_EQ(s.expectations[1].from_s, 2.0);
+  EXPECT_EQ(ErrorOf(std::string(kHead) + "expect:\n  - {max_end_stop_hits: -1}\n"),
+            "s.yaml:5:25: expected a whole number from 0 to 18446744073709551615 for `expect[0].max_end_stop_hits`, "
+            "got `-1`");
+  EXPECT_EQ(ErrorOf(std::string(kHead) + "expect:\n  - {max_end_stop_hits: 2, below: 1}\n"),
+            "s.yaml:5:28: expected no comparison for a `max_end_stop_hits` check, got `below`");
+  // A model run counts crossings of the track ends (mil_runner.h): allowed there too.
+  const Scenario m = Load("name: m\ncontroller: model\nduration: 5 s\nmodel: {gains: {kp_angle: 1}}\n"
+                          "expect:\n  - {max_end_stop_hits: 0}\n");
+  EXPECT_EQ(m.expectations.at(0).kind, Expectation::Kind::kEndStopHits);
+}
+
+TEST_F(LoaderTest, SonarEchoCycleAndLockout) {
+  const Scenario s = Load(std::string(kHead) + "sensors: {sonar: {echo_cycle: 50 ms, lockout: 30 ms}}\n");
+  EXPECT_DOUBLE_EQ(s.sensor_overrides.at("sonar.min_cycle_s"), 50e-3);
+  EXPECT_DOUBLE_EQ(s.sensor_overrides.at("sonar.lockout_s"), 30e-3);
+  EXPECT_EQ(ErrorOf(std::string(kHead) + "sensors: {sonar: {echo_cycle: 2 s}}\n").rfind("s.yaml:4:31: expected", 0), 0u);
+}
+
 TEST_F(LoaderTest, HandRateIsASensorParameter) {
   const Scenario s = Load(std::string(kHead) + "sensors: {hand: {max_rate: 90 deg/s}}\n"
                                                "steps:\n  - set: {parameter: sensors.hand.max_rate, value: 1 rad/s}\n");

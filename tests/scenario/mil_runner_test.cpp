@@ -66,6 +66,37 @@ TEST(MilRunnerTest, UprightWithoutControlFallsNoSoonerThanTheLinearModelSays) {
   EXPECT_LT(*r.fell_at_s, 1.5 * linear_s);
 }
 
+// The model's cart has no stops: it passes them, and each crossing from
+// inside the track is an end-stop hit, at the interpolated instant.
+TEST(MilRunnerTest, CrossingATrackEndIsAnEndStopHit) {
+  Scenario s = Uncontrolled(-kPi, 1.0);  // hanging at rest: the cart coasts (Table I: no friction)
+  s.initial.cart_velocity_m_per_s = 1.0;
+  const plant::TrackParams track = plant::Table1().track;
+  const RunResult r = RunModelInTheLoop(s);
+  ASSERT_EQ(r.end_stops.count, 1u);
+  ASSERT_EQ(r.end_stops.first.size(), 1u);
+  EXPECT_TRUE(r.end_stops.first[0].far_stop);
+  EXPECT_NEAR(r.end_stops.first[0].t_s, track.max_cart_pos_m / 1.0, 1e-6);
+  EXPECT_NEAR(r.end_stops.first[0].impact_speed_m_per_s, 1.0, 1e-6);
+
+  Scenario back = s;
+  back.initial.cart_velocity_m_per_s = -0.5;
+  Expectation never;
+  never.kind = Expectation::Kind::kEndStopHits;
+  never.name = "never";
+  back.expectations.push_back(never);
+  const RunResult b = RunModelInTheLoop(back);
+  ASSERT_EQ(b.end_stops.count, 1u);
+  EXPECT_FALSE(b.end_stops.first[0].far_stop);
+  EXPECT_NEAR(b.end_stops.first[0].t_s, -track.min_cart_pos_m / 0.5, 1e-6);
+  const std::vector<ExpectationResult> verdict = EvaluateExpectations(back, b);
+  ASSERT_EQ(verdict.size(), 1u);
+  EXPECT_FALSE(verdict[0].passed);
+  EXPECT_EQ(verdict[0].message.rfind("1 end-stop hit, expected at most 0; first at 0.1000 s (near stop, 0.5 m/s)", 0),
+            0u)
+      << verdict[0].message;
+}
+
 TEST(MilRunnerTest, StopOnFallEndsTheRunAtTheFall) {
   MilOptions options;
   options.stop_on_fall = true;
