@@ -26,7 +26,9 @@ plant:
   supply_voltage: 12 V
 sensors:
   encoder: {ppr: 600, jitter: 0.5 us}
-  sonar: {temperature: 20 degC, jitter: 10 us, dropout_probability: 0.01}
+  # echo_cycle: the datasheet's 60 ms trigger to trigger; sooner pings are noted.
+  # lockout: a ping sooner than this after the last answered one gets no echo (0 s: none).
+  sonar: {temperature: 20 degC, jitter: 10 us, dropout_probability: 0.01, echo_cycle: 60 ms, lockout: 0 s}
 initial: {cart_position: 0 cm, cart_velocity: 0 m/s, theta: 180 deg, theta_rate: 0 deg/s}
 duration: 8 s
 quantum: 10 us
@@ -69,4 +71,6 @@ expect:
   - {name: upright after the catch, signal: theta, abs_below: 12 deg, during: [2.5 s, 4 s]}
   - {name: small angle peak after release, metric: peak_angle, during: [2 s, 4 s], below: 12 deg}
   - {name: no watchdog reset, no_watchdog_reset: true}
+  # The cart reaches the near stop at 7.49 s, in the supply sag (7 s): the window ends before it.
+  - {name: no end-stop hit before the sag, max_end_stop_hits: 0, during: [0 s, 7 s]}
   - {name: ran to the end, outcome: completed}

@@ -43,4 +43,6 @@ expect:
   - {name: overshoot of the 5 cm step, metric: overshoot, during: [1 s, 8 s], reference: 5 cm, below: 15 %}
   - {name: upright again after the push, signal: theta, abs_below: 1 deg, during: [11 s, 11.9 s]}
   - {name: force within the limit, metric: peak_force, at_most: 12 N}
+  # The cart passes the far track end (0.45 m) at 8.49 s, after the push at 8 s: the window ends before it.
+  - {name: off the track ends before the push, max_end_stop_hits: 0, during: [0 s, 8 s]}   # crossings of track_min/track_max
   - {name: cart near the start at the end, signal: cart_position, abs_below: 50 cm, at_end: true}
