@@ -283,7 +283,8 @@ TEST_F(LoaderTest, BadSteps) {
             "plant.motor_resistance, plant.ideal_force_limit, plant.sonar_position, sensors.encoder.ppr, "
             "sensors.encoder.jitter, sensors.encoder.phase_error, sensors.encoder.power_on_count, "
             "sensors.sonar.temperature, sensors.sonar.jitter, "
-            "sensors.sonar.outlier_probability, sensors.sonar.dropout_probability, sensors.hand.max_rate, "
+            "sensors.sonar.outlier_probability, sensors.sonar.dropout_probability, sensors.sonar.echo_cycle, "
+            "sensors.sonar.lockout, sensors.hand.max_rate, "
             "model.setpoint, "
             "model.force_limit, model.gains.<kp|ki|kd|n>_<angle|pos>, initial.cart_position, initial.cart_velocity, "
             "initial.theta, initial.theta_rate) for `steps[0].set.parameter`, got `plant.colour`");
