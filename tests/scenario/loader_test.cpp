@@ -283,7 +283,8 @@ TEST_F(LoaderTest, BadSteps) {
             "plant.motor_resistance, plant.ideal_force_limit, plant.sonar_position, sensors.encoder.ppr, "
             "sensors.encoder.jitter, sensors.encoder.phase_error, sensors.encoder.power_on_count, "
             "sensors.sonar.temperature, sensors.sonar.jitter, "
-            "sensors.sonar.outlier_probability, sensors.sonar.dropout_probability, sensors.hand.max_rate, "
+            "sensors.sonar.outlier_probability, sensors.sonar.dropout_probability, sensors.sonar.echo_cycle, "
+            "sensors.sonar.lockout, sensors.hand.max_rate, "
             "model.setpoint, "
             "model.force_limit, model.gains.<kp|ki|kd|n>_<angle|pos>, initial.cart_position, initial.cart_velocity, "
             "initial.theta, initial.theta_rate) for `steps[0].set.parameter`, got `plant.colour`");
@@ -319,6 +320,33 @@ TEST_F(LoaderTest, ModelRunsRejectFirmwareOnlyThings) {
   EXPECT_EQ(ErrorOf("name: m\ncontroller: model\nduration: 5 s\nmodel: {gains: {kd_angle: 3.7}}\n"),
             "s.yaml:4:17: expected `model.gains.n_angle` (the derivative filter coefficient, > 0) with "
             "`model.gains.kd_angle`, got none");
+}
+
+TEST_F(LoaderTest, EndStopExpectation) {
+  const Scenario s = Load(std::string(kHead) + "expect:\n  - {max_end_stop_hits: 0}\n"
+                                               "  - {name: few late, max_end_stop_hits: 3, from: 2 s}\n");
+  ASSERT_EQ(s.expectations.size(), 2u);
+  EXPECT_EQ(s.expectations[0].kind, Expectation::Kind::kEndStopHits);
+  EXPECT_EQ(s.expectations[0].max_end_stop_hits, 0u);
+  EXPECT_EQ(s.expectations[0].name, "at most 0 end-stop hits");
+  EXPECT_EQ(s.expectations[1].max_end_stop_hits, 3u);
+  EXPECT_EQ(s.expectations[1].from_s, 2.0);
+  EXPECT_EQ(ErrorOf(std::string(kHead) + "expect:\n  - {max_end_stop_hits: -1}\n"),
+            "s.yaml:5:25: expected a whole number from 0 to 18446744073709551615 for `expect[0].max_end_stop_hits`, "
+            "got `-1`");
+  EXPECT_EQ(ErrorOf(std::string(kHead) + "expect:\n  - {max_end_stop_hits: 2, below: 1}\n"),
+            "s.yaml:5:28: expected no comparison for a `max_end_stop_hits` check, got `below`");
+  // A model run counts crossings of the track ends (mil_runner.h): allowed there too.
+  const Scenario m = Load("name: m\ncontroller: model\nduration: 5 s\nmodel: {gains: {kp_angle: 1}}\n"
+                          "expect:\n  - {max_end_stop_hits: 0}\n");
+  EXPECT_EQ(m.expectations.at(0).kind, Expectation::Kind::kEndStopHits);
+}
+
+TEST_F(LoaderTest, SonarEchoCycleAndLockout) {
+  const Scenario s = Load(std::string(kHead) + "sensors: {sonar: {echo_cycle: 50 ms, lockout: 30 ms}}\n");
+  EXPECT_DOUBLE_EQ(s.sensor_overrides.at("sonar.min_cycle_s"), 50e-3);
+  EXPECT_DOUBLE_EQ(s.sensor_overrides.at("sonar.lockout_s"), 30e-3);
+  EXPECT_EQ(ErrorOf(std::string(kHead) + "sensors: {sonar: {echo_cycle: 2 s}}\n").rfind("s.yaml:4:31: expected", 0), 0u);
 }
 
 TEST_F(LoaderTest, HandRateIsASensorParameter) {
