@@ -1,5 +1,6 @@
 #include "profile_hook.h"
 
+#include <algorithm>
 #include <cstdlib>
 #include <cxxabi.h>
 #include <stdexcept>
@@ -60,9 +61,16 @@ ProfileHook::ProfileHook(Engine& engine, const std::string& loop_symbol)
                                   "' (" + firmware + ")");
     }
   }
-  const std::string& spec = engine.scenario().recording.encoder_counter_symbol;
-  const std::string counter = spec.substr(0, spec.find(':'));
-  if (!counter.empty() && engine.symbols().Find(counter)) counter_ = SramVariable::FromSymbol(engine.symbols(), counter);
+  // The counter the engine checks, with the same size rules (counter_check.h).
+  const EncoderCounterVariable counter = ResolveEncoderCounter(
+      engine.symbols(), engine.scenario().recording.encoder_counter_symbol, engine.scenario().recording.encoder_counter);
+  if (counter.variable) {
+    const auto symbol = engine.symbols().Find(counter.variable->name);
+    const std::uint32_t bytes = counter.wrap_bits > 0 ? std::uint32_t(counter.wrap_bits / 8) : std::min(symbol->size_bytes, 8u);
+    counter_.emplace(counter.variable->name, std::uint16_t(counter.variable->sram_address), std::uint8_t(bytes));
+    counter_wrap_bits_ = counter.wrap_bits;
+    counter_at_reset_ = counter_->ReadSigned(engine.avr().raw());
+  }
   profiler_.SetObserver(this);
 }
 
@@ -80,7 +88,10 @@ void ProfileHook::OnAttach(Engine& engine) {
     if (auto v = PinChangeVector(pin)) vectors.push_back(*v);
   }
   last_count_ = engine.encoder().count_sent();
-  integrity_.emplace(engine.avr(), *counter_, profiler_, vectors, last_count_);
+  // In the firmware's convention, and not before it first writes its counter:
+  // edges sent while its C runtime or setup() runs are not lost edges.
+  integrity_.emplace(engine.avr(), *counter_, profiler_, vectors, engine.scenario().recording.encoder_counter,
+                     last_count_, counter_at_reset_, counter_wrap_bits_);
   for (const PinRef& pin : {w.encoder_a, w.encoder_b}) {
     encoder_pins_.push_back(engine.avr().PinIrq(pin.port, pin.bit));
     avr_irq_register_notify(encoder_pins_.back(), &ProfileHook::OnEncoderPin, this);

@@ -51,6 +51,8 @@ class ProfileHook final : public EngineHook, private IsrObserver {
   std::optional<VariableChangeTimer> changes_;
   std::optional<SramVariable> counter_;
   std::optional<EncoderIntegrity> integrity_;
+  int counter_wrap_bits_ = 0;
+  std::int64_t counter_at_reset_ = 0;
   std::int64_t last_count_ = 0;
   std::vector<avr_irq_t*> encoder_pins_;
   VcdWriter* vcd_ = nullptr;

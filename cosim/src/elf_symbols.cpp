@@ -1,12 +1,14 @@
 #include "cosim/elf_symbols.h"
 
 #include <fcntl.h>
+#include <cxxabi.h>
 #include <gelf.h>
 #include <libelf.h>
 #include <unistd.h>
 
 #include <algorithm>
 #include <cstdio>
+#include <cstdlib>
 #include <memory>
 #include <stdexcept>
 
@@ -24,6 +26,18 @@ struct FdCloser {
 struct ElfCloser {
   void operator()(Elf* e) const noexcept { elf_end(e); }
 };
+
+// "_ZL5ticks" -> "ticks", "_Z6OnEdgev" -> "OnEdge"; "" if not mangled.
+std::string PlainName(const std::string& name, bool is_function) {
+  if (name.rfind("_Z", 0) != 0) return {};
+  int status = 0;
+  char* demangled = abi::__cxa_demangle(name.c_str(), nullptr, nullptr, &status);
+  if (status != 0 || demangled == nullptr) return {};
+  std::string text(demangled);
+  std::free(demangled);
+  if (is_function) text = text.substr(0, text.find('('));
+  return text;
+}
 
 }  // namespace
 
@@ -53,7 +67,8 @@ ElfSymbols ElfSymbols::Read(const std::filesystem::path& elf_path) {
       if (name == nullptr || *name == '\0') continue;
       std::uint32_t address = std::uint32_t(sym.st_value);
       if (type == STT_OBJECT && address >= kAvrElfDataOffset) address -= kAvrElfDataOffset;
-      table.symbols_.push_back({name, address, std::uint32_t(sym.st_size), type == STT_FUNC});
+      table.symbols_.push_back(
+          {name, address, std::uint32_t(sym.st_size), type == STT_FUNC, PlainName(name, type == STT_FUNC)});
     }
   }
   std::sort(table.symbols_.begin(), table.symbols_.end(),
@@ -68,7 +83,26 @@ std::optional<ElfSymbol> ElfSymbols::Find(const std::string& name) const {
   for (const auto& s : symbols_) {
     if (s.name == name) return s;
   }
-  return std::nullopt;
+  std::vector<const ElfSymbol*> plain;
+  for (const auto& s : symbols_) {
+    if (s.plain_name != name) continue;
+    const bool same = std::any_of(plain.begin(), plain.end(), [&](const ElfSymbol* p) {
+      return p->address == s.address && p->is_function == s.is_function;
+    });
+    if (!same) plain.push_back(&s);
+  }
+  if (plain.empty()) return std::nullopt;
+  if (plain.size() > 1) {
+    std::string list;
+    for (const ElfSymbol* p : plain) {
+      char at[16];
+      std::snprintf(at, sizeof at, "0x%x", p->address);
+      list += (list.empty() ? "" : ", ") + p->name + " (" + (p->is_function ? "code" : "data") + " at " + at + ")";
+    }
+    throw InputError("the firmware has " + std::to_string(plain.size()) + " symbols named '" + name +
+                     "': name one by its ELF name: " + list);
+  }
+  return *plain.front();
 }
 
 std::string ElfSymbols::Describe(std::uint32_t flash_byte_address) const {

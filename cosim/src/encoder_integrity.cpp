@@ -1,12 +1,37 @@
 #include "cosim/encoder_integrity.h"
 
 namespace cosim {
+namespace {
+
+EncoderCounterConvention Exact(std::int64_t initial_expected_count) {
+  EncoderCounterConvention c;
+  c.scale = 4;
+  c.sign = +1;
+  c.offset = initial_expected_count;
+  return c;
+}
+
+int WrapBits(const SramVariable& counter) { return counter.size_bytes() < 4 ? 8 * counter.size_bytes() : 0; }
+
+}  // namespace
 
 EncoderIntegrity::EncoderIntegrity(const Avr& avr, SramVariable counter, const IsrProfiler& profiler,
                                    std::vector<int> counting_vectors, std::int64_t initial_expected_count)
-    : avr_(avr.raw()), counter_(std::move(counter)), profiler_(profiler), vectors_(std::move(counting_vectors)) {
-  report_.expected_count = initial_expected_count;
+    : EncoderIntegrity(avr, counter, profiler, std::move(counting_vectors), Exact(initial_expected_count),
+                       initial_expected_count, counter.ReadSigned(avr.raw()), WrapBits(counter)) {}
+
+EncoderIntegrity::EncoderIntegrity(const Avr& avr, SramVariable counter, const IsrProfiler& profiler,
+                                   std::vector<int> counting_vectors, const EncoderCounterConvention& declared,
+                                   std::int64_t power_on_count_x4, std::int64_t value_at_reset, int wrap_bits)
+    : avr_(avr.raw()),
+      counter_(std::move(counter)),
+      profiler_(profiler),
+      vectors_(std::move(counting_vectors)),
+      check_(declared, power_on_count_x4, value_at_reset, wrap_bits, check_state_),
+      count_(power_on_count_x4) {
+  report_.expected_count = report_.expected_count_max = power_on_count_x4;
   report_.firmware_count = counter_.ReadSigned(avr_);
+  report_.convention = DescribeConvention(check_state_);
 }
 
 bool EncoderIntegrity::Settled() const noexcept {
@@ -19,10 +44,28 @@ bool EncoderIntegrity::Settled() const noexcept {
 void EncoderIntegrity::Check(Cycles now) noexcept {
   report_.firmware_count = counter_.ReadSigned(avr_);
   report_.last_check_settled = Settled();
-  if (!report_.last_check_settled) return;
+  const CounterCheck::Reading reading =
+      check_.Observe(now, report_.firmware_count, count_, report_.last_check_settled);
+  report_.counter_written = check_state_.first_written.has_value();
+  if (reading == CounterCheck::Reading::kNotChecked) return;
   ++report_.settled_checks;
-  report_.count_error = report_.firmware_count - report_.expected_count;
-  if (report_.count_error == 0) {
+  if (const auto expected = check_.Expected()) {
+    report_.expected_count = expected->first;
+    report_.expected_count_max = expected->second;
+    const std::int64_t value = check_.last_value();
+    report_.count_error = value < expected->first ? value - expected->first
+                          : value > expected->second ? value - expected->second
+                                                      : 0;
+  }
+  if (reading == CounterCheck::Reading::kConventionMismatch) {
+    if (!report_.convention_mismatch) {
+      report_.convention_mismatch = true;
+      report_.convention = "scale/sign mismatch: no x1/x2/x4, +/- convention fits the counter";
+    }
+    return;
+  }
+  report_.convention = DescribeConvention(check_state_);
+  if (reading == CounterCheck::Reading::kConsistent) {
     unverified_ = false;
     return;
   }
@@ -37,7 +80,7 @@ void EncoderIntegrity::Check(Cycles now) noexcept {
   }
 }
 
-void EncoderIntegrity::BeforeEdge(Cycles now, std::int64_t expected_count_after) noexcept {
+void EncoderIntegrity::BeforeEdge(Cycles now, std::int64_t count_after) noexcept {
   Check(now);
   if (!unverified_) {
     unverified_ = true;
@@ -48,7 +91,7 @@ void EncoderIntegrity::BeforeEdge(Cycles now, std::int64_t expected_count_after)
   last_edge_ = now;
   have_last_edge_ = true;
   ++report_.edges_sent;
-  report_.expected_count = expected_count_after;
+  count_ = count_after;
 }
 
 }  // namespace cosim

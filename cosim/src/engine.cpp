@@ -136,16 +136,22 @@ Engine::Engine(const Scenario& scenario, EngineOptions options)
   for (const std::string& spec : scenario_.recording.firmware_symbols) {
     firmware_vars_.push_back(ResolveFirmwareVariable(symbols_, spec));
   }
-  const std::string& counter = scenario_.recording.encoder_counter_symbol;
-  if (!counter.empty() && symbols_.Find(counter.substr(0, counter.find(':')))) {
-    const std::string name = counter.substr(0, counter.find(':'));
+  const EncoderCounterVariable counter = ResolveEncoderCounter(
+      symbols_, scenario_.recording.encoder_counter_symbol, scenario_.recording.encoder_counter);
+  result_.encoder_check.unavailable_reason = counter.unusable;
+  if (counter.variable) {
     for (std::size_t i = 0; i < firmware_vars_.size(); ++i) {
-      if (firmware_vars_[i].name == name) encoder_counter_index_ = int(i);
+      if (firmware_vars_[i].name == counter.variable->name) encoder_counter_index_ = int(i);
     }
     if (encoder_counter_index_ < 0) {
       encoder_counter_index_ = int(firmware_vars_.size());
-      firmware_vars_.push_back(ResolveFirmwareVariable(symbols_, counter));
+      firmware_vars_.push_back(*counter.variable);
     }
+    const FirmwareVariable& v = firmware_vars_[std::size_t(encoder_counter_index_)];
+    const double at_reset = ReadFirmwareVariable(v, avr_->raw()->data, std::uint32_t(avr_->raw()->ramend) + 1).value_or(0.0);
+    counter_check_ = std::make_unique<CounterCheck>(scenario_.recording.encoder_counter, power_on_count,
+                                                    std::int64_t(at_reset), counter.wrap_bits, result_.encoder_check);
+    encoder_->RecordTurns();  // the check follows the count's path, turn by turn
   }
   if (firmware_vars_.size() > std::size_t(kMaxFirmwareColumns)) {
     throw std::invalid_argument("at most " + std::to_string(kMaxFirmwareColumns) + " firmware variables can be recorded");
@@ -489,29 +495,13 @@ void Engine::TakeSample(Cycles now) {
   have_sample_ = true;
 
   // The firmware's counter against the count sent, once no edge is in flight.
-  if (encoder_counter_index_ >= 0) {
-    EncoderCheck& check = result_.encoder_check;
-    check.available = true;
+  if (counter_check_) {
     const bool settled = encoder_->edges_sent() == 0 ||
                          (now - encoder_->last_edge()).count >= options_.encoder_settle_cycles;
     const auto firmware = std::int64_t(sample.firmware[std::size_t(encoder_counter_index_)]);
-    if (settled && !check.synchronised) {
-      if (firmware == encoder_->count_sent()) {
-        check.synchronised = now;
-      } else {
-        ++check.samples_before_sync;
-      }
-    }
-    if (settled && check.synchronised) {
-      ++check.samples_checked;
-      if (firmware != encoder_->count_sent()) {
-        if (check.mismatches++ == 0) {
-          check.first_mismatch = now;
-          check.first_mismatch_sent = encoder_->count_sent();
-          check.first_mismatch_firmware = firmware;
-        }
-      }
-    }
+    for (const std::int64_t turn : encoder_->turns()) counter_check_->Moved(turn);
+    encoder_->ClearTurns();
+    counter_check_->Observe(now, firmware, encoder_->count_sent(), settled);
   }
 
   // Falling: only a free pendulum that has been up can fall.

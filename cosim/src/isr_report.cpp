@@ -216,10 +216,17 @@ std::string FormatIsrReportTable(const IsrReport& report, const ElfSymbols* symb
   }
   if (report.encoder) {
     const EncoderIntegrityReport& e = *report.encoder;
-    out += Format("encoder: %llu edges sent, expected count %lld, firmware %lld%s", static_cast<unsigned long long>(e.edges_sent),
-                  static_cast<long long>(e.expected_count), static_cast<long long>(e.firmware_count),
-                  e.last_check_settled ? "" : " (read with an edge still being counted)");
-    if (!e.miscounted) {
+    const std::string expected = e.expected_count == e.expected_count_max
+                                     ? std::to_string(e.expected_count)
+                                     : std::to_string(e.expected_count) + ".." + std::to_string(e.expected_count_max);
+    out += Format("encoder: %llu edges sent, expected count %s, firmware %lld%s; %s", static_cast<unsigned long long>(e.edges_sent),
+                  expected.c_str(), static_cast<long long>(e.firmware_count),
+                  e.last_check_settled ? "" : " (read with an edge still being counted)", e.convention.c_str());
+    if (!e.counter_written) {
+      out += ": the counter never changed from its value at reset: not checked\n";
+    } else if (e.convention_mismatch) {
+      out += " (not lost edges)\n";
+    } else if (!e.miscounted) {
       out += Format(": exact at all %llu settled checks\n", static_cast<unsigned long long>(e.settled_checks));
     } else {
       out += Format("\n  first lost edge: #%llu at %.6f s, edge rate then %.0f edges/s (interval %llu cycles); error at last check %lld\n",
@@ -288,6 +295,10 @@ std::string IsrReportJson(const IsrReport& report, const ElfSymbols* symbols) {
     j.Open("encoder", '{')
         .UInt("edges_sent", e.edges_sent)
         .Int("expected_count", e.expected_count)
+        .Int("expected_count_max", e.expected_count_max)
+        .Bool("counter_written", e.counter_written)
+        .Bool("convention_mismatch", e.convention_mismatch)
+        .Str("convention", e.convention)
         .Int("firmware_count", e.firmware_count)
         .Bool("last_check_settled", e.last_check_settled)
         .Int("count_error", e.count_error)

@@ -59,7 +59,14 @@ void QuadratureEncoder::StepTo(std::int64_t count, Cycles when) noexcept {
   // One count per edge: a jump of several counts is several edges in a row,
   // which a decoder sees as simultaneous (and may count as an error).
   while (count_ != count) {
-    count_ += count > count_ ? 1 : -1;
+    const int direction = count > count_ ? 1 : -1;
+    // A turn between two looks of a check is bounded by the edges sent in
+    // that time; past a million unread turns nobody is looking.
+    if (record_turns_ && direction != direction_ && direction_ != 0 && turns_.size() < (1u << 20)) {
+      turns_.push_back(count_);
+    }
+    direction_ = direction;
+    count_ += direction;
     ++edges_sent_;
     DrivePins();
   }

@@ -14,6 +14,9 @@ struct ElfSymbol {
   std::uint32_t address;  // flash byte address for code, SRAM address for data
   std::uint32_t size_bytes;
   bool is_function;
+  // As C++ spells it, for a mangled name ("_ZL5ticks" -> "ticks",
+  // "_Z6OnEdgev" -> "OnEdge"); empty for a C name.
+  std::string plain_name = {};
 };
 
 class ElfSymbols {
@@ -22,6 +25,9 @@ class ElfSymbols {
   // Reads the symbol table; an ELF without one gives an empty table.
   static ElfSymbols Read(const std::filesystem::path& elf_path);
 
+  // By its ELF name, or else by its plain C++ name (a C++ file static is
+  // only in the ELF mangled). Throws InputError naming the candidates when a
+  // plain name fits several symbols.
   std::optional<ElfSymbol> Find(const std::string& name) const;
   // The function containing a flash byte address, e.g. "loop+0x1a".
   std::string Describe(std::uint32_t flash_byte_address) const;

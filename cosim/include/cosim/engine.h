@@ -38,6 +38,7 @@
 #include <vector>
 
 #include "cosim/avr.h"
+#include "cosim/counter_check.h"
 #include "cosim/elf_symbols.h"
 #include "cosim/fault_monitor.h"
 #include "cosim/firmware_variables.h"
@@ -214,6 +215,7 @@ class Engine final : private StepTarget, private SonarEchoSource {
 
   std::vector<FirmwareVariable> firmware_vars_;
   int encoder_counter_index_ = -1;  // in firmware_vars_
+  std::unique_ptr<CounterCheck> counter_check_;  // writes result_.encoder_check
 
   std::unique_ptr<CsvRecorder> csv_;
   std::unique_ptr<VcdWriter> vcd_;

@@ -6,6 +6,7 @@
 // direction) B leads A, so the A/B states run 00 -> B -> AB -> A -> 00
 // (bit0 = A, bit1 = B: 0, 2, 3, 1). The datasheet: A leads B clockwise.
 #include <cstdint>
+#include <vector>
 
 #include "cosim/avr.h"
 #include "cosim/input_pins.h"
@@ -59,6 +60,13 @@ class QuadratureEncoder {
   Cycles last_edge() const noexcept { return last_edge_; }
   std::uint64_t dropped_changes() const noexcept { return dropped_; }
 
+  // The counts at which the count sent turned back, since the last call
+  // (recorded once asked for): with count_sent(), the whole path of the
+  // count between two looks, for a check that follows it edge-exactly.
+  void RecordTurns() noexcept { record_turns_ = true; }
+  const std::vector<std::int64_t>& turns() const noexcept { return turns_; }
+  void ClearTurns() noexcept { turns_.clear(); }
+
  private:
   struct Change {
     Cycles when;
@@ -82,6 +90,9 @@ class QuadratureEncoder {
   bool armed_ = false;
   bool a_stuck_ = false, a_stuck_level_ = false;
   bool b_stuck_ = false, b_stuck_level_ = false;
+  bool record_turns_ = false;
+  int direction_ = 0;  // of the last edge
+  std::vector<std::int64_t> turns_;
 };
 
 }  // namespace cosim

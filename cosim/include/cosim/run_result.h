@@ -39,18 +39,39 @@ struct FirmwareSite {
   std::string symbol;  // "loop+0x1a", from the ELF
 };
 
+// The firmware's encoder counter against the count the encoder part sent,
+// in the firmware's convention (counter_check.h fills it in).
 struct EncoderCheck {
-  std::uint64_t samples_checked = 0;  // samples with no edge in flight
-  std::uint64_t mismatches = 0;       // ... at which the firmware's counter differed
+  bool available = false;          // the firmware has a usable counter symbol
+  std::string unavailable_reason;  // set when it has one that cannot be used (e.g. 2 bytes, undeclared)
+  std::uint64_t samples_checked = 0;  // settled samples (no edge in flight) since the check started
+  std::uint64_t mismatches = 0;       // ... at which the counter left the decoder's tolerance: lost edges
   std::optional<Cycles> first_mismatch;
-  std::int64_t first_mismatch_sent = 0;
+  std::int64_t first_mismatch_sent = 0;  // the plant's x4 count, our frame
   std::int64_t first_mismatch_firmware = 0;
-  bool available = false;  // the firmware has the counter symbol
-  // The check starts at the first sample where the counter equals the count
-  // sent: before that the firmware's C runtime has not yet initialised it
-  // (SRAM reads 0 at reset). A counter that never agrees is all mismatches.
+  std::int64_t first_mismatch_expected_min = 0;  // what a correct decoder could hold then
+  std::int64_t first_mismatch_expected_max = 0;
+  // No check before the firmware first wrote the counter: the first sample at
+  // which it differs from its value at reset (SRAM before the C runtime ran).
+  std::int64_t value_at_reset = 0;
+  std::optional<Cycles> first_written;
+  std::uint64_t changes_after_written = 0;  // samples at which it differed from the sample before
+  bool count_moved = false;                 // the count sent changed between samples
+  // The check starts at the first settled sample once the counter is written.
   std::optional<Cycles> synchronised;
-  std::uint64_t samples_before_sync = 0;
+  std::uint64_t samples_before_sync = 0;  // settled samples before that
+  // The convention: declared, or fitted (scale 0: not determined yet).
+  int scale = 0;  // 1, 2, 4
+  int sign = 0;   // +1, -1
+  std::int64_t offset_min = 0, offset_max = 0;  // the counter's value at power-on (a range for x1/x2)
+  bool scale_declared = false, sign_declared = false, offset_declared = false;
+  int candidates_left = 0;  // conventions still consistent when not determined
+  // No x1/x2/x4, +/- convention (or not the declared one) fits the counter:
+  // reported as a scale/sign mismatch, never as lost edges.
+  bool convention_mismatch = false;
+  std::optional<Cycles> convention_mismatch_at;
+  std::int64_t fit_first_sent = 0, fit_first_firmware = 0;  // the first checked sample
+  std::int64_t fit_last_sent = 0, fit_last_firmware = 0;    // the one no convention fitted
 };
 
 struct RunResult {

@@ -127,6 +127,15 @@ struct Expectation {
 };
 
 // --- the rest -----------------------------------------------------------
+// How the firmware's encoder counter relates to the plant's quadrature
+// count; whatever is not declared is fitted from the run (counter_check.h).
+struct EncoderCounterConvention {
+  std::optional<int> scale;            // counts per quadrature cycle: 1 (x1), 2 (x2) or 4 (x4)
+  std::optional<int> sign;             // +1: counts up with the plant's count (B leads A); -1 mirrored
+  std::optional<std::int64_t> offset;  // the counter's value at power-on, before any edge
+  std::optional<int> bytes;            // the counter's size: needed to accept 1 or 2 bytes (they wrap)
+};
+
 struct RecordingOptions {
   double sample_period_s = 1e-3;
   bool csv = true;
@@ -135,8 +144,10 @@ struct RecordingOptions {
   bool plot = false;  // also draw <out>/<stem>.png, as `cosim run --plot` does
   // SRAM variables of the firmware recorded as columns (read by ELF symbol).
   std::vector<std::string> firmware_symbols;
-  // The firmware's encoder counter, compared with the edges sent.
+  // The firmware's encoder counter, compared with the edges sent
+  // (`encoder_counter_symbol: X` or `encoder_counter: {symbol: X, ...}`).
   std::string encoder_counter_symbol = "encoder_count";
+  EncoderCounterConvention encoder_counter;
 };
 
 struct InitialState {

@@ -1,12 +1,14 @@
 #include "cosim/scenario_loader.h"
 
 #include <algorithm>
+#include <charconv>
 #include <cmath>
 #include <limits>
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
 
+#include "cosim/counter_check.h"
 #include "cosim/elf_symbols.h"
 #include "cosim/firmware_image.h"
 #include "cosim/mega_pins.h"
@@ -258,10 +260,54 @@ void ReadModel(const YamlContext& ctx, const YAML::Node& node, ModelControllerCo
   }
 }
 
+// A whole number, with its sign: "-1200", "+1".
+std::int64_t ReadSignedWhole(const YamlContext& ctx, const YAML::Node& node, const std::string& field,
+                             const std::string& expected) {
+  if (node.IsScalar()) {
+    std::string text = node.Scalar();
+    if (!text.empty() && text[0] == '+') text.erase(0, 1);
+    std::int64_t value = 0;
+    const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), value);
+    if (!text.empty() && error == std::errc() && end == text.data() + text.size()) return value;
+  }
+  ctx.Expected(node, expected + " for `" + field + "`");
+}
+
+// encoder_counter: {symbol: ticks, scale: x1, sign: -1, offset: 0, bytes: 2}
+// (encoder_counter_symbol: X is {symbol: X}); what is left out is fitted.
+void ReadEncoderCounter(const YamlContext& ctx, const YAML::Node& node, RecordingOptions& rec) {
+  const MapReader map(ctx, node, "recording.encoder_counter", {"symbol", "scale", "sign", "offset", "bytes"});
+  rec.encoder_counter_symbol = detail::ReadString(
+      ctx, map.Require("symbol", "the firmware's counter variable, e.g. encoder_count"), "recording.encoder_counter.symbol");
+  EncoderCounterConvention& c = rec.encoder_counter;
+  if (map.Has("scale")) {
+    const std::string scale = detail::ReadChoice(ctx, map.Get("scale"), "recording.encoder_counter.scale",
+                                                 {"x1", "x2", "x4", "1", "2", "4"});
+    c.scale = scale.back() - '0';
+  }
+  if (map.Has("sign")) {
+    const std::int64_t sign =
+        ReadSignedWhole(ctx, map.Get("sign"), "recording.encoder_counter.sign", "+1 or -1 (-1: mirrored)");
+    if (sign != 1 && sign != -1) ctx.Expected(map.Get("sign"), "+1 or -1 (-1: mirrored) for `recording.encoder_counter.sign`");
+    c.sign = int(sign);
+  }
+  if (map.Has("offset")) {
+    c.offset = ReadSignedWhole(ctx, map.Get("offset"), "recording.encoder_counter.offset",
+                               "the counter's value at power-on, a whole number");
+  }
+  if (map.Has("bytes")) {
+    const std::uint64_t bytes = detail::ReadUnsigned(ctx, map.Get("bytes"), "recording.encoder_counter.bytes");
+    if (bytes != 1 && bytes != 2 && bytes != 4 && bytes != 8) {
+      ctx.Expected(map.Get("bytes"), "1, 2, 4 or 8 for `recording.encoder_counter.bytes`");
+    }
+    c.bytes = int(bytes);
+  }
+}
+
 void ReadRecording(const YamlContext& ctx, const YAML::Node& node, RecordingOptions& rec) {
   const MapReader map(ctx, node, "recording",
                       {"sample_period", "csv", "vcd", "serial_log", "plot", "firmware_symbols",
-                       "encoder_counter_symbol"});
+                       "encoder_counter_symbol", "encoder_counter"});
   if (map.Has("sample_period")) {
     rec.sample_period_s = detail::ReadQuantity(ctx, map.Get("sample_period"), "recording.sample_period",
                                                Dimension::kTime, 0.0, 10.0, true);
@@ -278,10 +324,15 @@ void ReadRecording(const YamlContext& ctx, const YAML::Node& node, RecordingOpti
           detail::ReadString(ctx, list[i], "recording.firmware_symbols[" + std::to_string(i) + "]"));
     }
   }
+  if (map.Has("encoder_counter_symbol") && map.Has("encoder_counter")) {
+    ctx.Fail(map.KeyMark("encoder_counter"),
+             "expected one of `recording.encoder_counter_symbol` (its shorthand) and `recording.encoder_counter`, got both");
+  }
   if (map.Has("encoder_counter_symbol")) {
     rec.encoder_counter_symbol =
         detail::ReadString(ctx, map.Get("encoder_counter_symbol"), "recording.encoder_counter_symbol");
   }
+  if (map.Has("encoder_counter")) ReadEncoderCounter(ctx, map.Get("encoder_counter"), rec);
 }
 
 // Every named SRAM variable must exist in the ELF, or its column would be noise.
@@ -306,14 +357,23 @@ void CheckSymbols(const YamlContext& ctx, const MapReader& top, const Scenario& 
     }
   }
   if (needs_counter) {
-    const auto sym = symbols.Find(s.recording.encoder_counter_symbol);
-    if (!sym || sym->is_function) {
-      const YAML::Node at = rec.IsDefined() && rec.IsMap() && rec["encoder_counter_symbol"].IsDefined()
-                                ? rec["encoder_counter_symbol"]
-                                : top.node();
-      ctx.Fail(at, "expected the firmware's encoder counter variable `" + s.recording.encoder_counter_symbol +
-                       "` in " + s.firmware.filename().string() +
-                       " (for no_encoder_loss; name it with recording.encoder_counter_symbol), got no such variable");
+    const std::string& spec = s.recording.encoder_counter_symbol;
+    const YAML::Node at = rec.IsDefined() && rec.IsMap() && rec["encoder_counter_symbol"].IsDefined()
+                              ? rec["encoder_counter_symbol"]
+                          : rec.IsDefined() && rec.IsMap() && rec["encoder_counter"].IsDefined()
+                              ? rec["encoder_counter"]
+                              : top.node();
+    EncoderCounterVariable counter;
+    try {
+      counter = ResolveEncoderCounter(symbols, spec, s.recording.encoder_counter);
+    } catch (const std::exception& e) {  // an ambiguous plain name, a bad type
+      ctx.Fail(at, e.what());
+    }
+    if (!counter.unusable.empty()) ctx.Fail(at, counter.unusable + " (for no_encoder_loss)");
+    if (!counter.variable) {
+      ctx.Fail(at, "expected the firmware's encoder counter variable `" + spec + "` in " +
+                       s.firmware.filename().string() +
+                       " (for no_encoder_loss; name it with recording.encoder_counter), got no such variable");
     }
   }
 }

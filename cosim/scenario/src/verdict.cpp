@@ -7,6 +7,7 @@
 #include <numbers>
 #include <regex>
 
+#include "cosim/counter_check.h"
 #include "cosim/metrics.h"
 #include "cosim/scenario_parameters.h"
 
@@ -147,23 +148,15 @@ ActuatorLimit LimitOf(const Scenario& s) {
   return {!model, model ? s.model.force_limit_n : 0.0};
 }
 
-ExpectationResult EncoderLoss(const RunResult& run) {
+// The counter check in the firmware's convention (counter_check.h): a
+// convention that does not fit is a scale/sign mismatch, not lost edges.
+ExpectationResult EncoderLoss(const RunResult& run, const std::string& symbol) {
   ExpectationResult r;
   const EncoderCheck& c = run.encoder_check;
-  if (!c.available) {
-    r.message = "the firmware's encoder counter could not be read";
-    return r;
-  }
+  const CounterVerdict v = JudgeCounter(c, run.encoder_edges_sent, symbol.substr(0, symbol.find(':')), kMegaCpuHz);
   r.measured = double(c.mismatches);
-  r.passed = c.mismatches == 0 && c.samples_checked > 0;
-  if (c.mismatches > 0) {
-    r.message = std::to_string(c.mismatches) + " of " + std::to_string(c.samples_checked) +
-                " samples differ; first at " + Number(double(c.first_mismatch->count) / kMegaCpuHz) +
-                " s: sent " + std::to_string(c.first_mismatch_sent) + ", firmware " +
-                std::to_string(c.first_mismatch_firmware);
-  } else {
-    r.message = "counter equal to the count sent at all " + std::to_string(c.samples_checked) + " settled samples";
-  }
+  r.passed = v.passed;
+  r.message = v.message;
   return r;
 }
 
@@ -320,7 +313,7 @@ std::vector<ExpectationResult> VerdictBuilder::Expectations(const RunResult& run
           r.passed = e.kind == Expectation::Kind::kSerialNotSeen;
           r.message = std::string(r.passed ? "not seen, as expected" : "never seen") + " (/" + e.pattern + "/)";
           break;
-        case Expectation::Kind::kNoEncoderLoss: r = EncoderLoss(run); break;
+        case Expectation::Kind::kNoEncoderLoss: r = EncoderLoss(run, scenario_.recording.encoder_counter_symbol); break;
         case Expectation::Kind::kNoWatchdogReset:
           r.measured = double(run.watchdog_resets);
           r.passed = run.watchdog_resets == 0;
