@@ -13,6 +13,7 @@
 
 #include "command.h"
 #include "debug_session.h"
+#include "cosim/counter_check.h"
 #include "cosim/engine.h"
 #include "cosim/mil_runner.h"
 #include "cosim/run_report.h"
@@ -75,8 +76,11 @@ void PrintSummary(const Scenario& s, const RunResult& r) {
   std::printf("encoder         %" PRIu64 " edges sent, count sent %" PRId64, r.encoder_edges_sent,
               r.encoder_count_sent);
   if (r.encoder_count_firmware) {
-    std::printf(", firmware counted %" PRId64 "; %" PRIu64 " of %" PRIu64 " settled samples differ", *r.encoder_count_firmware,
-                r.encoder_check.mismatches, r.encoder_check.samples_checked);
+    std::printf(", firmware counted %" PRId64 "; %" PRIu64 " of %" PRIu64 " settled samples differ (%s)",
+                *r.encoder_count_firmware, r.encoder_check.mismatches, r.encoder_check.samples_checked,
+                r.encoder_check.convention_mismatch ? "scale/sign mismatch" : DescribeConvention(r.encoder_check).c_str());
+  } else if (!r.encoder_check.unavailable_reason.empty()) {
+    std::printf(" (%s)", r.encoder_check.unavailable_reason.c_str());
   } else {
     std::printf(" (no firmware counter symbol '%s')", s.recording.encoder_counter_symbol.c_str());
   }

@@ -32,7 +32,13 @@ EncoderCounterVariable ResolveEncoderCounter(const ElfSymbols& symbols, const st
   EncoderCounterVariable out;
   const std::string name = spec.substr(0, spec.find(':'));
   if (name.empty()) return out;
-  const auto symbol = symbols.Find(name);
+  std::optional<ElfSymbol> symbol;
+  try {
+    symbol = symbols.Find(name);
+  } catch (const std::exception& e) {  // a plain name that fits several symbols
+    out.unusable = std::string("encoder counter: ") + e.what();
+    return out;
+  }
   if (!symbol || symbol->is_function) return out;
   const bool typed = spec.find(':') != std::string::npos;
   FirmwareVariable variable;
@@ -346,8 +352,16 @@ CounterVerdict JudgeCounter(const EncoderCheck& c, std::uint64_t edges_sent, con
                     4.0 * double(c.fit_last_firmware - c.fit_first_firmware) / double(c.fit_last_sent - c.fit_first_sent));
       v.message += std::string(" (") + ratio + " counts per quadrature cycle)";
     }
-    if (c.offset_declared) v.message += "; the declared zero is taken as its value at power-on";
-    v.message += " (at " + Seconds(*c.convention_mismatch_at, f_cpu_hz) + " s)";
+    if (c.scale_declared || c.sign_declared || c.offset_declared) {
+      std::string declared;
+      if (c.scale_declared) declared += " scale";
+      if (c.sign_declared) declared += " sign";
+      if (c.offset_declared) declared += " zero (its value at power-on)";
+      v.message += "; declared:" + declared;
+    }
+    v.message += " (at " + Seconds(*c.convention_mismatch_at, f_cpu_hz) +
+                 " s; a firmware that counts an edge later than the settle time, e.g. with interrupts off, looks "
+                 "the same)";
     return v;
   }
   if (c.mismatches > 0) {

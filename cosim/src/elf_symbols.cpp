@@ -27,11 +27,16 @@ struct ElfCloser {
   void operator()(Elf* e) const noexcept { elf_end(e); }
 };
 
-// "_ZL5ticks" -> "ticks", "_Z6OnEdgev" -> "OnEdge"; "" if not mangled.
+// "_ZL5ticks" -> "ticks", "_Z6OnEdgev" -> "OnEdge", "_ZL5count.lto_priv.0"
+// -> "count"; "" if not mangled.
 std::string PlainName(const std::string& name, bool is_function) {
   if (name.rfind("_Z", 0) != 0) return {};
+  // GCC's clone suffixes (".lto_priv.0": LTO renames a static whose name
+  // another translation unit also uses; ".constprop.0", ".isra.0") are not
+  // part of the C++ name.
+  const std::string mangled = name.substr(0, name.find('.'));
   int status = 0;
-  char* demangled = abi::__cxa_demangle(name.c_str(), nullptr, nullptr, &status);
+  char* demangled = abi::__cxa_demangle(mangled.c_str(), nullptr, nullptr, &status);
   if (status != 0 || demangled == nullptr) return {};
   std::string text(demangled);
   std::free(demangled);

@@ -39,7 +39,11 @@ recording:
   vcd: false
   serial_log: true
   plot: false                    # true: draw the PNG as --plot does
-  encoder_counter_symbol: encoder_count
+  # The firmware's encoder counter for no_encoder_loss, in its convention:
+  # scale x1/x2/x4, sign -1 if it counts against ours, offset = its value at
+  # power-on, bytes only for a 1- or 2-byte counter. Leave any of them out to
+  # fit it from the run; `encoder_counter_symbol: X` is {symbol: X}.
+  encoder_counter: {symbol: encoder_count, scale: x4, sign: +1, offset: -1200}
 steps:
   - at: 0 s                      # absolute time
     hold: -10 deg                # the hand lifts the pendulum towards upright

@@ -464,3 +464,60 @@ TEST_F(LoaderTest, HugeFileIsRefusedBeforeParsing) {
 
 }  // namespace
 }  // namespace cosim
+
+namespace cosim {
+namespace {
+
+// recording.encoder_counter: the firmware's counter and its convention;
+// encoder_counter_symbol stays its shorthand.
+TEST_F(LoaderTest, EncoderCounterConvention) {
+  const Scenario s = Load(std::string(kHead) +
+                          "recording: {encoder_counter: {symbol: ticks, scale: x1, sign: -1, offset: 0, bytes: 2}}\n");
+  EXPECT_EQ(s.recording.encoder_counter_symbol, "ticks");
+  EXPECT_EQ(s.recording.encoder_counter.scale, 1);
+  EXPECT_EQ(s.recording.encoder_counter.sign, -1);
+  EXPECT_EQ(s.recording.encoder_counter.offset, 0);
+  EXPECT_EQ(s.recording.encoder_counter.bytes, 2);
+  const Scenario partial = Load(std::string(kHead) + "recording: {encoder_counter: {symbol: n, offset: +1200}}\n");
+  EXPECT_FALSE(partial.recording.encoder_counter.scale);
+  EXPECT_FALSE(partial.recording.encoder_counter.sign);
+  EXPECT_EQ(partial.recording.encoder_counter.offset, 1200);
+  const Scenario shorthand = Load(std::string(kHead) + "recording: {encoder_counter_symbol: pulses}\n");
+  EXPECT_EQ(shorthand.recording.encoder_counter_symbol, "pulses");
+  EXPECT_FALSE(shorthand.recording.encoder_counter.scale);
+}
+
+TEST_F(LoaderTest, EncoderCounterConventionErrors) {
+  const std::string head = std::string(kHead) + "recording:\n  encoder_counter: ";
+  EXPECT_EQ(ErrorOf(head + "{symbol: t, scale: 3}\n"),
+            "s.yaml:5:39: expected one of x1, x2, x4, 1, 2, 4 for `recording.encoder_counter.scale`, got `3`");
+  EXPECT_EQ(ErrorOf(head + "{symbol: t, sign: 2}\n"),
+            "s.yaml:5:38: expected +1 or -1 (-1: mirrored) for `recording.encoder_counter.sign`, got `2`");
+  EXPECT_EQ(ErrorOf(head + "{symbol: t, offset: 1.5}\n"),
+            "s.yaml:5:40: expected the counter's value at power-on, a whole number for "
+            "`recording.encoder_counter.offset`, got `1.5`");
+  EXPECT_EQ(ErrorOf(head + "{symbol: t, bytes: 3}\n"),
+            "s.yaml:5:39: expected 1, 2, 4 or 8 for `recording.encoder_counter.bytes`, got `3`");
+  EXPECT_EQ(ErrorOf(head + "{scale: x4}\n"),
+            "s.yaml:5:20: expected `symbol` (the firmware's counter variable, e.g. encoder_count) in "
+            "`recording.encoder_counter`, got none");
+  EXPECT_EQ(ErrorOf(std::string(kHead) + "recording: {encoder_counter_symbol: a, encoder_counter: {symbol: b}}\n"),
+            "s.yaml:4:40: expected one of `recording.encoder_counter_symbol` (its shorthand) and "
+            "`recording.encoder_counter`, got both");
+}
+
+// no_encoder_loss on a 2-byte counter: refused before the run unless declared.
+TEST_F(LoaderTest, TwoByteEncoderCounterNeedsItsSizeDeclared) {
+  fs::copy_file(test::FixtureElf("enc_u16_midscale"), dir_ / "fw" / "u16.elf");
+  const std::string head = "name: t\nfirmware: fw/u16.elf\nduration: 1 s\nexpect: [{no_encoder_loss: true}]\n";
+  EXPECT_EQ(ErrorOf(head + "recording: {encoder_counter_symbol: position}\n"),
+            "s.yaml:5:37: encoder counter `position` is a 2-byte variable (it wraps at 32768 counts): declare it, "
+            "e.g. encoder_counter: {symbol: position, bytes: 2} (for no_encoder_loss)");
+  EXPECT_EQ(ErrorOf(head + "recording: {encoder_counter: {symbol: position, bytes: 2}}\n"), "no error");
+  EXPECT_EQ(ErrorOf(head + "recording: {encoder_counter: {symbol: position, bytes: 4}}\n"),
+            "s.yaml:5:30: encoder counter `position`: declared bytes: 4, but it is 2 bytes in the ELF (for "
+            "no_encoder_loss)");
+}
+
+}  // namespace
+}  // namespace cosim
