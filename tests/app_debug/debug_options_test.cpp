@@ -78,6 +78,46 @@ std::size_t CountLines(const std::string& text, const std::string& line) {
 
 // --- --profile ---------------------------------------------------------------
 
+// The profiler's encoder check in the firmware's own convention: an
+// Arduino-style x1 decoder (RISING on A, digitalRead of B, zero at power-on)
+// swinging from power-on, edges going out before setup() attaches its
+// interrupt, is exact; nothing is reported lost before it first counts.
+TEST(CosimRunProfile, EncoderCheckFitsAnX1DecoderAndWaitsForItsFirstCount) {
+  const TestDir dir;
+  const fs::path scenario = WriteScenario(dir, "x1", FixtureElf("enc_x1_rising"), "1.5 s",
+                                          "initial: {theta: 140 deg}\n"
+                                          "recording: {encoder_counter_symbol: pulses}\n");
+  ChildProcess run(Cosim(scenario, dir / "out", {"--profile"}), dir / "cosim");
+  ASSERT_EQ(run.Wait(kRunTimeout), 0) << run.out() << run.err();
+  const std::string out = run.out();
+  std::smatch m;
+  ASSERT_TRUE(std::regex_search(
+      out, m, std::regex(R"(encoder: (\d+) edges sent, .*; x1, sign \+1, zero 0 \(fitted\): exact at all (\d+) settled)")))
+      << out;
+  EXPECT_GT(std::stoul(m[1]), 1000u);
+  EXPECT_EQ(out.find("first lost edge"), std::string::npos) << out;
+}
+
+// A correct x4 decoder behind 1.5 ms with interrupts off: exact while a slow
+// hand turns the pendulum, edges lost once it swings free (released at 1.6 s).
+TEST(CosimRunProfile, EncoderCheckFindsTheFirstLostEdgeOfALateCountingFirmware) {
+  const TestDir dir;
+  const fs::path scenario = WriteScenario(dir, "lossy", FixtureElf("enc_x4_lossy"), "3 s",
+                                          "sensors: {hand: {max_rate: 0.5 rad/s}}\n"
+                                          "recording: {encoder_counter_symbol: steps}\n"
+                                          "steps:\n"
+                                          "  - {at: 0 s, hold: 180 deg}\n"
+                                          "  - {at: 0.05 s, hold: 140 deg}\n"
+                                          "  - {at: 1.6 s, release: }\n");
+  ChildProcess run(Cosim(scenario, dir / "out", {"--profile"}), dir / "cosim");
+  ASSERT_EQ(run.Wait(kRunTimeout), 0) << run.out() << run.err();
+  const std::string out = run.out();
+  EXPECT_NE(out.find("x4, sign +1, zero 0 (fitted)"), std::string::npos) << out;
+  std::smatch m;
+  ASSERT_TRUE(std::regex_search(out, m, std::regex(R"(first lost edge: #(\d+) at ([0-9.]+) s)"))) << out;
+  EXPECT_GT(std::stod(m[2]), 1.6) << "lost only once released";
+}
+
 TEST(CosimRunProfile, TableJsonAndOneVcdSignalPerVector) {
   const TestDir dir;
   // The paper firmware with the pendulum swung by hand once it has booted:
