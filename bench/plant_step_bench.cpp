@@ -80,7 +80,7 @@ void BM_Quantum_AdvanceEncoderStateAt(benchmark::State& state) {
 BENCHMARK(BM_Quantum_AdvanceEncoderStateAt);
 
 // The plant as the cosim engine drives it (engine.cpp, Engine::Plan): planned
-// ahead on the pins' present levels up to 128 quanta, to the next 1 ms sample,
+// ahead on the pins' present levels up to 100 quanta (samples end no plan),
 // or to the end of the quantum the next PWM edge is expected in (the engine's
 // EdgePredictor, fed the edges at their cycles), with the encoder's edges
 // searched over every plan. A plan that an edge cuts short is rewound and
@@ -120,7 +120,6 @@ class PlannedPwmDrive {
           horizon = q_ + 1;
         }
       }
-      horizon = std::min(horizon, (q_ / kSampleQuanta + 1) * kSampleQuanta);
       const bool forward = (q_ / 2000) % 2 == 0;
       const double measured = DutyIn(q_ - 1);
       const double held = edge_ % 2 == 1 ? 1.0 : 0.0;  // high between a rise and the fall after it
@@ -142,8 +141,7 @@ class PlannedPwmDrive {
  private:
   static constexpr long kHighCycles = 13'056;     // duty 0.4
   static constexpr long kEdgeOffsetCycles = 37;   // where the period starts inside its first quantum
-  static constexpr long kPlanAheadQuanta = 128;   // EngineOptions::plan_ahead_quanta
-  static constexpr long kSampleQuanta = 100;      // 1 ms
+  static constexpr long kPlanAheadQuanta = 100;   // EngineOptions::plan_ahead_quanta
 
   static plant::PlantParams Params() {
     plant::PlantParams params = plant::Table1();

@@ -144,13 +144,15 @@ TEST(InstructionBatch, ForeignTimerDrivenFirmwareIsTheSameInBatchesAndAlive) {
   ExpectSameRun(single, batched);
   EXPECT_EQ(OutcomeName(batched.result.outcome), "completed") << batched.result.detail;
   EXPECT_GT(batched.result.encoder_edges_sent, 20u);
-  // The recorded duty is sampled at instants a whole number of 4 kHz periods
-  // apart (issue 15's aliasing): the cart's travel shows the bridge drove it.
-  double travel_m = 0.0;
+  // The 4 kHz PWM drove the cart: in the recorded period means (an instant
+  // sample 1 ms apart lands on one PWM phase) and in its travel.
+  double travel_m = 0.0, peak_duty = 0.0;
   for (const Sample& sample : batched.result.samples) {
     travel_m = std::max(travel_m, std::abs(sample[kColCartPosition_m]));
+    peak_duty = std::max(peak_duty, std::abs(sample[kColDuty]));
   }
   EXPECT_GT(travel_m, 1e-3) << "the 4 kHz PWM never moved the cart";
+  EXPECT_GT(peak_duty, 0.05) << "the recorded duty missed the 4 kHz PWM";
   const auto ticks = ElfSymbols::Read(test::FixtureElf("foreign_rig")).Find("control_ticks");
   ASSERT_TRUE(ticks.has_value());
   const unsigned calls = batched.data[ticks->address] | (batched.data[ticks->address + 1] << 8);

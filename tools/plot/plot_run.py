@@ -102,7 +102,12 @@ def main(argv):
             # One legend entry for the dashed references, however many runs.
             ax_pos.plot(t, [x * 100.0 for x in run["setpoint_m"]], color=colour, linewidth=0.8,
                         linestyle="--", label=("reference (dashed)" if i == 0 else None))
-        ax_force.plot(t, run["force_n"], color=colour, linewidth=0.8, label=label or None)
+        # The mean over each sample period (an instant sample of a PWM'd force
+        # aliases); the period's min-max as a band where the recording has it.
+        force = run.get("force_mean_n", run["force_n"])
+        if "force_min_n" in run and "force_max_n" in run:
+            ax_force.fill_between(t, run["force_min_n"], run["force_max_n"], color=colour, alpha=0.15, linewidth=0)
+        ax_force.plot(t, force, color=colour, linewidth=0.8, label=label or None)
 
     # A firmware run starts with the hand lifting the pendulum from hanging
     # (180 deg): shade that and scale the angle to the free pendulum.
@@ -122,7 +127,7 @@ def main(argv):
         ax_angle.set_ylim(-limit, limit)
     ax_angle.set_ylabel("angle (deg)")
     ax_pos.set_ylabel("cart position (cm)")
-    ax_force.set_ylabel("force (N)")
+    ax_force.set_ylabel("force (N), period mean")
     ax_force.set_xlabel("time (s)")
     if args.title:
         ax_angle.set_title(args.title)
