@@ -20,6 +20,7 @@
 #include "cosim/isr_profiler.h"
 #include "cosim/scenario_loader.h"
 #include "fixture_path.h"
+#include "foreign_rig.h"
 
 extern "C" {
 #include <simavr/avr_ioport.h>
@@ -156,31 +157,8 @@ TEST(Observers, ChangeNothingInThePaperFirmwaresFig08) {
   ExpectObserversChangeNothing(s);
 }
 
-// Not our firmware: encoder on INT3/INT2 read from PIND, Timer1 fast PWM at
-// 4 kHz on pin 11, the control law in a 200 Hz Timer3 handler, sleep-only main.
 TEST(Observers, ChangeNothingInATimerDrivenFirmwareAt4kHz) {
-  Scenario s;
-  s.name = "foreign_rig";
-  s.firmware = test::FixtureElf("foreign_rig");
-  s.duration_s = 1.5;
-  s.recording.serial_log = false;
-  s.wiring.encoder_a = {'D', 3, 18};
-  s.wiring.encoder_b = {'D', 2, 19};
-  s.wiring.motor_ena = {'B', 5, 11};
-  s.wiring.motor_in1 = {'A', 2, 24};
-  s.wiring.motor_in2 = {'A', 3, 25};
-  s.wiring.sonar_trig = {'C', 7, 30};
-  s.wiring.sonar_echo = {'C', 6, 31};
-  TimedStep push;
-  push.anchor = TimedStep::Anchor::kAt;
-  push.time_s = 0.2;
-  DisturbStep d;
-  d.force_n = 0.5;
-  d.duration_s = 0.05;
-  d.point = ForcePoint::kPendulumTip;
-  push.action = d;
-  s.steps.push_back(push);
-  ExpectObserversChangeNothing(s);
+  ExpectObserversChangeNothing(test::ForeignRigScenario(1.5));
 }
 
 }  // namespace

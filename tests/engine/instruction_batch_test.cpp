@@ -19,6 +19,7 @@
 #include "cosim/loop_timer.h"
 #include "engine_test_util.h"
 #include "fixture_path.h"
+#include "foreign_rig.h"
 
 namespace cosim {
 namespace {
@@ -126,19 +127,7 @@ Scenario PaperRun(double duration_s) {
 // its own zero, the control law in a 200 Hz timer handler and a main() that
 // only sleeps; pushed at the tip so the encoder and the bridge both work.
 TEST(InstructionBatch, ForeignTimerDrivenFirmwareIsTheSameInBatchesAndAlive) {
-  Scenario s = test::FirmwareScenario(test::FixtureElf("foreign_rig"), 1.5);
-  s.wiring.encoder_a = {'D', 3, 18};
-  s.wiring.encoder_b = {'D', 2, 19};
-  s.wiring.motor_ena = {'B', 5, 11};
-  s.wiring.motor_in1 = {'A', 2, 24};
-  s.wiring.motor_in2 = {'A', 3, 25};
-  s.wiring.sonar_trig = {'C', 7, 30};
-  s.wiring.sonar_echo = {'C', 6, 31};
-  DisturbStep push;
-  push.force_n = 0.5;
-  push.duration_s = 0.05;
-  push.point = ForcePoint::kPendulumTip;
-  s.steps.push_back(test::At(0.2, push));
+  const Scenario s = test::ForeignRigScenario(1.5);
   const Trace single = RunOnce(s, false);
   const Trace batched = RunOnce(s, true);
   ExpectSameRun(single, batched);
