@@ -78,12 +78,18 @@ void PrintSummary(const Scenario& s, const RunResult& r) {
     if (!r.csv_path.empty()) std::printf("file            %s\n", r.csv_path.string().c_str());
     return;
   }
-  std::printf("encoder         %" PRIu64 " edges sent, count sent %" PRId64, r.encoder_edges_sent,
-              r.encoder_count_sent);
-  if (r.encoder_count_firmware) {
-    std::printf(", firmware counted %" PRId64 "; %" PRIu64 " of %" PRIu64 " settled samples differ (%s)",
-                *r.encoder_count_firmware, r.encoder_check.mismatches, r.encoder_check.samples_checked,
-                r.encoder_check.convention_mismatch ? "scale/sign mismatch" : DescribeConvention(r.encoder_check).c_str());
+  // The count sent is the rig's (x4 from its power-on count); the firmware's
+  // counter is in its own convention, which the check maps the count into.
+  std::printf("encoder         %" PRIu64 " edges sent, count sent %" PRId64 " (x4, the rig's frame)",
+              r.encoder_edges_sent, r.encoder_count_sent);
+  if (r.encoder_count_firmware && r.encoder_check.convention_mismatch) {
+    std::printf(", firmware counter %" PRId64 ": no x1/x2/x4 +/- convention fits it (scale/sign mismatch, not lost edges)",
+                *r.encoder_count_firmware);
+  } else if (r.encoder_count_firmware) {
+    std::printf(", firmware counter %" PRId64 " in its own convention (%s); %" PRIu64 " of %" PRIu64
+                " settled samples off it (lost edges)",
+                *r.encoder_count_firmware, DescribeConvention(r.encoder_check).c_str(), r.encoder_check.mismatches,
+                r.encoder_check.samples_checked);
   } else if (!r.encoder_check.unavailable_reason.empty()) {
     std::printf(" (%s)", r.encoder_check.unavailable_reason.c_str());
   } else {

@@ -221,12 +221,16 @@ CounterCheck::Reading CounterCheck::Observe(Cycles now, std::int64_t firmware, s
       return Reading::kNotChecked;
     }
     out_.first_written = now;
-    first_count_ = count_sent_x4;
+    first_count_ = written_lo_x4_ = written_hi_x4_ = count_sent_x4;
     have_first_count_ = true;
   } else if (firmware != previous_raw_) {
     ++out_.changes_after_written;
   }
-  if (have_first_count_ && count_sent_x4 != first_count_) out_.count_moved = true;
+  if (have_first_count_) {
+    written_lo_x4_ = std::min({written_lo_x4_, count_sent_x4, first_count_});
+    written_hi_x4_ = std::max({written_hi_x4_, count_sent_x4, first_count_});
+    out_.count_range_after_written_x4 = written_hi_x4_ - written_lo_x4_;
+  }
   const std::int64_t value = Unwrap(firmware);
   if (!settled) return Reading::kNotChecked;
   if (!out_.synchronised) {
@@ -328,10 +332,18 @@ CounterVerdict JudgeCounter(const EncoderCheck& c, std::uint64_t edges_sent, con
                                : "no encoder edge was sent and " + name + " was never written: nothing was checked";
     return v;
   }
-  if (c.changes_after_written == 0 && c.count_moved) {
+  constexpr std::int64_t kJudgeableRange_x4 = 8;  // two quadrature cycles: every decoder counts in them
+  if (c.changes_after_written == 0 && c.count_range_after_written_x4 >= kJudgeableRange_x4) {
     v.message = name + " was written once (at " + Seconds(*c.first_written, f_cpu_hz) +
                 " s) and never changed while the encoder sent edges: it is not the firmware's encoder counter, or "
                 "the firmware does not count the wired encoder pins";
+    return v;
+  }
+  if (c.changes_after_written == 0 && c.count_range_after_written_x4 > 0) {
+    v.message = "too few encoder edges to judge " + name + ": after it was first written (at " +
+                Seconds(*c.first_written, f_cpu_hz) + " s) the count ranged over " +
+                std::to_string(c.count_range_after_written_x4) +
+                " x4 counts, less than two quadrature cycles, which an x1 or x2 decoder need not see";
     return v;
   }
   if (c.samples_checked == 0) {

@@ -35,6 +35,9 @@ double WrapAngle(double theta_rad) {
   return wrapped;
 }
 
+// The slowest arrival at an end stop that counts as a hit [m/s].
+constexpr double kEndStopHitSpeed_m_per_s = 0.01;
+
 // How often wait conditions on recorded signals are checked: fixed, so that
 // the sample period cannot move the wakes.
 constexpr double kConditionPoll_s = 1e-3;
@@ -295,6 +298,8 @@ RunResult Engine::Run() {
   avr_cycle_timer_cancel(avr, &Engine::OnWakeTimer, this);
   avr_cycle_timer_cancel(avr, &Engine::OnSampleTimer, this);
   if (error_) std::rethrow_exception(error_);
+  FeedSaturation(std::min(plan_end_, result_.simulated.count > 0 ? result_.simulated : Cycles{avr->cycle}));
+  EmitSaturation(saturation_.Close());
 
   const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
   result_.wall_s = wall_s;
@@ -401,6 +406,7 @@ void Engine::Wake(Cycles now) {
   ++result_.engine_wakes;
   CutPlan(now);
   if (now.count > 0) last_bridge_ = motor_->Quantum(now.count / quantum_.count - 1);
+  if (now >= end_) FeedSaturation(now);
   if (now.count == 0 || now >= end_) {
     TakeSample(now);
     if (now.count == 0) next_sample_ = sample_period_;
@@ -412,6 +418,7 @@ void Engine::Wake(Cycles now) {
     }
   }
   FoldWindow(now);
+  FeedSaturation(now);
   have_snapshot_ = false;
   snapshot_.cycle = now;
   if (now >= sequencer_->next_due()) sequencer_->Poll(now, *this, result_.step_notes);
@@ -440,8 +447,11 @@ void Engine::CutPlan(Cycles at) {
   } else {
     plan_quanta_ = std::min<std::uint64_t>(options_.plan_ahead_quanta, 2 * plan_quanta_);
   }
-  // The plan is final up to here: its hits stay.
+  // The plan is final up to here: its hits stay. A cart the motor presses
+  // against a stop touches it again and again at a fraction of a mm/s: those
+  // touches are it resting there, not hits.
   for (const plant::EndStopEvent& event : plant_->end_stop_events()) {
+    if (event.impact_speed_m_per_s < kEndStopHitSpeed_m_per_s) continue;
     const EndStopHit hit{ToSeconds(step_start_, f_cpu_hz_) + event.t_s, event.stop == plant::EndStop::kMax,
                          event.impact_speed_m_per_s};
     result_.end_stops.Add(hit, options_.keep_samples);
@@ -501,10 +511,27 @@ double Engine::PlanSeconds(Cycles cycle) const noexcept {
   return double((cycle - step_start_).count) / double(f_cpu_hz_);
 }
 
+void Engine::FeedSaturation(Cycles upto) {
+  const Cycles from = std::max(step_start_, saturation_fed_);
+  if (upto <= from) return;
+  const double base_s = ToSeconds(step_start_, f_cpu_hz_);
+  plant_->ForEachDuty(PlanSeconds(from), PlanSeconds(upto), [&](double a_s, double b_s, double duty) {
+    const int direction = duty == 1.0 ? 1 : (duty == -1.0 ? -1 : 0);
+    EmitSaturation(saturation_.Feed(base_s + a_s, base_s + b_s, direction));
+  });
+  saturation_fed_ = upto;
+}
+
+void Engine::EmitSaturation(const std::optional<SaturationSpan>& span) {
+  if (!span) return;
+  if (options_.keep_samples) result_.saturation_spans.push_back(*span);
+  if (options_.sink != nullptr) options_.sink->OnSaturationSpan(*span);
+}
+
 void Engine::FoldWindow(Cycles now) {
   if (!have_sample_) return;
   const Cycles from = std::max(step_start_, last_sample_.cycle);
-  if (now > from) plant_->ForceRangeAtKnots(PlanSeconds(from), PlanSeconds(now), window_lo_n_, window_hi_n_);
+  if (now > from) plant_->ForceRangeOfPieces(PlanSeconds(from), PlanSeconds(now), window_lo_n_, window_hi_n_);
 }
 
 void Engine::FillPlantColumns(Sample& sample, Cycles now, bool period) {
@@ -529,9 +556,11 @@ void Engine::FillPlantColumns(Sample& sample, Cycles now, bool period) {
     mean = plant::MeanOver(last_integral_, o.integral, ToSeconds(now - last_sample_.cycle, f_cpu_hz_),
                            abs_force_mean_n);
     const Cycles from = std::max(step_start_, last_sample_.cycle);
-    plant_->ForceRangeAtKnots(PlanSeconds(from), PlanSeconds(now), window_lo_n_, window_hi_n_);
-    lo_n = std::min({lo_n, window_lo_n_, last_sample_[kColForce_n]});
-    hi_n = std::max({hi_n, window_hi_n_, last_sample_[kColForce_n]});
+    plant_->ForceRangeOfPieces(PlanSeconds(from), PlanSeconds(now), window_lo_n_, window_hi_n_);
+    // The stages estimate the force inside a sub-step; the true extremes
+    // bound the mean, so the mean widens them where the estimate fell short.
+    lo_n = std::min({lo_n, window_lo_n_, last_sample_[kColForce_n], mean.force_n});
+    hi_n = std::max({hi_n, window_hi_n_, last_sample_[kColForce_n], mean.force_n});
   }
   if (period) last_integral_ = o.integral;
   sample[kColForceMean_n] = mean.force_n;

@@ -143,15 +143,17 @@ void Plant::RewindTo(double t_s) {
 }
 
 void Plant::AppendPiece(double t0_s, double t1_s, const StateVector& y1, const Evaluation& e0, const Evaluation& e1,
-                        const Drive& u, const ActuationIntegral& increment) {
+                        const Drive& u, const Stepped& step) {
   PieceStart& start = piece_starts_[trace_.size()];
   trace_.Append({t0_s, t1_s, y_, e0.dydt, y1, e1.dydt});
   start.drive = u;
   start.contact = contact_;
   start.integral_at_start = integral_;
-  integral_ += increment;
+  integral_ += step.integral;
   start.integral_at_end = integral_;
   start.at_end = ActuationOf(e1, u);
+  start.force_lo_n = std::min({step.force_lo_n, e0.actuator_force_n, e1.actuator_force_n});
+  start.force_hi_n = std::max({step.force_hi_n, e0.actuator_force_n, e1.actuator_force_n});
 }
 
 Observation Plant::ObserveAt(double t_s) const {
@@ -180,12 +182,12 @@ Observation Plant::ObserveAt(double t_s) const {
   return {FromVector(st.y), ActuationOf(dyn_.Evaluate(st.y, u, start.contact), u), integral};
 }
 
-void Plant::ForceRangeAtKnots(double t0_s, double t1_s, double& lo_n, double& hi_n) const {
+void Plant::ForceRangeOfPieces(double t0_s, double t1_s, double& lo_n, double& hi_n) const {
   for (std::size_t i = 0; i < trace_.size(); ++i) {
     const double t = trace_[i].t1_s;
     if (t <= t0_s || t > t1_s) continue;
-    lo_n = std::min(lo_n, piece_starts_[i].at_end.force_n);
-    hi_n = std::max(hi_n, piece_starts_[i].at_end.force_n);
+    lo_n = std::min(lo_n, piece_starts_[i].force_lo_n);
+    hi_n = std::max(hi_n, piece_starts_[i].force_hi_n);
   }
 }
 
@@ -281,6 +283,14 @@ void Plant::UpdateContact(const Drive& u) {
 // high at lambda h = 2, and three times too high at lambda h = 20.) With
 // lambda = 0 it is classical RK4.
 namespace {
+// The force's range over the four stages: estimates of the force inside the
+// step, where it may peak between two knots.
+void StageRange(const Evaluation& e1, const Evaluation& e2, const Evaluation& e3, const Evaluation& e4, double& lo_n,
+                double& hi_n) {
+  lo_n = std::min({e1.actuator_force_n, e2.actuator_force_n, e3.actuator_force_n, e4.actuator_force_n});
+  hi_n = std::max({e1.actuator_force_n, e2.actuator_force_n, e3.actuator_force_n, e4.actuator_force_n});
+}
+
 // Simpson's weights on the four stages: the actuation's integrals over a step
 // of h_s, to the order of the step itself.
 ActuationIntegral StageQuadrature(const Evaluation& e1, const Evaluation& e2, const Evaluation& e3,
@@ -306,7 +316,8 @@ Plant::Stepped Plant::Rk4(const StateVector& y, const Evaluation& e0, double h_s
     const Evaluation e3 = dyn_.Evaluate(y + 0.5 * h_s * e2.dydt, u, contact);
     const Evaluation e4 = dyn_.Evaluate(y + h_s * e3.dydt, u, contact);
     Stepped step{y + (h_s / 6.0) * (f0 + 2.0 * (e2.dydt + e3.dydt) + e4.dydt), StageQuadrature(e0, e2, e3, e4, h_s, u)};
-    if (refine && DrivetrainTurns(e0, e2, e3, e4)) RefineForce(y, e0, h_s, u, contact, step.integral);
+    StageRange(e0, e2, e3, e4, step.force_lo_n, step.force_hi_n);
+    if (refine && DrivetrainTurns(e0, e2, e3, e4)) RefineForce(y, e0, h_s, u, contact, step);
     return step;
   }
   const double z = -lambda * h_s;
@@ -366,8 +377,10 @@ Plant::Stepped Plant::Rk4(const StateVector& y, const Evaluation& e0, double h_s
       integral.terminal_v_s -= correction_a_s * BridgeDropSlope_ohm(params().bridge, 0.5 * (y[4] + y1[4]));
     }
   }
-  if (refine && DrivetrainTurns(e0, e2, e3, e4)) RefineForce(y, e0, h_s, u, contact, integral);
-  return {y1, integral};
+  Stepped step{y1, integral};
+  StageRange(e0, e2, e3, e4, step.force_lo_n, step.force_hi_n);
+  if (refine && DrivetrainTurns(e0, e2, e3, e4)) RefineForce(y, e0, h_s, u, contact, step);
+  return step;
 }
 
 // The drivetrain turned from motoring to back-driven (or back) inside the
@@ -383,7 +396,7 @@ bool Plant::DrivetrainTurns(const Evaluation& e1, const Evaluation& e2, const Ev
 // most 1/(2 kRefine) of what it cost the stages. Rare (the cart's speed or
 // the motor's net torque passing zero), so its cost does not matter.
 void Plant::RefineForce(const StateVector& y, const Evaluation& e0, double h_s, const Drive& u, Contact contact,
-                        ActuationIntegral& integral) const {
+                        Stepped& step) const {
   constexpr int kRefine = 16;
   const double h = h_s / (2 * kRefine);
   double force_n_s = 0.0, abs_force_n_s = 0.0;
@@ -397,9 +410,11 @@ void Plant::RefineForce(const StateVector& y, const Evaluation& e0, double h_s, 
     }
     force_n_s += weight * force_n;
     abs_force_n_s += weight * std::abs(force_n);
+    step.force_lo_n = std::min(step.force_lo_n, force_n);
+    step.force_hi_n = std::max(step.force_hi_n, force_n);
   }
-  integral.force_n_s = force_n_s * h / 3.0;
-  integral.abs_force_n_s = abs_force_n_s * h / 3.0;
+  step.integral.force_n_s = force_n_s * h / 3.0;
+  step.integral.abs_force_n_s = abs_force_n_s * h / 3.0;
 }
 
 // Clamping the current at the end of the step in which it crossed zero would
@@ -535,7 +550,7 @@ void Plant::Substep(double t0_s, double h_s, const Drive& u) {
       StateVector& yc = end.y;
       yc[4] = 0.0;
       AfterStep(yc, y_, u, contact_);
-      AppendPiece(t, t + hc, yc, e0, dyn_.Evaluate(yc, u, contact_), u, end.integral);
+      AppendPiece(t, t + hc, yc, e0, dyn_.Evaluate(yc, u, contact_), u, end);
       y_ = yc;
       t += hc;
       Invalidate();
@@ -562,7 +577,7 @@ void Plant::Substep(double t0_s, double h_s, const Drive& u) {
       const double limit = past_max ? track.max_cart_pos_m : track.min_cart_pos_m;
       double hc = h * CrossingFraction(y_, y1, h, limit, past_max);
       // Newton on the RK4 step length: yc is always the state at hc.
-      Stepped end{y_, {}};
+      Stepped end{y_, {}, 0.0, 0.0};
       StateVector& yc = end.y;
       for (int iter = 0; hc > 0.0; ++iter) {
         end = Rk4(y_, e0, hc, stages, contact_);
@@ -573,7 +588,7 @@ void Plant::Substep(double t0_s, double h_s, const Drive& u) {
       }
       if (hc <= 0.0) yc = y_;
       yc[0] = limit;
-      if (hc > 0.0) AppendPiece(t, t + hc, yc, e0, dyn_.Evaluate(yc, u, contact_), u, end.integral);
+      if (hc > 0.0) AppendPiece(t, t + hc, yc, e0, dyn_.Evaluate(yc, u, contact_), u, end);
       y_ = yc;
       t += hc;
       Impact(y_, past_max ? EndStop::kMax : EndStop::kMin, t, split >= kMaxSplits / 4);
@@ -585,7 +600,7 @@ void Plant::Substep(double t0_s, double h_s, const Drive& u) {
       continue;
     }
     const Evaluation e1 = dyn_.Evaluate(y1, u, contact_);
-    AppendPiece(t, t_end, y1, e0, e1, u, step.integral);
+    AppendPiece(t, t_end, y1, e0, e1, u, step);
     y_ = y1;
     Remember(e1, u);
     t = t_end;

@@ -127,6 +127,38 @@ INSTANTIATE_TEST_SUITE_P(DriveModes, PeriodAverage,
                                            DriveCase{'A', '4'}, DriveCase{'A', '1'}),
                          [](const ::testing::TestParamInfo<DriveCase>& info) { return Name(info.param); });
 
+double SaturatedTime(const RunResult& r) {
+  double total_s = 0.0;
+  for (const SaturationSpan& span : r.saturation_spans) total_s += span.to_s - span.from_s;
+  return total_s;
+}
+
+// Flat out is the bridge driving one way without a gap (saturation.h): a
+// 40 % PWM in any mode never is, at any sample period; a bridge held on for
+// 2 s each way is, 2 s at a time, whatever the sample period.
+TEST(PeriodAverage, SaturationIsTheBridgeFlatOutAtAnySamplePeriod) {
+  for (const double period_s : {1e-3, 1.1e-3, 10e-3}) {
+    Engine pwm(DriveScenario({'A', '1'}, period_s));
+    EXPECT_TRUE(pwm.Run().saturation_spans.empty()) << period_s;
+  }
+  Scenario held = test::FirmwareScenario(test::FixtureElf("ram_the_stops"), 4.5);
+  held.hang_timeout_s = 5.0;  // it busy-waits between reversals
+  std::vector<double> totals;
+  for (const double period_s : {1e-3, 1.1e-3, 10e-3}) {
+    held.recording.sample_period_s = period_s;
+    Engine engine(held);
+    const RunResult r = engine.Run();
+    ASSERT_EQ(r.saturation_spans.size(), 3u) << period_s;  // 0-2 s, 2-4 s, 4-4.5 s
+    for (const SaturationSpan& span : r.saturation_spans) {
+      EXPECT_GT(span.to_s - span.from_s, 0.49) << period_s;
+    }
+    totals.push_back(SaturatedTime(r));
+  }
+  EXPECT_NEAR(totals[0], 4.5, 2e-3);  // from the first quantum the firmware drives
+  EXPECT_EQ(totals[0], totals[1]);
+  EXPECT_EQ(totals[0], totals[2]);
+}
+
 // Without the jumper (`motor_ena` on a pin the fixture never drives) the
 // drive/brake firmware cannot move the motor: ENA reads low, the bridge coasts.
 TEST(PeriodAverage, JumperFirmwareWithoutTheJumperNeverDrives) {

@@ -115,18 +115,5 @@ TEST(Metrics, PeaksTravelFallEffort) {
   EXPECT_TRUE(std::isinf(TimeToFall_s(up.t, up.y)));
 }
 
-TEST(Metrics, SaturationTimeCountsThePeriodsBeforeSaturatedSamples) {
-  // A 1 kHz record of period means: 12 N over the first 51 ms, then 5 N; the
-  // first sample's value covers nothing.
-  std::vector<double> t, f;
-  for (int i = 0; i <= 1000; ++i) {
-    t.push_back(i * 1e-3);
-    f.push_back(i <= 51 ? -12.0 : 5.0);
-  }
-  EXPECT_NEAR(SaturationTime_s(t, f, 12.0), 0.051, 1e-12);
-  // A period at 99.8 % is not flat out.
-  EXPECT_EQ(SaturationTime_s(std::vector<double>{0.0, 1e-3}, std::vector<double>{1.0, 0.998}, 1.0), 0.0);
-}
-
 }  // namespace
 }  // namespace cosim::metrics

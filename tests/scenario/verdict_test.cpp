@@ -36,21 +36,27 @@ double Metric(const std::vector<MetricValue>& metrics, const std::string& name) 
   return 0.0;
 }
 
-TEST(SummaryMetrics, FirmwareSaturationIsTheMotorFlatOutNotAForce) {
+// saturation_time is the flat-out spans' overlap with the window: from the
+// last release for the summary, the expectation's own window otherwise.
+TEST(SummaryMetrics, SaturationTimeIsTheSpansInsideTheWindow) {
   Scenario firmware;
   firmware.controller = Scenario::Controller::kFirmware;
-  // Full duty (either way) over 3 of 5 periods, at forces far from any 12 N;
-  // then 40 N at part duty. The first sample covers no period.
-  const RunResult r = Recording({1.0, -1.0, 0.5, 1.0, 0.998, 1.0}, {40.0, 1.0, 3.0, 0.5, 40.0, 2.0});
-  EXPECT_NEAR(Metric(SummaryMetrics(firmware, r), "saturation_time_s"), 3e-3, 1e-12);
-}
-
-TEST(SummaryMetrics, ModelSaturationIsTheForceAtItsLimit) {
-  Scenario model;
-  model.controller = Scenario::Controller::kModel;
-  model.model.force_limit_n = 12.0;
-  const RunResult r = Recording({0, 0, 0, 0, 0, 0}, {5.0, -12.0, 11.9, 12.0, 5.0, 12.0});
-  EXPECT_NEAR(Metric(SummaryMetrics(model, r), "saturation_time_s"), 3e-3, 1e-12);
+  Expectation e;
+  e.kind = Expectation::Kind::kMetric;
+  e.metric = "saturation_time";
+  e.condition.op = "<";
+  e.condition.value = 1.0;
+  e.from_s = 0.0025;
+  e.to_s = 0.0045;
+  firmware.expectations.push_back(e);
+  RunResult r = Recording({0.0, 0.0, 0.0, 0.0, 0.0, 0.0}, {1.0, 1.0, 1.0, 1.0, 1.0, 1.0});
+  r.samples[1][kColHeld] = 1.0;  // released at 2 ms
+  r.saturation_spans = {{0.0, 0.0015}, {0.0018, 0.0030}, {0.0040, 0.0100}};
+  EXPECT_NEAR(Metric(SummaryMetrics(firmware, r), "saturation_time_s"), 0.0010 + 0.0060, 1e-15);
+  const std::vector<ExpectationResult> results = EvaluateExpectations(firmware, r);
+  ASSERT_EQ(results.size(), 1u);
+  ASSERT_TRUE(results[0].measured.has_value());
+  EXPECT_NEAR(*results[0].measured, 0.0005 + 0.0005, 1e-15);
 }
 
 // The verdict built while a run records (no samples kept) is the one of the

@@ -90,6 +90,7 @@ class CounterCheck {
   std::int64_t unwrapped_ = 0;
   bool have_first_count_ = false;
   std::int64_t first_count_ = 0;
+  std::int64_t written_lo_x4_ = 0, written_hi_x4_ = 0;  // the count sent's range since the first write
   bool have_count_range_ = false;  // the counts of the checked samples (and p with a declared zero)
   std::int64_t min_count_ = 0, max_count_ = 0;
   std::optional<std::int64_t> declared_offset_;

@@ -55,6 +55,7 @@
 #include "cosim/quadrature_encoder.h"
 #include "cosim/recording_sink.h"
 #include "cosim/run_result.h"
+#include "cosim/saturation.h"
 #include "cosim/scenario.h"
 #include "cosim/serial_port.h"
 #include "cosim/step_sequencer.h"
@@ -185,6 +186,9 @@ class Engine final : private StepTarget, private SonarEchoSource {
   // Folds the plan's knots since the last sample into the window's extremes.
   void FoldWindow(Cycles now);
   double PlanSeconds(Cycles cycle) const noexcept;
+  // The bridge's full-drive spans over the plan up to `upto` (final there).
+  void FeedSaturation(Cycles upto);
+  void EmitSaturation(const std::optional<SaturationSpan>& span);
   void CheckEncoderCounter(const Sample& sample, Cycles now);
   void QueueEncoderEdges(Cycles step_start);
   void UpdateHand(Cycles now);
@@ -246,6 +250,8 @@ class Engine final : private StepTarget, private SonarEchoSource {
   // at the knots of plans since folded.
   plant::ActuationIntegral last_integral_;
   double window_lo_n_ = 0.0, window_hi_n_ = 0.0;
+  SaturationTracker saturation_{kMinBridgeSpan_s};
+  Cycles saturation_fed_{0};
   Sample snapshot_;  // the state at the last wake, for wait conditions
   bool have_snapshot_ = false;
   BridgeQuantum last_bridge_;

@@ -6,6 +6,7 @@
 // known once the plant step holding it is final).
 #include "cosim/end_stop_hit.h"
 #include "cosim/sample.h"
+#include "cosim/saturation.h"
 #include "cosim/serial_port.h"
 
 namespace cosim {
@@ -16,6 +17,8 @@ class RecordingSink {
   virtual void OnSample(const Sample& sample) = 0;
   virtual void OnSerialFromFirmware(const SerialByte& byte) = 0;
   virtual void OnEndStopHit(const EndStopHit&) {}
+  // When a span ends (saturation.h): in time order, not in order with the samples.
+  virtual void OnSaturationSpan(const SaturationSpan&) {}
 };
 
 }  // namespace cosim

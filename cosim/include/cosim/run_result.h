@@ -12,6 +12,7 @@
 #include "cosim/cycles.h"
 #include "cosim/end_stop_hit.h"
 #include "cosim/sample.h"
+#include "cosim/saturation.h"
 #include "cosim/serial_port.h"
 
 namespace cosim {
@@ -57,7 +58,10 @@ struct EncoderCheck {
   std::int64_t value_at_reset = 0;
   std::optional<Cycles> first_written;
   std::uint64_t changes_after_written = 0;  // samples at which it differed from the sample before
-  bool count_moved = false;                 // the count sent changed between samples
+  // How far the count sent ranged (x4 counts) since the counter was first
+  // written: under 8 (two quadrature cycles) an x1 or x2 decoder need not
+  // have counted again.
+  std::int64_t count_range_after_written_x4 = 0;
   // The check starts at the first settled sample once the counter is written.
   std::optional<Cycles> synchronised;
   std::uint64_t samples_before_sync = 0;  // settled samples before that
@@ -94,6 +98,9 @@ struct RunResult {
   // controller run has no stops: there a hit is the cart reaching a stop's
   // position from inside the track (mil_runner.h).
   EndStopLog end_stops;
+  // The actuator flat out (saturation.h), kept with the samples (keep_samples);
+  // the live verdict sees them as they end.
+  std::vector<SaturationSpan> saturation_spans;
   // How often the engine woke up, and how many of those cut a plan short
   // because the bridge pins changed (see engine.h).
   std::uint64_t engine_wakes = 0;

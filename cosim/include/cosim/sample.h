@@ -29,7 +29,9 @@
 //   duty_now               instant effective duty, as the plant applies it (the
 //                          quantum's average, one quantum after the pins)
 //   encoder_count_sent     instant; the count whose phase is on the encoder pins, in the
-//                          firmware's frame (its power-on count + net edges)
+//                          rig's frame: x4, from the encoder's power-on count (-1200
+//                          hanging) + net edges; a firmware's own counter may use
+//                          another convention (no_encoder_loss maps between them)
 //   encoder_edges_sent     edges sent so far
 //   echo_width_us          width of the last ECHO pulse sent
 //   disturbance_cart_n     instant; external force on the cart

@@ -144,11 +144,6 @@ void EffortMeter::Add(double t, double abs_force_mean_n) noexcept {
   last_t_ = t;
 }
 
-void SaturationMeter::Add(double t, double period_value) noexcept {
-  if (any_ && std::abs(period_value) >= 0.999 * limit_) total_ += t - last_t_;
-  any_ = true;
-  last_t_ = t;
-}
 
 // The span forms.
 
@@ -206,10 +201,5 @@ double ControlEffort_n_s(std::span<const double> t, std::span<const double> abs_
   return m.value();
 }
 
-double SaturationTime_s(std::span<const double> t, std::span<const double> period_value, double limit) {
-  SaturationMeter m(limit);
-  for (std::size_t i = 0; i < period_value.size(); ++i) m.Add(t[i], period_value[i]);
-  return m.value();
-}
 
 }  // namespace cosim::metrics

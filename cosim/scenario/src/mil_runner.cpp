@@ -81,9 +81,11 @@ class MilRun final : private StepTarget {
         break;
       }
       const Augmented before = y_;
+      WatchSaturation(ToSeconds(now, kCpuHz));
       Step();
       WatchEndStops(before, ToSeconds(now, kCpuHz));
     }
+    EmitSaturation(saturation_.Close());
     if (csv_) csv_->Commit();
     result_.simulated = Cycles{last_step * step_.count};
     result_.simulated_s = ToSeconds(result_.simulated, kCpuHz);
@@ -222,6 +224,21 @@ class MilRun final : private StepTarget {
     if (options_.sink != nullptr) options_.sink->OnEndStopHit(hit);
   }
 
+  // The ideal actuator at its force limit over the step (the force it starts
+  // with: held in sampled mode).
+  void WatchSaturation(double step_start_s) {
+    const double force = CurrentForce();
+    const bool at_limit = std::abs(force) >= 0.999 * scenario_.model.force_limit_n;
+    const int direction = at_limit ? (force > 0.0 ? 1 : -1) : 0;
+    EmitSaturation(saturation_.Feed(step_start_s, step_start_s + h_s_, direction));
+  }
+
+  void EmitSaturation(const std::optional<SaturationSpan>& span) {
+    if (!span) return;
+    if (options_.keep_samples) result_.saturation_spans.push_back(*span);
+    if (options_.sink != nullptr) options_.sink->OnSaturationSpan(*span);
+  }
+
   void ExpireEffects(Cycles now) {
     if (cart_force_until_ && now >= *cart_force_until_) {
       dyn_->disturbance.cart_force_n = 0.0;
@@ -300,6 +317,7 @@ class MilRun final : private StepTarget {
   std::uint64_t total_steps_ = 0;
   Augmented y_;
   double held_force_n_ = 0.0;
+  SaturationTracker saturation_{0.0};  // the model's force is exact: no PWM to span
   // The window since the last sample (the recording's period columns).
   bool have_sample_ = false;
   double last_integral_n_s_ = 0.0, last_abs_integral_n_s_ = 0.0;

@@ -322,8 +322,15 @@ void ReadRecording(const YamlContext& ctx, const YAML::Node& node, RecordingOpti
                       {"sample_period", "csv", "vcd", "serial_log", "plot", "firmware_symbols",
                        "encoder_counter_symbol", "encoder_counter"});
   if (map.Has("sample_period")) {
-    rec.sample_period_s = detail::ReadQuantity(ctx, map.Get("sample_period"), "recording.sample_period",
-                                               Dimension::kTime, 0.0, 10.0, true);
+    const YAML::Node period = map.Get("sample_period");
+    rec.sample_period_s =
+        detail::ReadQuantity(ctx, period, "recording.sample_period", Dimension::kTime, 0.0, 10.0, true);
+    // Samples are taken on the cycle clock: a period between cycles would be
+    // rounded, and the rows' times would not be the ones asked for.
+    const double cycles = rec.sample_period_s * kMegaCpuHz;
+    if (std::abs(cycles - std::round(cycles)) > 1e-6 * cycles || std::round(cycles) < 1.0) {
+      ctx.Expected(period, "a whole number of 62.5 ns CPU cycles for `recording.sample_period`");
+    }
   }
   if (map.Has("csv")) rec.csv = detail::ReadBool(ctx, map.Get("csv"), "recording.csv");
   if (map.Has("vcd")) rec.vcd = detail::ReadBool(ctx, map.Get("vcd"), "recording.vcd");

@@ -25,6 +25,8 @@ std::string Number(double v) {
   return buffer;
 }
 
+double WindowEnd(const Expectation& e) { return e.to_s.value_or(std::numeric_limits<double>::infinity()); }
+
 bool InWindow(double t, double from_s, const std::optional<double>& to_s) {
   return !(t < from_s - 1e-12 || (to_s && t > *to_s + 1e-12));
 }
@@ -52,28 +54,19 @@ struct MetricOut {
   double value;
   std::string unit;
 };
-// The actuator's limit: the model's force limit, or for firmware the bridge
-// at 100 % effective duty (the motor flat out: a DC motor's force has no
-// fixed limit, it falls with speed).
-struct ActuatorLimit {
-  bool by_duty;
-  double force_limit_n;
-};
 
 }  // namespace
 
 // Every metric over one window, fed its samples in order.
 class WindowMeters {
  public:
-  WindowMeters(double start_position_m, double reference, ActuatorLimit limit)
+  WindowMeters(double start_position_m, double reference)
       : reference_(reference),
-        limit_(limit),
         overshoot_({start_position_m, reference}),
         undershoot_({start_position_m, reference}),
         rise_({start_position_m, reference}),
         settling_({start_position_m, reference}),
-        steady_(reference),
-        saturation_(limit.by_duty ? 1.0 : limit.force_limit_n) {}
+        steady_(reference) {}
 
   void Add(const Sample& s) {
     const double t = s[kColTime_s];
@@ -90,7 +83,11 @@ class WindowMeters {
     travel_.Add(x);
     fall_.Add(t, theta_rad);
     effort_.Add(t, s[kColForceAbsMean_n]);
-    saturation_.Add(t, limit_.by_duty ? s[kColDuty] : s[kColForceAbsMean_n]);
+  }
+
+  // The part of a flat-out span inside this window [from_s, to_s].
+  void AddSaturation(const SaturationSpan& span, double from_s, double to_s) {
+    saturated_s_ += Overlap(span, from_s, to_s);
   }
 
   double reference() const noexcept { return reference_; }
@@ -106,13 +103,12 @@ class WindowMeters {
     if (name == "max_cart_travel") return {travel_.value(), "m"};
     if (name == "time_to_fall") return {fall_.value(), "s"};
     if (name == "control_effort") return {effort_.value(), "N s"};
-    if (name == "saturation_time") return {saturation_.value(), "s"};
+    if (name == "saturation_time") return {saturated_s_, "s"};
     return {std::numeric_limits<double>::quiet_NaN(), ""};
   }
 
  private:
   double reference_;
-  ActuatorLimit limit_;
   metrics::OvershootMeter overshoot_;
   metrics::UndershootMeter undershoot_;
   metrics::RiseTimeMeter rise_;
@@ -122,7 +118,7 @@ class WindowMeters {
   metrics::TravelMeter travel_;
   metrics::FallMeter fall_;
   metrics::EffortMeter effort_;
-  metrics::SaturationMeter saturation_;
+  double saturated_s_ = 0.0;
 };
 
 namespace {
@@ -143,10 +139,6 @@ bool Compare(double v, const std::string& op, double threshold) {
   return false;
 }
 
-ActuatorLimit LimitOf(const Scenario& s) {
-  const bool model = s.controller == Scenario::Controller::kModel;
-  return {!model, model ? s.model.force_limit_n : 0.0};
-}
 
 // What a bound's message reports: the sample nearest its limit. An upper
 // bound (below, at_most) its maximum, a lower bound (above, at_least) its
@@ -214,11 +206,13 @@ struct VerdictBuilder::Check {
   // End-stop hits in the window, the first few kept for the message.
   std::uint64_t end_stop_hits = 0;
   std::vector<EndStopHit> first_hits;
+  // Flat-out spans that ended before the window's first sample made its meters.
+  std::vector<SaturationSpan> early_spans;
 };
 
 VerdictBuilder::VerdictBuilder(const Scenario& scenario) : scenario_(scenario) {
   for (const Expectation& e : scenario_.expectations) {
-    Check c{&e, {}, {}, 0, 0.0, {}, {}, 0, {}};
+    Check c{&e, {}, {}, 0, 0.0, {}, {}, 0, {}, {}};
     if (e.kind == Expectation::Kind::kBound) c.column = FindSampleColumn(e.condition.signal);
     if (e.kind == Expectation::Kind::kSerialSeen || e.kind == Expectation::Kind::kSerialNotSeen) {
       c.pattern.emplace(e.pattern, std::regex::ECMAScript);
@@ -242,7 +236,7 @@ void VerdictBuilder::OnSample(const Sample& s) {
   end_s_ = t;
   if (!summary_) {
     const double x = s[kColCartPosition_m];
-    summary_ = std::make_unique<WindowMeters>(x, ReferenceAt(scenario_, nullptr, summary_from_s_, x), LimitOf(scenario_));
+    summary_ = std::make_unique<WindowMeters>(x, ReferenceAt(scenario_, nullptr, summary_from_s_, x));
   }
   summary_->Add(s);
 
@@ -263,7 +257,9 @@ void VerdictBuilder::OnSample(const Sample& s) {
     } else if (e.kind == Expectation::Kind::kMetric) {
       if (!c.window) {
         const double x = s[kColCartPosition_m];
-        c.window.emplace(x, ReferenceAt(scenario_, &e, e.from_s, x), LimitOf(scenario_));
+        c.window.emplace(x, ReferenceAt(scenario_, &e, e.from_s, x));
+        for (const SaturationSpan& span : c.early_spans) c.window->AddSaturation(span, e.from_s, WindowEnd(e));
+        c.early_spans.clear();
       }
       c.window->Add(s);
     }
@@ -275,6 +271,18 @@ void VerdictBuilder::OnEndStopHit(const EndStopHit& hit) {
     if (c.e->kind != Expectation::Kind::kEndStopHits || !InWindow(hit.t_s, c.e->from_s, c.e->to_s)) continue;
     ++c.end_stop_hits;
     if (c.first_hits.size() < EndStopLog::kKept) c.first_hits.push_back(hit);
+  }
+}
+
+void VerdictBuilder::OnSaturationSpan(const SaturationSpan& span) {
+  if (summary_) summary_->AddSaturation(span, summary_from_s_, std::numeric_limits<double>::infinity());
+  for (Check& c : checks_) {
+    if (c.e->kind != Expectation::Kind::kMetric) continue;
+    if (c.window) {
+      c.window->AddSaturation(span, c.e->from_s, WindowEnd(*c.e));
+    } else if (Overlap(span, c.e->from_s, WindowEnd(*c.e)) > 0.0) {
+      c.early_spans.push_back(span);
+    }
   }
 }
 
@@ -407,6 +415,7 @@ std::shared_ptr<VerdictBuilder> VerdictOf(const Scenario& scenario, const RunRes
   for (const Sample& s : run.samples) replay->OnSample(s);
   for (const SerialByte& b : run.serial_from_firmware) replay->OnSerialFromFirmware(b);
   for (const EndStopHit& hit : run.end_stops.first) replay->OnEndStopHit(hit);  // all of them: keep_samples
+  for (const SaturationSpan& span : run.saturation_spans) replay->OnSaturationSpan(span);
   return replay;
 }
 

@@ -64,9 +64,20 @@ class Plant {
   /// knot, the actuation of the piece that ends there (the drive just before).
   /// Throws std::out_of_range more than 1 ns outside the step.
   Observation ObserveAt(double t_s) const;
-  /// The lowest and highest actuator force at the knots in (t0_s, t1_s] of
-  /// the last step; lo/hi are left alone where there is none.
-  void ForceRangeAtKnots(double t0_s, double t1_s, double& lo_n, double& hi_n) const;
+  /// The lowest and highest actuator force of the pieces of the last step
+  /// that end in (t0_s, t1_s], at their knots and RK4 stages (lo/hi are
+  /// widened, left alone where there is none).
+  void ForceRangeOfPieces(double t0_s, double t1_s, double& lo_n, double& hi_n) const;
+  /// f(t0_s, t1_s, duty) for each piece of the last step, clipped to
+  /// [from_s, to_s], in time order: the effective duty it was driven with.
+  template <class F>
+  void ForEachDuty(double from_s, double to_s, F&& f) const {
+    for (std::size_t i = 0; i < trace_.size(); ++i) {
+      const double a = trace_[i].t0_s > from_s ? trace_[i].t0_s : from_s;
+      const double b = trace_[i].t1_s < to_s ? trace_[i].t1_s : to_s;
+      if (b > a) f(a, b, EffectiveDuty(piece_starts_[i].drive));
+    }
+  }
   /// The actuation integrals at the end of the last step.
   const ActuationIntegral& integral() const { return integral_; }
   /// A plant rebuilt mid-run (new parameters) continues the old one's integrals.
@@ -95,6 +106,7 @@ class Plant {
   struct Stepped {
     StateVector y;
     ActuationIntegral integral;
+    double force_lo_n = 0.0, force_hi_n = 0.0;  // over the stages (and refined points)
   };
   void Integrate(double t0_s, double t1_s, const Drive& u);
   void Substep(double t0_s, double h_s, const Drive& u);
@@ -103,7 +115,7 @@ class Plant {
               bool refine = true) const;
   static bool DrivetrainTurns(const Evaluation& e1, const Evaluation& e2, const Evaluation& e3, const Evaluation& e4);
   void RefineForce(const StateVector& y, const Evaluation& e0, double h_s, const Drive& u, Contact contact,
-                   ActuationIntegral& integral) const;
+                   Stepped& step) const;
   // The drive the RK4 stages use from y: a freewheel keeps its clamp's polarity.
   Drive StagesFor(const Drive& u, const StateVector& y) const;
   // The step length in (0, h_s) at which a freewheel current from y_ reaches
@@ -135,11 +147,12 @@ class Plant {
     ActuationIntegral integral_at_start;
     ActuationIntegral integral_at_end;
     Actuation at_end;
+    double force_lo_n = 0.0, force_hi_n = 0.0;  // its stages' and ends' forces
   };
   std::array<PieceStart, StepTrace::kMaxPieces> piece_starts_{};
   // e0 and e1 are the evaluations at the piece's ends under u.
   void AppendPiece(double t0_s, double t1_s, const StateVector& y1, const Evaluation& e0, const Evaluation& e1,
-                   const Drive& u, const ActuationIntegral& increment);
+                   const Drive& u, const Stepped& step);
   Actuation ActuationOf(const Evaluation& e, const Drive& u) const;
   // The step's start: the actuation there under the drive before it.
   Actuation start_actuation_;

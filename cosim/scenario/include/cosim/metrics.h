@@ -66,12 +66,8 @@ double TimeToFall_s(std::span<const double> t, std::span<const double> theta_rad
 // force_abs_mean_n, from the plant's exact integral), so the sum is exact.
 double ControlEffort_n_s(std::span<const double> t, std::span<const double> abs_force_mean_n);
 
-// Total time of the sample periods whose mean |value| >= 0.999 * limit (each
-// sample's value covers the interval before it). Firmware runs pass the
-// bridge's effective duty (the recording's duty) and 1: the periods in which
-// the motor was driven flat out, whichever pins carried the PWM; model runs
-// pass the mean |F| and the actuator's force limit.
-double SaturationTime_s(std::span<const double> t, std::span<const double> period_value, double limit);
+// saturation_time is not a sample metric: it is the flat-out spans' overlap
+// with the window (saturation.h).
 
 // The meters behind the functions above, in the same order.
 class OvershootMeter {
@@ -201,17 +197,5 @@ class EffortMeter {
   double impulse_ = 0.0;
 };
 
-class SaturationMeter {
- public:
-  explicit SaturationMeter(double limit) : limit_(limit) {}
-  void Add(double t, double period_value) noexcept;
-  double value() const noexcept { return total_; }
-
- private:
-  double limit_;
-  bool any_ = false;
-  double last_t_ = 0.0;
-  double total_ = 0.0;
-};
 
 }  // namespace cosim::metrics

@@ -46,6 +46,7 @@ class VerdictBuilder final : public RecordingSink {
   void OnSample(const Sample& sample) override;
   void OnSerialFromFirmware(const SerialByte& byte) override;
   void OnEndStopHit(const EndStopHit& hit) override;
+  void OnSaturationSpan(const SaturationSpan& span) override;
   // After the run (the run's outcome, encoder check and watchdog count come from `run`).
   std::vector<ExpectationResult> Expectations(const RunResult& run);
   std::vector<MetricValue> Summary() const;
