@@ -221,6 +221,9 @@ TEST_F(LoaderTest, ImpossibleValue) {
   EXPECT_EQ(ErrorOf(std::string(kHead) + "quantum: 1.03 us\n"),
             "s.yaml:4:10: expected a whole number of 62.5 ns CPU cycles from 62.5 ns to 10 ms for `quantum`, got "
             "`1.03 us`");
+  EXPECT_EQ(ErrorOf(std::string(kHead) + "recording: {sample_period: 1.00001 ms}\n"),
+            "s.yaml:4:28: expected a whole number of 62.5 ns CPU cycles for `recording.sample_period`, got "
+            "`1.00001 ms`");
   EXPECT_EQ(ErrorOf(std::string(kHead) + "steps:\n  - at: 11 s\n    release:\n"),
             "s.yaml:5:9: expected a time in [0, 10] s for `steps[0].at`, got `11 s`");
   EXPECT_EQ(ErrorOf(std::string(kHead) + "plant: {track_min: 10 cm, track_max: 5 cm}\n"),
