@@ -40,4 +40,8 @@ void AddExecCommand(CLI::App& app, CommandResult& result);
 // runs a scenario in the lockstep engine, records it and prints a summary.
 void AddRunCommand(CLI::App& app, CommandResult& result);
 
+// `cosim describe RIG|SCENARIO [--json] [--as-rig-file NAME]`: a rig's
+// parameters, their sources, derived figures and linear model at upright.
+void AddDescribeCommand(CLI::App& app, CommandResult& result);
+
 }  // namespace cosim::app

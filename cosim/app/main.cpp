@@ -11,6 +11,7 @@ int main(int argc, char** argv) {
   cosim::app::CommandResult result;
   cosim::app::AddExecCommand(app, result);
   cosim::app::AddRunCommand(app, result);
+  cosim::app::AddDescribeCommand(app, result);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

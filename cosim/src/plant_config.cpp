@@ -11,11 +11,17 @@ namespace cosim {
 namespace {
 
 template <typename Params>
-using Field = std::pair<const char*, std::function<void(Params&, double)>>;
+struct Field {
+  const char* name;
+  std::function<void(Params&, double)> set;
+  std::function<double(const Params&)> get;
+};
 
+// The accessor only names the member; get never writes through it.
 template <typename Params, typename Member>
 Field<Params> Double(const char* name, Member member) {
-  return {name, [member](Params& p, double v) { std::invoke(member, p) = v; }};
+  return {name, [member](Params& p, double v) { std::invoke(member, p) = v; },
+          [member](const Params& p) { return double(std::invoke(member, const_cast<Params&>(p))); }};
 }
 
 const std::vector<Field<plant::PlantParams>>& PlantFields() {
@@ -68,10 +74,12 @@ const std::vector<Field<plant::PlantParams>>& PlantFields() {
 const std::vector<Field<SensorParams>>& SensorFields() {
   using S = SensorParams;
   auto integer = [](const char* name, auto member) -> Field<S> {
-    return {name, [name, member](S& s, double v) {
+    return {name,
+            [name, member](S& s, double v) {
               if (v != std::floor(v)) throw std::invalid_argument(std::string(name) + " must be an integer");
               std::invoke(member, s) = int(v);
-            }};
+            },
+            [member](const S& s) { return double(std::invoke(member, const_cast<S&>(s))); }};
   };
   static const std::vector<Field<S>> fields = {
       integer("encoder.pulses_per_rev", [](S& s) -> int& { return s.encoder.pulses_per_rev; }),
@@ -100,9 +108,9 @@ const std::vector<Field<SensorParams>>& SensorFields() {
 template <typename Params>
 void SetByName(const std::vector<Field<Params>>& fields, Params& params, const std::string& name, double value,
                const char* what) {
-  for (const auto& [field_name, set] : fields) {
-    if (name == field_name) {
-      set(params, value);
+  for (const auto& field : fields) {
+    if (name == field.name) {
+      field.set(params, value);
       return;
     }
   }
@@ -110,9 +118,18 @@ void SetByName(const std::vector<Field<Params>>& fields, Params& params, const s
 }
 
 template <typename Params>
+double GetByName(const std::vector<Field<Params>>& fields, const Params& params, const std::string& name,
+                 const char* what) {
+  for (const auto& field : fields) {
+    if (name == field.name) return field.get(params);
+  }
+  throw std::invalid_argument(std::string("unknown ") + what + " parameter '" + name + "'");
+}
+
+template <typename Params>
 std::vector<std::string> Names(const std::vector<Field<Params>>& fields) {
   std::vector<std::string> names;
-  for (const auto& f : fields) names.emplace_back(f.first);
+  for (const auto& f : fields) names.emplace_back(f.name);
   return names;
 }
 
@@ -136,6 +153,14 @@ plant::PlantParams MakePlantParams(const std::string& preset, const std::map<std
   }
   for (const auto& [name, value] : overrides) SetPlantParameter(params, name, value);
   return params;
+}
+
+double PlantParameter(const plant::PlantParams& params, const std::string& name) {
+  return GetByName(PlantFields(), params, name, "plant");
+}
+
+double SensorParameter(const SensorParams& params, const std::string& name) {
+  return GetByName(SensorFields(), params, name, "sensor");
 }
 
 void SetSensorParameter(SensorParams& params, const std::string& name, double value) {

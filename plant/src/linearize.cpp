@@ -1,5 +1,7 @@
 #include "plant/linearize.h"
 
+#include <cmath>
+
 #include "plant/dynamics.h"
 
 namespace plant {
@@ -20,6 +22,8 @@ LinearModel LinearizeUpright(PlantParams p, Drive::Kind kind) {
     d.kind = kind;
     d.force_n = u;
     d.voltage_v = u;
+    d.mode = u >= 0.0 ? BridgeMode::kForward : BridgeMode::kReverse;
+    d.duty = std::abs(u);
     StateVector full;
     full << y, 0.0;
     return dyn.Evaluate(full, d, Contact::kNone).dydt.head<4>();
@@ -34,6 +38,10 @@ LinearModel LinearizeUprightForce(const PlantParams& params) {
 
 LinearModel LinearizeUprightVoltage(const PlantParams& params) {
   return LinearizeUpright(params, Drive::Kind::kTerminalVoltage);
+}
+
+LinearModel LinearizeUprightDuty(const PlantParams& params) {
+  return LinearizeUpright(params, Drive::Kind::kBridgeDriven);
 }
 
 }  // namespace plant

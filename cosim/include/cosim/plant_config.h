@@ -21,6 +21,8 @@ namespace cosim {
 plant::PlantParams MakePlantParams(const std::string& preset, const std::map<std::string, double>& overrides);
 // Sets one plant parameter by name; throws std::invalid_argument if unknown.
 void SetPlantParameter(plant::PlantParams& params, const std::string& name, double value);
+// Reads one by the same name (cosim describe, the preset/rig-file comparison).
+double PlantParameter(const plant::PlantParams& params, const std::string& name);
 
 // The sensors' settings a scenario can change, with the engine's own knobs.
 struct SensorParams {
@@ -35,6 +37,7 @@ struct SensorParams {
 };
 SensorParams MakeSensorParams(const std::map<std::string, double>& overrides);
 void SetSensorParameter(SensorParams& params, const std::string& name, double value);
+double SensorParameter(const SensorParams& params, const std::string& name);
 
 // Every name the two maps accept (for the loader's validation and messages).
 std::vector<std::string> PlantParameterNames();

@@ -220,11 +220,18 @@ struct Scenario {
 
   Wiring wiring;
   std::string plant_preset = "table1";  // "table1", "rig", "fig12_heavy" (plant_config.h)
+  // `plant: {file: ...}` (cosim/rig_file.h): its values are in plant_overrides
+  // and sensor_overrides below the scenario's own, over plant_preset "table1"
+  // for the few a rig file may leave out. Empty without one.
+  std::filesystem::path plant_file;
   // Names as cosim/plant_config.h takes them, values in the unit the name
   // ends with: "cart_pendulum.pole_mass_kg", "friction.cart_coulomb_n", ...
   std::map<std::string, double> plant_overrides;
   // "encoder.edge_jitter_s", "sonar.jitter_sigma_s", ...
   std::map<std::string, double> sensor_overrides;
+  // The file each of those entries was read from (the rig file or this
+  // scenario), by "plant.<name>" / "sensors.<name>": `cosim describe`'s sources.
+  std::map<std::string, std::filesystem::path> override_files;
   InitialState initial;
 
   double duration_s = 10.0;

@@ -12,6 +12,7 @@
 #include "cosim/elf_symbols.h"
 #include "cosim/firmware_image.h"
 #include "cosim/mega_pins.h"
+#include "cosim/rig_file.h"
 #include "cosim/utf8.h"
 #include "cosim/scenario_parameters.h"
 #include "loader_sections.h"
@@ -134,33 +135,56 @@ void ReadWiring(const YamlContext& ctx, const YAML::Node& node, Wiring& wiring) 
   }
 }
 
-void ReadOverrides(const YamlContext& ctx, const MapReader& map, std::span<const ParameterSpec> table,
-                   std::string_view stored_prefix, std::map<std::string, double>& out) {
-  for (const ParameterSpec& p : table) {
-    if (!map.Has(p.yaml_name)) continue;
-    out[std::string(stored_prefix) + std::string(p.stored_name)] =
-        detail::ReadParameterValue(ctx, map.Get(p.yaml_name), map.Field(p.yaml_name), p.dimension, p.min, p.max,
-                                   p.min_exclusive, p.integer, p.store_scale);
+// Entries of `values` -> `out`, each noted as read from `file`.
+void Merge(const std::map<std::string, double>& values, std::string_view source_prefix,
+           const std::filesystem::path& file, std::map<std::string, double>& out, Scenario& s) {
+  for (const auto& [name, value] : values) {
+    out[name] = value;
+    s.override_files[std::string(source_prefix) + name] = file;
   }
 }
 
-void ReadPlant(const YamlContext& ctx, const YAML::Node& node, Scenario& s) {
-  std::vector<std::string_view> keys{"preset"};
+RigFile ReadRigFileField(const YamlContext& ctx, const YAML::Node& node, const std::filesystem::path& scenario_file) {
+  const std::string written = detail::ReadString(ctx, node, "plant.file");
+  std::filesystem::path path = written;
+  if (path.is_relative()) path = scenario_file.parent_path() / path;
+  path = path.lexically_normal();
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(path, ec)) {
+    ctx.Fail(node, "expected an existing rig file relative to the scenario for `plant.file`, got " +
+                       Backticked(written) + " (no file " + path.string() + ")");
+  }
+  return LoadRigFile(path);  // its own errors name its own lines
+}
+
+void ReadPlant(const YamlContext& ctx, const YAML::Node& node, const std::filesystem::path& file, Scenario& s) {
+  std::vector<std::string_view> keys{"preset", "file"};
   for (const ParameterSpec& p : PlantParameters()) keys.push_back(p.yaml_name);
   const MapReader map(ctx, node, "plant", keys);
+  if (map.Has("preset") && map.Has("file")) {
+    ctx.Fail(map.KeyMark("file"), "expected one of `plant.preset` and `plant.file`, got both");
+  }
   if (map.Has("preset")) {
     s.plant_preset = detail::ReadChoice(ctx, map.Get("preset"), "plant.preset", {"table1", "rig", "fig12_heavy"});
   }
-  ReadOverrides(ctx, map, PlantParameters(), "", s.plant_overrides);
+  if (map.Has("file")) {
+    const RigFile rig = ReadRigFileField(ctx, map.Get("file"), file);
+    s.plant_file = rig.path;
+    Merge(rig.plant, "plant.", rig.path, s.plant_overrides, s);
+    Merge(rig.sensors, "sensors.", rig.path, s.sensor_overrides, s);
+  }
+  std::map<std::string, double> own;
+  detail::ReadParameters(ctx, map, PlantParameters(), "", own);
+  Merge(own, "plant.", file, s.plant_overrides, s);
   const auto min = s.plant_overrides.find("track.min_cart_pos_m");
   const auto max = s.plant_overrides.find("track.max_cart_pos_m");
   if (min != s.plant_overrides.end() && max != s.plant_overrides.end() && !(min->second < max->second)) {
-    ctx.Expected(map.Get("track_max"), "a `plant.track_max` beyond `plant.track_min` (" +
-                                           FormatSi(min->second, Dimension::kLength) + ")");
+    ctx.Expected(map.Has("track_max") ? map.Get("track_max") : map.Get("track_min"),
+                 "a `plant.track_max` beyond `plant.track_min` (" + FormatSi(min->second, Dimension::kLength) + ")");
   }
 }
 
-void ReadSensors(const YamlContext& ctx, const YAML::Node& node, Scenario& s) {
+void ReadSensors(const YamlContext& ctx, const YAML::Node& node, const std::filesystem::path& file, Scenario& s) {
   const MapReader map(ctx, node, "sensors", {"encoder", "sonar", "hand"});
   struct Section {
     std::string_view key;
@@ -172,7 +196,9 @@ void ReadSensors(const YamlContext& ctx, const YAML::Node& node, Scenario& s) {
     std::vector<std::string_view> keys;
     for (const ParameterSpec& p : section.table) keys.push_back(p.yaml_name);
     const MapReader sub(ctx, map.Get(section.key), map.Field(section.key), keys);
-    ReadOverrides(ctx, sub, section.table, "", s.sensor_overrides);
+    std::map<std::string, double> own;
+    detail::ReadParameters(ctx, sub, section.table, "", own);
+    Merge(own, "sensors.", file, s.sensor_overrides, s);
   }
 }
 
@@ -479,8 +505,8 @@ Scenario ReadScenario(const YAML::Node& root, const std::filesystem::path& file,
   }
 
   if (top.Has("wiring")) ReadWiring(ctx, top.Get("wiring"), s.wiring);
-  if (top.Has("plant")) ReadPlant(ctx, top.Get("plant"), s);
-  if (top.Has("sensors")) ReadSensors(ctx, top.Get("sensors"), s);
+  if (top.Has("plant")) ReadPlant(ctx, top.Get("plant"), file, s);
+  if (top.Has("sensors")) ReadSensors(ctx, top.Get("sensors"), file, s);
   if (top.Has("initial")) ReadInitial(ctx, top.Get("initial"), s.initial);
 
   if (top.Has("quantum")) {
@@ -549,9 +575,11 @@ Scenario LoadScenarioFromString(const std::string& yaml_text, const std::filesys
   return ReadScenario(Parse(yaml_text, file), file, options);
 }
 
-Scenario LoadScenario(const std::filesystem::path& file, const LoadOptions& options) {
+namespace detail {
+
+std::string ReadCappedFile(const std::filesystem::path& file, std::string_view what) {
   std::ifstream in(file, std::ios::binary);
-  if (!in) throw ScenarioError(file.string(), 1, 1, "expected a readable scenario file, got none at this path");
+  if (!in) throw ScenarioError(file.string(), 1, 1, "expected a readable " + std::string(what) + ", got none at this path");
   // Read at most one byte past the cap: a FIFO or /dev/zero has no size to ask.
   std::string text(kMaxScenarioBytes + 1, '\0');
   in.read(text.data(), std::streamsize(text.size()));
@@ -561,7 +589,17 @@ Scenario LoadScenario(const std::filesystem::path& file, const LoadOptions& opti
     const std::uintmax_t size = std::filesystem::file_size(file, ec);
     throw TooLarge(file, ec ? std::string("more") : std::to_string(size) + " bytes");
   }
-  return LoadScenarioFromString(text, file, options);
+  return text;
+}
+
+YAML::Node ParseYamlFile(const std::filesystem::path& file, std::string_view what) {
+  return Parse(ReadCappedFile(file, what), file);
+}
+
+}  // namespace detail
+
+Scenario LoadScenario(const std::filesystem::path& file, const LoadOptions& options) {
+  return LoadScenarioFromString(detail::ReadCappedFile(file, "scenario file"), file, options);
 }
 
 }  // namespace cosim

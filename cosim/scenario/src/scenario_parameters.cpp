@@ -12,27 +12,51 @@ using D = Dimension;
 
 constexpr double kRadToDeg = 180.0 / 3.14159265358979323846;
 
-// stored_name: cosim/plant_config.cpp's field names (the engine sets them 1:1).
+// A physical parameter every rig file states.
+constexpr ParameterSpec Rig(ParameterSpec p) {
+  p.rig_required = true;
+  return p;
+}
+
+// stored_name: cosim/plant_config.cpp's field names (the engine sets them 1:1;
+// a test checks every one resolves there).
 constexpr std::array kPlant{
-    ParameterSpec{"cart_mass", "cart_pendulum.cart_mass_kg", D::kMass, 0.0, kInf, true},
-    ParameterSpec{"pole_mass", "cart_pendulum.pole_mass_kg", D::kMass, 0.0, kInf, true},
-    ParameterSpec{"pole_length", "cart_pendulum.pole_length_m", D::kLength, 0.0, kInf, true},
-    ParameterSpec{"pivot_to_com", "cart_pendulum.pivot_to_com_m", D::kLength, 0.0, kInf, true},
-    ParameterSpec{"pole_inertia", "cart_pendulum.pole_inertia_com_kg_m2", D::kInertia, 0.0, kInf, false},
-    ParameterSpec{"cart_viscous_friction", "friction.cart_viscous_n_s_per_m", D::kLinearDamping, 0.0, kInf, false},
-    ParameterSpec{"cart_coulomb_friction", "friction.cart_coulomb_n", D::kForce, 0.0, kInf, false},
-    ParameterSpec{"pivot_viscous_friction", "friction.pivot_viscous_n_m_s_per_rad", D::kRotaryDamping, 0.0, kInf,
-                  false},
-    ParameterSpec{"pivot_coulomb_friction", "friction.pivot_coulomb_n_m", D::kTorque, 0.0, kInf, false},
-    ParameterSpec{"track_min", "track.min_cart_pos_m", D::kLength, -kInf, kInf, false},
-    ParameterSpec{"track_max", "track.max_cart_pos_m", D::kLength, -kInf, kInf, false},
-    ParameterSpec{"track_restitution", "track.restitution", D::kDimensionless, 0.0, 1.0, false},
-    ParameterSpec{"supply_voltage", "bridge.supply_voltage_v", D::kVoltage, 0.0, 48.0, false},
-    ParameterSpec{"pulley_radius", "belt.pulley_radius_m", D::kLength, 0.0, kInf, true},
-    ParameterSpec{"gear_ratio", "motor.gear_ratio", D::kDimensionless, 0.0, kInf, true},
-    ParameterSpec{"motor_resistance", "motor.resistance_ohm", D::kResistance, 0.0, kInf, true},
+    Rig({"cart_mass", "cart_pendulum.cart_mass_kg", D::kMass, 0.0, kInf, true}),
+    Rig({"pole_mass", "cart_pendulum.pole_mass_kg", D::kMass, 0.0, kInf, true}),
+    Rig({"pole_length", "cart_pendulum.pole_length_m", D::kLength, 0.0, kInf, true}),
+    Rig({"pivot_to_com", "cart_pendulum.pivot_to_com_m", D::kLength, 0.0, kInf, true}),
+    Rig({"pole_inertia", "cart_pendulum.pole_inertia_com_kg_m2", D::kInertia, 0.0, kInf, false}),
+    ParameterSpec{"gravity", "cart_pendulum.gravity_m_per_s2", D::kAcceleration, 0.0, 100.0, false},
+    Rig({"cart_viscous_friction", "friction.cart_viscous_n_s_per_m", D::kLinearDamping, 0.0, kInf, false}),
+    Rig({"cart_coulomb_friction", "friction.cart_coulomb_n", D::kForce, 0.0, kInf, false}),
+    Rig({"pivot_viscous_friction", "friction.pivot_viscous_n_m_s_per_rad", D::kRotaryDamping, 0.0, kInf, false}),
+    Rig({"pivot_coulomb_friction", "friction.pivot_coulomb_n_m", D::kTorque, 0.0, kInf, false}),
+    // Widths of the smooth Coulomb step (plant/friction.h): numerical, not the rig's.
+    ParameterSpec{"cart_coulomb_speed", "friction.cart_coulomb_speed_m_per_s", D::kVelocity, 0.0, kInf, true},
+    ParameterSpec{"pivot_coulomb_rate", "friction.pivot_coulomb_rate_rad_per_s", D::kAngularVelocity, 0.0, kInf,
+                  true},
+    Rig({"track_min", "track.min_cart_pos_m", D::kLength, -kInf, kInf, false}),
+    Rig({"track_max", "track.max_cart_pos_m", D::kLength, -kInf, kInf, false}),
+    Rig({"track_restitution", "track.restitution", D::kDimensionless, 0.0, 1.0, false}),
+    ParameterSpec{"track_rest_speed", "track.rest_speed_m_per_s", D::kVelocity, 0.0, kInf, false},
+    Rig({"supply_voltage", "bridge.supply_voltage_v", D::kVoltage, 0.0, 48.0, true}),
+    Rig({"bridge_drop_knee", "bridge.drop_knee_v", D::kVoltage, 0.0, kInf, false}),
+    Rig({"bridge_drop_knee_current", "bridge.drop_knee_current_a", D::kCurrent, 0.0, kInf, true}),
+    Rig({"bridge_drop_resistance", "bridge.drop_resistance_ohm", D::kResistance, 0.0, kInf, false}),
+    Rig({"bridge_diode_forward", "bridge.diode_forward_v", D::kVoltage, 0.0, kInf, false}),
+    Rig({"pulley_radius", "belt.pulley_radius_m", D::kLength, 0.0, kInf, true}),
+    Rig({"gear_ratio", "motor.gear_ratio", D::kDimensionless, 0.0, kInf, true}),
+    Rig({"gear_efficiency", "motor.gear_efficiency", D::kDimensionless, 0.0, 1.0, true}),
+    Rig({"motor_resistance", "motor.resistance_ohm", D::kResistance, 0.0, kInf, true}),
+    Rig({"motor_inductance", "motor.inductance_h", D::kInductance, 0.0, kInf, false}),
+    Rig({"motor_torque_constant", "motor.torque_constant_n_m_per_a", D::kTorqueConstant, 0.0, kInf, true}),
+    Rig({"motor_viscous_friction", "motor.viscous_friction_n_m_s_per_rad", D::kRotaryDamping, 0.0, kInf, false}),
+    Rig({"rotor_inertia", "motor.rotor_inertia_kg_m2", D::kInertia, 0.0, kInf, false}),
     ParameterSpec{"ideal_force_limit", "ideal.max_force_n", D::kForce, 0.0, kInf, true},
-    ParameterSpec{"sonar_position", "sonar_mount.sonar_face_pos_m", D::kLength, -kInf, kInf, false},
+    Rig({"sonar_position", "sonar_mount.sonar_face_pos_m", D::kLength, -kInf, kInf, false}),
+    Rig({"cart_face_offset", "sonar_mount.cart_face_offset_m", D::kLength, -kInf, kInf, false}),
+    Rig({"hand_frequency", "hand.natural_frequency_hz", D::kFrequency, 0.0, kInf, true}),
+    Rig({"hand_damping", "hand.damping_ratio", D::kDimensionless, 0.0, kInf, false}),
 };
 
 constexpr std::array kEncoder{

@@ -64,6 +64,10 @@ constexpr std::array kUnits{
     Unit{"N m s/rad", Dimension::kRotaryDamping, 1.0, 0.0},
     Unit{"N s", Dimension::kImpulse, 1.0, 0.0},
     Unit{"%", Dimension::kPercent, 1.0, 0.0},
+    Unit{"m/s^2", Dimension::kAcceleration, 1.0, 0.0},
+    Unit{"N m/A", Dimension::kTorqueConstant, 1.0, 0.0},
+    Unit{"mN m/A", Dimension::kTorqueConstant, 1e-3, 0.0},
+    Unit{"V s/rad", Dimension::kTorqueConstant, 1.0, 0.0},
 };
 
 // Spellings that mean the same unit: "kg*m^2", "N·s", "µs", "°C", extra spaces.
@@ -146,6 +150,8 @@ std::string DimensionName(Dimension d) {
     case Dimension::kRotaryDamping: return "a rotary damping";
     case Dimension::kImpulse: return "an impulse";
     case Dimension::kPercent: return "a percentage";
+    case Dimension::kAcceleration: return "an acceleration";
+    case Dimension::kTorqueConstant: return "a torque constant";
   }
   return "a quantity";
 }

@@ -154,4 +154,14 @@ void RequireList(const YamlContext& ctx, const YAML::Node& node, std::string_vie
   if (!node.IsSequence()) ctx.Expected(node, "a list for " + Backticked(field));
 }
 
+void ReadParameters(const YamlContext& ctx, const MapReader& map, std::span<const ParameterSpec> table,
+                    std::string_view stored_prefix, std::map<std::string, double>& out) {
+  for (const ParameterSpec& p : table) {
+    if (!map.Has(p.yaml_name)) continue;
+    out[std::string(stored_prefix) + std::string(p.stored_name)] =
+        ReadParameterValue(ctx, map.Get(p.yaml_name), map.Field(p.yaml_name), p.dimension, p.min, p.max,
+                           p.min_exclusive, p.integer, p.store_scale);
+  }
+}
+
 }  // namespace cosim::detail

@@ -4,12 +4,16 @@
 #include <yaml-cpp/yaml.h>
 
 #include <cstdint>
+#include <filesystem>
 #include <initializer_list>
+#include <map>
+#include <span>
 #include <string>
 #include <string_view>
 #include <vector>
 
 #include "cosim/scenario_loader.h"
+#include "cosim/scenario_parameters.h"
 #include "cosim/units.h"
 
 namespace cosim::detail {
@@ -76,6 +80,13 @@ double ReadQuantity(const YamlContext& ctx, const YAML::Node& node, std::string_
 // whole if `integer`, then multiplied by store_scale.
 double ReadParameterValue(const YamlContext& ctx, const YAML::Node& node, std::string_view field, Dimension d,
                           double min, double max, bool min_exclusive, bool integer, double store_scale);
+// Every key of `table` present in `map` -> out[stored_prefix + stored_name], as stored.
+void ReadParameters(const YamlContext& ctx, const MapReader& map, std::span<const ParameterSpec> table,
+                    std::string_view stored_prefix, std::map<std::string, double>& out);
+// A YAML file of at most kMaxScenarioBytes of UTF-8 text, parsed; `what`
+// ("rig file") names it when it cannot be read (scenario_loader.cpp).
+std::string ReadCappedFile(const std::filesystem::path& file, std::string_view what);
+YAML::Node ParseYamlFile(const std::filesystem::path& file, std::string_view what);
 // A YAML list (sequence); "expected a list for `<field>`, got ...".
 void RequireList(const YamlContext& ctx, const YAML::Node& node, std::string_view field);
 

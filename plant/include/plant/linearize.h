@@ -25,6 +25,14 @@ LinearModel LinearizeUprightForce(const PlantParams& params);
 /// back-EMF damping is seen through the back-driven gearbox (1/eta).
 LinearModel LinearizeUprightVoltage(const PlantParams& params);
 
+/// Input: the bridge's signed duty [-1, 1] (+: forward at that duty, -: reverse),
+/// with the enable driven (a firmware's PWM): the supply and the bridge's
+/// voltage drop included, the drop taken at its slope at zero current
+/// (BridgeDropMaxSlope_ohm), where a balancing firmware works. Duty 0 is the
+/// bridge braking the motor, which is what the voltage model's 0 V is without
+/// the drop. Current quasi-static as above.
+LinearModel LinearizeUprightDuty(const PlantParams& params);
+
 /// The Jacobians of dy/dt = f(y, u) at (y0, u0) by central differences: the
 /// tool behind both of the above, for other operating points and inputs.
 template <class F>

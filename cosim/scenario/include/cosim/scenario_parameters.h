@@ -24,9 +24,15 @@ struct ParameterSpec {
   bool min_exclusive;  // true: value must be > min
   double store_scale = 1.0;
   bool integer = false;
+  // A physical property of the rig that a rig file (rig_file.h) must state;
+  // the rest (numerical regularisation, gravity, the ideal actuator) default.
+  bool rig_required = false;
 };
 
-std::span<const ParameterSpec> PlantParameters();    // section `plant`
+// Section `plant` of a scenario and of a rig file: every physical parameter
+// of cart, pole, friction, track, bridge, motor, gearbox, pulley, sonar mount
+// and hand, by the one name both use.
+std::span<const ParameterSpec> PlantParameters();
 std::span<const ParameterSpec> EncoderParameters();  // section `sensors.encoder`
 std::span<const ParameterSpec> SonarParameters();    // section `sensors.sonar`
 std::span<const ParameterSpec> HandParameters();     // section `sensors.hand`

@@ -32,6 +32,8 @@ enum class Dimension {
   kRotaryDamping,    // N m s/rad
   kImpulse,          // N s
   kPercent,          // %, kept in percent
+  kAcceleration,     // m/s^2
+  kTorqueConstant,   // N m/A (= V s/rad)
 };
 
 // "a length", "a time", ... for messages.
