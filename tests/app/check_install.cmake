@@ -8,11 +8,18 @@ execute_process(COMMAND ${CMAKE_COMMAND} --install "${BUILD_DIR}" --prefix "${PR
 if(NOT rc EQUAL 0)
   message(FATAL_ERROR "cmake --install exited ${rc}")
 endif()
-foreach(f bin/cosim share/pendulum-cosim/plot_run.py)
+foreach(f bin/cosim share/pendulum-cosim/plot_run.py share/pendulum-cosim/rigs/table1.yaml
+          share/pendulum-cosim/rigs/rig.yaml share/pendulum-cosim/rigs/fig12_heavy.yaml)
   if(NOT EXISTS "${PREFIX}/${f}")
     message(FATAL_ERROR "not installed: ${f}")
   endif()
 endforeach()
+# The installed rig files are what the installed cosim describes.
+execute_process(COMMAND "${PREFIX}/bin/cosim" describe "${PREFIX}/share/pendulum-cosim/rigs/rig.yaml"
+                RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+if(NOT rc EQUAL 0 OR NOT out MATCHES "effective_cart_mass +1\\.8009 kg")
+  message(FATAL_ERROR "cosim describe of the installed rig.yaml exited ${rc}:\n${out}${err}")
+endif()
 # A scenario of "another project": copied next to nothing of ours.
 file(MAKE_DIRECTORY "${PREFIX}/project")
 configure_file("${SCENARIO}" "${PREFIX}/project/scenario.yaml" COPYONLY)

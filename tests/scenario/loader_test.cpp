@@ -168,9 +168,14 @@ TEST_F(LoaderTest, InvalidYaml) {
 
 TEST_F(LoaderTest, UnknownKey) {
   EXPECT_EQ(ErrorOf(std::string(kHead) + "plant:\n  preset: table1\n  pole_mas: 1 kg\n"),
-            "s.yaml:6:3: expected one of the keys preset, cart_mass, pole_mass, pole_length, pivot_to_com, "
-            "pole_inertia, cart_viscous_friction, cart_coulomb_friction, pivot_viscous_friction, "
-            "pivot_coulomb_friction, track_min, track_max, track_restitution, supply_voltage, pulley_radius, gear_ratio, motor_resistance, ideal_force_limit, sonar_position in `plant`, got `pole_mas`");
+            "s.yaml:6:3: expected one of the keys preset, file, cart_mass, pole_mass, pole_length, pivot_to_com, "
+            "pole_inertia, gravity, cart_viscous_friction, cart_coulomb_friction, pivot_viscous_friction, "
+            "pivot_coulomb_friction, cart_coulomb_speed, pivot_coulomb_rate, track_min, track_max, "
+            "track_restitution, track_rest_speed, supply_voltage, bridge_drop_knee, bridge_drop_knee_current, "
+            "bridge_drop_resistance, bridge_diode_forward, pulley_radius, gear_ratio, gear_efficiency, "
+            "motor_resistance, motor_inductance, motor_torque_constant, motor_viscous_friction, rotor_inertia, "
+            "ideal_force_limit, sonar_position, cart_face_offset, hand_frequency, hand_damping in `plant`, "
+            "got `pole_mas`");
 }
 
 TEST_F(LoaderTest, UnknownTopLevelKey) {
@@ -277,10 +282,15 @@ TEST_F(LoaderTest, BadSteps) {
                               "got `(` (", 0), 0u) << regex_error;
   EXPECT_EQ(ErrorOf(std::string(kHead) + "steps:\n  - set: {parameter: plant.colour, value: 1}\n"),
             "s.yaml:5:22: expected a parameter name (plant.cart_mass, plant.pole_mass, plant.pole_length, "
-            "plant.pivot_to_com, plant.pole_inertia, plant.cart_viscous_friction, plant.cart_coulomb_friction, "
-            "plant.pivot_viscous_friction, plant.pivot_coulomb_friction, plant.track_min, plant.track_max, "
-            "plant.track_restitution, plant.supply_voltage, plant.pulley_radius, plant.gear_ratio, "
-            "plant.motor_resistance, plant.ideal_force_limit, plant.sonar_position, sensors.encoder.ppr, "
+            "plant.pivot_to_com, plant.pole_inertia, plant.gravity, plant.cart_viscous_friction, "
+            "plant.cart_coulomb_friction, plant.pivot_viscous_friction, plant.pivot_coulomb_friction, "
+            "plant.cart_coulomb_speed, plant.pivot_coulomb_rate, plant.track_min, plant.track_max, "
+            "plant.track_restitution, plant.track_rest_speed, plant.supply_voltage, plant.bridge_drop_knee, "
+            "plant.bridge_drop_knee_current, plant.bridge_drop_resistance, plant.bridge_diode_forward, "
+            "plant.pulley_radius, plant.gear_ratio, plant.gear_efficiency, plant.motor_resistance, "
+            "plant.motor_inductance, plant.motor_torque_constant, plant.motor_viscous_friction, "
+            "plant.rotor_inertia, plant.ideal_force_limit, plant.sonar_position, plant.cart_face_offset, "
+            "plant.hand_frequency, plant.hand_damping, sensors.encoder.ppr, "
             "sensors.encoder.jitter, sensors.encoder.phase_error, sensors.encoder.power_on_count, "
             "sensors.sonar.temperature, sensors.sonar.jitter, "
             "sensors.sonar.outlier_probability, sensors.sonar.dropout_probability, sensors.sonar.echo_cycle, "

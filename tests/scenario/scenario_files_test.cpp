@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <filesystem>
 
+#include "cosim/rig_file.h"
 #include "cosim/scenario_loader.h"
 #include "fixture_path.h"
 
@@ -40,6 +41,10 @@ TEST_P(ScenarioFileTest, Validates) {
   LoadOptions options;
   options.variables["COSIM_FIRMWARE_DIR"] = COSIM_FIRMWARE_BIN_DIR;
   try {
+    if (IsRigFile(GetParam())) {  // scenarios/rigs/: the presets as rig files
+      EXPECT_FALSE(LoadRigFile(GetParam()).name.empty());
+      return;
+    }
     const Scenario s = LoadScenario(GetParam(), options);
     EXPECT_FALSE(s.name.empty());
   } catch (const std::exception& e) {

@@ -1,8 +1,11 @@
 #include "cosim/rig_description.h"
 
 #include <Eigen/Eigenvalues>
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
+#include <map>
 #include <numbers>
 
 #include "cosim/scenario_parameters.h"
@@ -82,6 +85,18 @@ std::string JsonString(const std::string& raw) {
     }
   }
   return out + "\"";
+}
+
+// The shortest decimal that reads back as exactly v (rig files round-trip).
+std::string RoundTrip(double v) {
+  // At least the integer digits, so 10 is "10", not "1e+01".
+  const int integer_digits = std::abs(v) >= 1.0 ? int(std::floor(std::log10(std::abs(v)))) + 1 : 1;
+  for (int digits = std::min(integer_digits, 17); digits <= 17; ++digits) {
+    char buffer[40];
+    std::snprintf(buffer, sizeof buffer, "%.*g", digits, v);
+    if (std::strtod(buffer, nullptr) == v) return buffer;
+  }
+  return Number(v, "%.17g");
 }
 
 std::string JsonNumber(double v) { return std::isfinite(v) ? Number(v, "%.10g") : "null"; }
@@ -258,16 +273,20 @@ std::string DescriptionJson(const RigDescription& d) {
 
 std::string DescriptionRigFile(const RigDescription& d, const std::string& rig_name) {
   std::string y = "# A rig file (README.md, \"Rig files\"): every number in SI, written to round-trip.\n";
-  y += "rig: " + rig_name + "\ndescription: from " + d.subject + "\n";
+  y += "rig: " + JsonString(rig_name) + "\ndescription: " + JsonString("from " + d.subject) + "\n";
+  const std::map<std::string, std::string> headings{
+      {"plant", "cart, pole, friction, track, bridge, motor, gearbox, pulley, sonar mount, hand (every one required)"},
+      {"encoder", "optional: the pivot encoder"},
+      {"sonar", "optional: the HC-SR04 module"}};
   std::string section;
   for (const DescribedParameter& p : d.parameters) {
     const std::string this_section = p.name.substr(0, p.name.find('.'));
     if (this_section != section) {
       section = this_section;
-      y += section + ":\n";
+      y += section + ":  # " + headings.at(section) + "\n";
     }
     const std::string unit = SiUnit(p.dimension);
-    y += "  " + p.name.substr(p.name.find('.') + 1) + ": " + Number(p.value_si, "%.17g") +
+    y += "  " + p.name.substr(p.name.find('.') + 1) + ": " + RoundTrip(p.value_si) +
          (unit.empty() ? "" : " " + unit) + "\n";
   }
   return y;
