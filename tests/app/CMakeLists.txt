@@ -293,3 +293,36 @@ add_test(NAME cli.sonar_lockout_leaves_fast_pings_unanswered
                  "-DEXPECT_OUTPUT=sonar           16 echoes, 0 triggers ignored while busy, 84 sooner than its 60 ms echo cycle"
                  -DEXPECT_FILE=${_out}/fast_ping_lockout/fast_ping_lockout.json
                  "-DEXPECT_IN_FILE=84 pings got no echo (0 while ECHO was high, 84 inside the lockout)" -P ${_check})
+
+# Issue 16: rig files and `cosim describe`. A scenario on the shipped rig
+# file runs; describe names each value's source; a rig file's own error and
+# an unknown subject exit 2 with one line naming the file and the value.
+add_test(NAME cli.rig_file_scenario_runs
+         COMMAND ${CMAKE_COMMAND} -DCOSIM=$<TARGET_FILE:cosim> -DSCENARIO=${_data}/rig_file_scenario.yaml
+                 -DOUT=${_out}/rig_file_scenario -DEXPECT_RC=0
+                 -DEXPECT_FILE=${_out}/rig_file_scenario/rig_file_scenario.junit.xml -P ${_check})
+add_test(NAME cli.describe_rig_preset
+         COMMAND ${CMAKE_COMMAND} "-DCOMMAND=$<TARGET_FILE:cosim>\\;describe\\;rig" -DEXPECT_RC=0
+                 "-DEXPECT_OUTPUT=effective_cart_mass                1.8009 kg" -P ${_command})
+add_test(NAME cli.describe_names_each_source
+         COMMAND ${CMAKE_COMMAND} "-DCOMMAND=$<TARGET_FILE:cosim>\\;describe\\;${_data}/rig_file_scenario.yaml"
+                 -DEXPECT_RC=0
+                 "-DEXPECT_OUTPUT=plant.cart_mass                    0.8 kg                 override ${_data}/rig_file_scenario.yaml\n  plant.pole_mass                    0.0374 kg              file ${PROJECT_SOURCE_DIR}/scenarios/rigs/rig.yaml"
+                 -P ${_command})
+add_test(NAME cli.describe_json
+         COMMAND ${CMAKE_COMMAND} "-DCOMMAND=$<TARGET_FILE:cosim>\\;describe\\;fig12_heavy\\;--json" -DEXPECT_RC=0
+                 "-DEXPECT_OUTPUT=plant.pole_mass\", \"value\": 0.6, \"unit\": \"kg\", \"source\": \"preset fig12_heavy\"}" -P ${_command})
+add_test(NAME cli.describe_bad_rig_file_exits_2
+         COMMAND ${CMAKE_COMMAND} "-DCOMMAND=$<TARGET_FILE:cosim>\\;describe\\;${_data}/bad_rig_scenario.yaml"
+                 -DEXPECT_RC=2
+                 "-DEXPECT_OUTPUT=bad_rig.yaml:21:18: expected a length (m, cm, mm, um) for `plant.pulley_radius`, got a time `6.37 ms`"
+                 -P ${_command})
+add_test(NAME cli.run_bad_rig_file_exits_2
+         COMMAND ${CMAKE_COMMAND} -DCOSIM=$<TARGET_FILE:cosim> -DSCENARIO=${_data}/bad_rig_scenario.yaml
+                 -DOUT=${_out}/bad_rig_scenario -DEXPECT_RC=2
+                 "-DEXPECT_OUTPUT=bad_rig.yaml:21:18: expected a length (m, cm, mm, um) for `plant.pulley_radius`"
+                 -DEXPECT_NO_FILE=${_out}/bad_rig_scenario/bad_rig_scenario.junit.xml -P ${_check})
+add_test(NAME cli.describe_unknown_subject_exits_2
+         COMMAND ${CMAKE_COMMAND} "-DCOMMAND=$<TARGET_FILE:cosim>\\;describe\\;no_such_rig" -DEXPECT_RC=2
+                 "-DEXPECT_OUTPUT=describe: expected a preset (table1, rig, fig12_heavy), a rig file or a scenario file, got `no_such_rig` (no such file)"
+                 -P ${_command})
