@@ -53,8 +53,8 @@ Encoder::Encoder(const EncoderParams& params, Rng rng) : params_(params), rng_(r
 double Encoder::Position(double theta_rad) const { return (theta_rad - params_.zero_angle_rad) * counts_per_rad_; }
 
 double Encoder::Boundary(std::int32_t k) const {
-  // Between k-1 and k the A line toggles for odd k, the B line for even k.
-  return double(k) - 0.5 + (Mod4(k) % 2 == 0 ? b_shift_counts_ : 0.0);
+  // Between k-1 and k the B line toggles for odd k, the A line for even k.
+  return double(k) - 0.5 + (Mod4(k) % 2 == 1 ? b_shift_counts_ : 0.0);
 }
 
 std::int32_t Encoder::CountAtPosition(double p) const {
@@ -68,8 +68,8 @@ std::int32_t Encoder::Count(double theta_rad) const { return CountAtPosition(Pos
 
 void Encoder::QuadratureLevels(std::int32_t count, bool& a, bool& b) {
   const std::int32_t phase = Mod4(count);
-  a = phase == 1 || phase == 2;
-  b = phase == 2 || phase == 3;
+  a = phase == 2 || phase == 3;
+  b = phase == 1 || phase == 2;
 }
 
 void Encoder::LineLevels(std::int32_t count, bool& a, bool& b) const {

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include "cosim/input_pins.h"
+#include "plant/encoder.h"
 #include "engine_test_util.h"
 #include "fixture_path.h"
 
@@ -34,6 +35,16 @@ TEST(QuadratureEncoder, PhaseSequenceHasBLeadingAWhenCountingUp) {
   for (int c = -10; c < 10; ++c) {
     const int changed = QuadraturePhase(c) ^ QuadraturePhase(c + 1);
     EXPECT_TRUE(changed == 1 || changed == 2) << c;
+  }
+}
+
+// The plant's own lines (its dark slot and B phase error act on them) are
+// the pins' lines: one convention (README.md, "Conventions").
+TEST(QuadratureEncoder, PinsShowThePlantEncodersLines) {
+  for (int c = -10; c < 10; ++c) {
+    bool a = false, b = false;
+    plant::Encoder::QuadratureLevels(c, a, b);
+    EXPECT_EQ(QuadraturePhase(c), (a ? 1 : 0) | (b ? 2 : 0)) << c;
   }
 }
 

@@ -42,9 +42,9 @@ TEST(Encoder, PaperConventionHangingIsMinus1200UprightIsZero) {
   EXPECT_EQ(enc.Count(0.4 * kRadPerCount), 0);  // rest positions sit mid-count
 }
 
-TEST(Encoder, QuadratureIsGrayCodedWithALeadingBCountingUp) {
+TEST(Encoder, QuadratureIsGrayCodedWithBLeadingACountingUp) {
   bool a = false, b = false;
-  const bool expected[4][2] = {{false, false}, {true, false}, {true, true}, {false, true}};
+  const bool expected[4][2] = {{false, false}, {false, true}, {true, true}, {true, false}};
   for (int c = -8; c < 8; ++c) {
     plant::Encoder::QuadratureLevels(c, a, b);
     const int phase = ((c % 4) + 4) % 4;
@@ -171,7 +171,7 @@ TEST(Encoder, PhaseErrorShiftsTheBEdges) {
   const double count_time = kQuantum_s / 8.0;
   for (std::size_t i = 0; i + 1 < edges.size; ++i) {
     const double gap = edges.edges[i + 1].t_s - edges.edges[i].t_s;
-    const bool a_then_b = edges.edges[i].count % 2 != 0;  // odd counts are A edges
+    const bool a_then_b = edges.edges[i].count % 2 == 0;  // even counts are A edges, odd ones B
     EXPECT_NEAR(gap / count_time, a_then_b ? 4.0 / 3.0 : 2.0 / 3.0, 1e-9);
   }
 }

@@ -7,7 +7,8 @@
 // 2400 / (2 pi), B(k) = k - 1/2 (+ the B-channel phase error on B's edges):
 // upright = 0 and hanging (-pi) = -1200 sit in the middle of their counts, so a
 // pendulum at rest there does not chatter. Quadrature: count k mod 4 = 0, 1, 2, 3
-// <-> (A, B) = (0,0), (1,0), (1,1), (0,1); counting up (anticlockwise) A leads B.
+// <-> (A, B) = (0,0), (0,1), (1,1), (1,0); counting up (anticlockwise) B leads A,
+// as on the MCU's pins (cosim/quadrature_encoder.h; README.md, "Conventions").
 #include <array>
 #include <cstddef>
 #include <cstdint>
