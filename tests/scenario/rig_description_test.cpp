@@ -202,5 +202,12 @@ TEST(RigDescription, AFileDescribesWhereEachValueCameFrom) {
   ExpectNear(d.derived.effective_cart_mass_kg, 0.8 + d.derived.reflected_rotor_mass_kg, 1e-12, "own cart");
 }
 
+TEST(RigDescription, JsonEscapesWhatAPathMayHold) {
+  RigFile rig;
+  rig.path = "my \"rig\"\x1b.yaml";
+  const std::string json = DescriptionJson(DescribeRigFile(rig));
+  EXPECT_NE(json.find("\"subject\": \"rig file my \\\"rig\\\"\\u001b.yaml\""), std::string::npos) << json.substr(0, 80);
+}
+
 }  // namespace
 }  // namespace cosim

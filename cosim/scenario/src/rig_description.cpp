@@ -79,7 +79,9 @@ std::string JsonString(const std::string& raw) {
       out += '\\';
       out += c;
     } else if (static_cast<unsigned char>(c) < 0x20) {
-      out += Number(double(c), "\\u%04.0f");
+      char buffer[8];
+      std::snprintf(buffer, sizeof buffer, "\\u%04x", unsigned(c));
+      out += buffer;
     } else {
       out += c;
     }
