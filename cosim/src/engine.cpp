@@ -14,6 +14,7 @@
 #include "cosim/refused_access.h"
 #include "cosim/serial_log.h"
 #include "cosim/vcd_writer.h"
+#include "cosim/wiring_usage.h"
 #include "plant/drivetrain.h"
 #include "plant/l298n.h"
 #include "plant/sonar_mount.h"
@@ -130,6 +131,7 @@ Engine::Engine(const Scenario& scenario, EngineOptions options)
   motor_ = std::make_unique<MotorDriver>(
       *avr_, MotorDriverConfig{w.motor_ena, w.motor_in1, w.motor_in2, w.ena_connected, w.ena_jumpered}, quantum_);
   motor_->Listen(&Engine::OnBridgeChange, this);
+  wiring_usage_ = std::make_unique<WiringUsage>(*avr_, w);
   serial_ = std::make_unique<SerialPort>(*avr_);
 
   FaultMonitorConfig monitor;
@@ -210,9 +212,12 @@ RunResult Engine::Run() {
   ran_ = true;
   avr_t* avr = avr_->raw();
 
-  encoder_->Attach();
-  sonar_->Attach();
-  motor_->Attach();
+  if (scenario_.wiring.rig_attached) {  // `wiring: none`: the MCU alone, the plant coasts
+    encoder_->Attach();
+    sonar_->Attach();
+    motor_->Attach();
+  }
+  wiring_usage_->Attach();
   serial_->Attach();
   for (EngineHook* hook : hooks_) hook->OnAttach(*this);
   OpenRecording();
@@ -285,6 +290,7 @@ RunResult Engine::Run() {
       }
     }
     if (options_.realtime) Pace(step_start_, wall_s);
+    wiring_usage_->Poll();
     for (EngineHook* hook : hooks_) hook->OnYield(*this, step_start_);
     if (options_.on_progress && wall_s - last_progress_s >= 1.0) {
       last_progress_s = wall_s;
@@ -325,6 +331,8 @@ RunResult Engine::Run() {
   if (const auto shortest = sonar_->shortest_trigger_interval()) {
     result_.sonar_shortest_trigger_interval_s = ToSeconds(*shortest, f_cpu_hz_);
   }
+  wiring_usage_->Poll();
+  result_.wiring_warnings = wiring_usage_->Warnings();
   for (EngineHook* hook : hooks_) hook->OnFinish(*this, result_);
   FinishRecording(result_);
   return std::move(result_);
@@ -490,6 +498,7 @@ void Engine::Plan(Cycles now) {
 }
 
 void Engine::QueueEncoderEdges(Cycles step_start) {
+  if (!scenario_.wiring.rig_attached) return;
   encoder_model_->CountChangesInStep(plant_->last_step(), edges_);
   for (const plant::EncoderEdge& e : edges_) {
     const Cycles when = step_start + Cycles{SecondsToCycles(e.t_s, f_cpu_hz_)};

@@ -74,6 +74,7 @@ void QuadratureEncoder::StepTo(std::int64_t count, Cycles when) noexcept {
 }
 
 void QuadratureEncoder::DrivePins() noexcept {
+  if (!a_.valid()) return;  // not attached (`wiring: none`): no pins to drive
   const std::uint8_t phase = QuadraturePhase(count_);
   const bool a = a_stuck_ ? a_stuck_level_ : (phase & 1u) != 0;
   const bool b = b_stuck_ ? b_stuck_level_ : (phase & 2u) != 0;

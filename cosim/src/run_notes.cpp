@@ -22,6 +22,7 @@ std::optional<std::string> SonarCycleNote(const RunResult& run) {
 std::vector<std::string> RunNotes(const RunResult& run) {
   std::vector<std::string> notes = run.step_notes;
   if (auto sonar = SonarCycleNote(run)) notes.push_back(std::move(*sonar));
+  notes.insert(notes.end(), run.wiring_warnings.begin(), run.wiring_warnings.end());
   return notes;
 }
 

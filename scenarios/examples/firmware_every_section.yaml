@@ -7,7 +7,8 @@ description: the paper's firmware, caught by hand, commanded over serial, distur
 # ELF or Intel HEX, relative to this file; ${COSIM_FIRMWARE_DIR} is set by
 # `cosim run` (the build's firmware/, or an installed cosim's copy).
 firmware: ${COSIM_FIRMWARE_DIR}/pendulum/pendulum_firmware.elf
-# Arduino Mega pin numbers (0-53, A0-A15); these are the defaults.
+# Arduino Mega pin numbers (0-53, A0-A15), every signal named (these are the
+# paper firmware's pins, also `wiring: default`; `wiring: none` attaches no rig).
 wiring:
   encoder_a: 2
   encoder_b: 3

@@ -3,7 +3,7 @@
 name: release_and_step                  # shown in reports
 description: the paper's firmware, caught by hand, then a 1 N push
 firmware: ${COSIM_FIRMWARE_DIR}/pendulum/pendulum_firmware.elf   # ELF or HEX, relative to this file
-wiring: {encoder_a: 2, encoder_b: 3, motor_ena: 5, motor_in1: 22, motor_in2: 23, sonar_trig: 24, sonar_echo: 25}
+wiring: {encoder_a: 2, encoder_b: 3, motor_ena: 5, motor_in1: 22, motor_in2: 23, sonar_trig: 24, sonar_echo: 25}  # or: default | none
 plant: {preset: rig, cart_viscous_friction: 0.5 N s/m}   # presets: table1, rig, fig12_heavy
 sensors: {encoder: {ppr: 600}, sonar: {jitter: 10 us}, hand: {max_rate: 180 deg/s}}
 initial: {theta: 180 deg, cart_position: 0 cm}           # 0 deg = upright, 180 deg = hanging

@@ -5,7 +5,7 @@ name: ena_disconnected
 firmware: ${COSIM_FIRMWARE_DIR}/pendulum/pendulum_firmware.elf
 duration: 5 s
 plant: {preset: rig}
-wiring: {motor_ena: 6}
+wiring: {encoder_a: 2, encoder_b: 3, motor_ena: 6, motor_in1: 22, motor_in2: 23, sonar_trig: 24, sonar_echo: 25}
 initial: {theta: 180 deg}
 steps:
   - at: 0 s

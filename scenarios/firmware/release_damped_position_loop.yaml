@@ -6,6 +6,7 @@
 name: release_damped_position_loop
 description: Table III angle gains, position kd raised to 0.3 pulses s/cm by serial command
 firmware: ${COSIM_FIRMWARE_DIR}/pendulum/pendulum_firmware.elf
+wiring: default
 duration: 32 s
 seed: 1
 plant: {preset: rig}

@@ -9,6 +9,7 @@
 name: release_table3_gains
 description: Table III experimental gains, held at 3 deg then released at 2 s
 firmware: ${COSIM_FIRMWARE_DIR}/pendulum/pendulum_firmware.elf
+wiring: default
 duration: 12 s
 seed: 1
 plant: {preset: rig}

@@ -5,6 +5,7 @@
 name: release_when_motor_engages
 description: release on the firmware's first drive (IN1 high), Table III gains
 firmware: ${COSIM_FIRMWARE_DIR}/pendulum/pendulum_firmware.elf
+wiring: default
 duration: 6 s
 seed: 1
 plant: {preset: rig}

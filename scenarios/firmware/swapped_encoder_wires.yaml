@@ -5,7 +5,7 @@ name: swapped_encoder_wires
 firmware: ${COSIM_FIRMWARE_DIR}/pendulum/pendulum_firmware.elf
 duration: 5 s
 plant: {preset: rig}
-wiring: {encoder_a: 3, encoder_b: 2}
+wiring: {encoder_a: 3, encoder_b: 2, motor_ena: 5, motor_in1: 22, motor_in2: 23, sonar_trig: 24, sonar_echo: 25}
 initial: {theta: 180 deg}
 steps:
   - at: 0 s

@@ -24,6 +24,7 @@
 name: fig08_release
 description: firmware, held near upright with ~1 N pokes, released at 2 s (Fig. 8)
 firmware: ${COSIM_FIRMWARE_DIR}/pendulum/pendulum_firmware.elf
+wiring: default
 duration: 7 s
 seed: 1
 plant: {preset: rig}

@@ -19,6 +19,7 @@
 name: fig09_cart_7_to_10cm
 description: firmware, cart from 7 cm to 10 cm (from the sonar), released at 2 s (Fig. 9)
 firmware: ${COSIM_FIRMWARE_DIR}/pendulum/pendulum_firmware.elf
+wiring: default
 duration: 7 s
 seed: 1
 plant: {preset: rig}

@@ -7,6 +7,7 @@
 name: fig09_damped_position_loop
 description: firmware, cart 7 cm -> 10 cm with position kd 0.3 pulses s/cm set over serial
 firmware: ${COSIM_FIRMWARE_DIR}/pendulum/pendulum_firmware.elf
+wiring: default
 duration: 20 s
 seed: 1
 plant: {preset: rig}

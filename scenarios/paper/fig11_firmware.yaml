@@ -10,6 +10,7 @@
 name: fig11_firmware
 description: firmware, light pendulum, 1 N at the tip 6-7 s (Fig. 11 with the firmware)
 firmware: ${COSIM_FIRMWARE_DIR}/pendulum/pendulum_firmware.elf
+wiring: default
 duration: 8 s
 seed: 1
 plant: {preset: rig}

@@ -14,6 +14,7 @@
 name: fig12_firmware
 description: firmware, heavy pendulum, 1 N at the tip 6-7 s (Fig. 12 with the firmware)
 firmware: ${COSIM_FIRMWARE_DIR}/pendulum/pendulum_firmware.elf
+wiring: default
 duration: 8 s
 seed: 1
 plant: {preset: fig12_heavy}

@@ -48,6 +48,21 @@ add_test(NAME cli.invalid_input_exits_2
                  "-DEXPECT_OUTPUT=bad_unit.yaml:6:11: expected a time (s, ms, us, ns, min) for `duration`, got a length `10 cm`"
                  -DEXPECT_NO_FILE=${_out}/bad_unit/bad_unit.junit.xml -P ${_check})
 
+# Wiring: a firmware scenario must say where its rig is wired (exit 2 names
+# what is missing); a wired output the firmware never drives is a warning in
+# the summary and the JSON notes, and the run still passes.
+add_test(NAME cli.wiring_missing_exits_2
+         COMMAND ${CMAKE_COMMAND} -DCOSIM=$<TARGET_FILE:cosim> -DSCENARIO=${_data}/wiring_missing.yaml
+                 -DOUT=${_out}/wiring_missing -DEXPECT_RC=2
+                 "-DEXPECT_OUTPUT=wiring_missing.yaml:2:1: expected a `wiring` section naming the pin of every rig signal (encoder_a, encoder_b, motor_ena, motor_in1, motor_in2, sonar_trig, sonar_echo), or `wiring: default`"
+                 -DEXPECT_NO_FILE=${_out}/wiring_missing/wiring_missing.junit.xml -P ${_check})
+add_test(NAME cli.wiring_warning_in_summary_and_json
+         COMMAND ${CMAKE_COMMAND} -DCOSIM=$<TARGET_FILE:cosim> -DSCENARIO=${_data}/one_way_drive.yaml
+                 -DOUT=${_out}/one_way_drive -DEXPECT_RC=0
+                 "-DEXPECT_OUTPUT=note            wiring: motor_in2 (pin 23, PA1) is never driven: the firmware never set DDRA bit 1"
+                 -DEXPECT_FILE=${_out}/one_way_drive/one_way_drive.json
+                 "-DEXPECT_IN_FILE=\"notes\": [\"wiring: motor_in2 (pin 23, PA1) is never driven" -P ${_check})
+
 # A firmware that crashes: exit 3, with the JUnit error testcase.
 add_test(NAME cli.crashing_firmware_exits_3
          COMMAND ${CMAKE_COMMAND} -DCOSIM=$<TARGET_FILE:cosim> -DSCENARIO=${_data}/crashing_firmware.yaml

@@ -51,8 +51,10 @@ struct TestDir {
 fs::path WriteScenario(const fs::path& dir, const std::string& name, const fs::path& firmware,
                        const std::string& duration, const std::string& rest = "") {
   const fs::path path = dir / (name + ".yaml");
+  // The paper firmware's pins unless `rest` names its own wiring.
+  const bool wired = rest.find("wiring:") != std::string::npos;
   std::ofstream(path) << "name: " << name << "\nfirmware: " << firmware.string() << "\nduration: " << duration
-                      << "\n" << rest;
+                      << "\n" << (wired ? "" : "wiring: default\n") << rest;
   return path;
 }
 
@@ -166,7 +168,7 @@ TEST(CosimRunProfile, ASpinBeyondTheDecodersLimitReportsTheFirstLostEdge) {
   // up, so its wires go to the other pins; it starts from 0. A 70 N push
   // at the tip swings the pendulum round at up to ~65 000 edges/s.
   const fs::path scenario = WriteScenario(dir, "spin", FixtureElf("profile_encoder"), "0.3 s",
-                                          "wiring: {encoder_a: 3, encoder_b: 2}\n"
+                                          "wiring: {encoder_a: 3, encoder_b: 2, motor_ena: 5, motor_in1: 22, motor_in2: 23, sonar_trig: 24, sonar_echo: 25}\n"
                                           "sensors: {encoder: {power_on_count: 0}}\n"
                                           "initial: {theta: 180 deg}\n"
                                           "steps:\n"

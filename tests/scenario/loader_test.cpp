@@ -29,9 +29,18 @@ class LoaderTest : public ::testing::Test {
   }
   void TearDown() override { fs::remove_all(dir_); }
 
+  // The tests here are about the other sections: a firmware scenario naming
+  // no wiring gets `wiring: default` appended (after the text, so the lines
+  // in its messages stay). wiring_test.cpp tests the wiring itself.
   fs::path Write(const std::string& text) {
+    std::string full = text;
+    const bool firmware = full.find("firmware:") != std::string::npos && full.find("controller: model") == std::string::npos;
+    if (firmware && full.find("wiring:") == std::string::npos) {
+      if (!full.empty() && full.back() != '\n') full += '\n';
+      full += "wiring: default\n";
+    }
     const fs::path file = dir_ / "s.yaml";
-    std::ofstream(file) << text;
+    std::ofstream(file) << full;
     return file;
   }
   Scenario Load(const std::string& text) { return LoadScenario(Write(text)); }
@@ -72,7 +81,7 @@ TEST_F(LoaderTest, FullScenarioInSi) {
 description: everything at once
 quantum: 5 us
 seed: 42
-wiring: {encoder_a: 18, encoder_b: 19, motor_ena: 44, sonar_echo: A0, sonar_trig: A15}
+wiring: {encoder_a: 18, encoder_b: 19, motor_ena: 44, motor_in1: 22, motor_in2: 23, sonar_echo: A0, sonar_trig: A15}
 plant: {preset: fig12_heavy, cart_viscous_friction: 0.5 N s/m, track_max: 80 cm}
 sensors: {sonar: {temperature: 25 degC, jitter: 20 us}, encoder: {ppr: 600}}
 initial: {theta: 3 deg, cart_position: 7 cm}
@@ -259,8 +268,10 @@ TEST_F(LoaderTest, BadPins) {
   EXPECT_EQ(ErrorOf(std::string(kHead) + "wiring: {motor_in1: 1}\n"),
             "s.yaml:4:21: expected a pin other than 0 and 1 (UART0 RX/TX, the serial port) for `wiring.motor_in1`, "
             "got `1`");
-  EXPECT_EQ(ErrorOf(std::string(kHead) + "wiring: {sonar_trig: 3}\n"),
-            "s.yaml:4:22: expected a pin no other signal uses for `wiring.sonar_trig`, got pin 3 (also encoder_b)");
+  EXPECT_EQ(ErrorOf(std::string(kHead) +
+                    "wiring: {encoder_a: 2, encoder_b: 3, motor_ena: 5, motor_in1: 22, motor_in2: 23, sonar_trig: 3, "
+                    "sonar_echo: 25}\n"),
+            "s.yaml:4:94: expected a pin no other signal uses for `wiring.sonar_trig`, got pin 3 (also encoder_b)");
 }
 
 TEST_F(LoaderTest, BadSteps) {

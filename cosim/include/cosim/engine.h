@@ -66,6 +66,7 @@ class CsvRecorder;
 class SerialLogWriter;
 class VcdWriter;
 class PinProbe;
+class WiringUsage;
 class Engine;
 
 struct Progress {
@@ -224,6 +225,7 @@ class Engine final : private StepTarget, private SonarEchoSource {
   std::unique_ptr<QuadratureEncoder> encoder_;
   std::unique_ptr<Hcsr04> sonar_;
   std::unique_ptr<MotorDriver> motor_;
+  std::unique_ptr<WiringUsage> wiring_usage_;
   std::unique_ptr<SerialPort> serial_;
   std::unique_ptr<FaultMonitor> monitor_;
   std::unique_ptr<StepSequencer> sequencer_;

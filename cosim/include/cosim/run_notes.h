@@ -2,7 +2,8 @@
 // The notes a run ends with, for the printed summary and the JSON report:
 // the scenario steps' notes (a wait that timed out, ...), then what the run
 // saw the firmware do that a rig would not have taken as asked (a sonar
-// pinged faster than its echo cycle).
+// pinged faster than its echo cycle), then the wiring warnings (a wired
+// output the firmware never drove, ...).
 #include <optional>
 #include <string>
 #include <vector>

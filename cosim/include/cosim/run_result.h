@@ -117,6 +117,8 @@ struct RunResult {
 
   // Scenario steps: wait steps that timed out (by source line) and the like.
   std::vector<std::string> step_notes;
+  // Rig signals the firmware did not use as wired (wiring_usage.h): warnings only.
+  std::vector<std::string> wiring_warnings;
   std::vector<std::string> emulator_messages;  // simavr warnings/errors seen
 
   // Recorded data, kept in memory only if asked (EngineOptions::keep_samples:

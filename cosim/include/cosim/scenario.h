@@ -26,7 +26,9 @@ struct PinRef {
   int arduino_pin = 2;
 };
 
-// Which pin carries which signal. Defaults are the paper firmware's.
+// Which pin carries which signal. Defaults are the paper firmware's. A YAML
+// scenario must say which it wants (`wiring:` names every signal, or is
+// `default` or `none`); a Scenario built in C++ starts from the defaults.
 struct Wiring {
   PinRef encoder_a{'E', 4, 2};
   PinRef encoder_b{'E', 5, 3};
@@ -41,6 +43,9 @@ struct Wiring {
   // `motor_ena: high`: the module's ENA jumper ties ENA high; the firmware
   // sets speed and direction with IN1/IN2 alone (motor_ena is unused).
   bool ena_jumpered = false;
+  // false (`wiring: none`): no encoder, sonar or motor driver is attached;
+  // the MCU runs alone and the plant coasts (MCU-only tests).
+  bool rig_attached = true;
 };
 
 // Where a disturbance force acts.

@@ -84,7 +84,27 @@ std::filesystem::path ReadFirmware(const YamlContext& ctx, const YAML::Node& nod
   return path;
 }
 
+constexpr std::string_view kWiringSignals[] = {"encoder_a", "encoder_b", "motor_ena", "motor_in1",
+                                               "motor_in2", "sonar_trig", "sonar_echo"};
+
+std::string JoinedSignals(const std::vector<std::string_view>& names) {
+  std::string out;
+  for (std::size_t i = 0; i < names.size(); ++i) out += (i == 0 ? "" : ", ") + std::string(names[i]);
+  return out;
+}
+
+// Every firmware scenario says where its rig is wired: a firmware with other
+// pins must not run silently against the paper's.
 void ReadWiring(const YamlContext& ctx, const YAML::Node& node, Wiring& wiring) {
+  if (node.IsScalar() && (node.Scalar() == "default" || node.Scalar() == "none")) {
+    wiring = Wiring{};
+    wiring.rig_attached = node.Scalar() == "default";
+    return;
+  }
+  if (!node.IsMap()) {
+    ctx.Expected(node, "a map naming the pin of every rig signal (" + JoinedSignals({std::begin(kWiringSignals), std::end(kWiringSignals)}) +
+                           "), `default` (the paper firmware's pins) or `none` (no rig parts) for `wiring`");
+  }
   const MapReader map(ctx, node, "wiring",
                       {"encoder_a", "encoder_b", "motor_ena", "motor_in1", "motor_in2", "sonar_trig",
                        "sonar_echo", "ena_connected"});
@@ -119,6 +139,15 @@ void ReadWiring(const YamlContext& ctx, const YAML::Node& node, Wiring& wiring) 
   if (map.Has("ena_connected")) wiring.ena_connected = detail::ReadBool(ctx, map.Get("ena_connected"), "wiring.ena_connected");
   if (wiring.ena_jumpered && map.Has("ena_connected")) {
     ctx.Fail(map.Get("ena_connected"), "expected no `ena_connected` with `motor_ena: high` (the jumper ties ENA high)");
+  }
+  std::vector<std::string_view> missing;
+  for (std::string_view signal : kWiringSignals) {
+    if (!map.Has(signal)) missing.push_back(signal);
+  }
+  if (!missing.empty()) {
+    ctx.Fail(node, "expected every rig signal in `wiring`, missing " + JoinedSignals(missing) +
+                       " (name each pin, `motor_ena: high` for the ENA jumper; or `wiring: default` for the paper "
+                       "firmware's pins)");
   }
   // Two signals on one pin cannot both be driven/observed.
   for (std::size_t i = 0; i < std::size(slots); ++i) {
@@ -478,7 +507,15 @@ Scenario ReadScenario(const YAML::Node& root, const std::filesystem::path& file,
     s.firmware = ReadFirmware(ctx, top.Require("firmware", "the ELF or HEX file, relative to this file"), file, options);
   }
 
-  if (top.Has("wiring")) ReadWiring(ctx, top.Get("wiring"), s.wiring);
+  if (s.controller == Scenario::Controller::kModel) {
+    if (top.Has("wiring")) ctx.Fail(top.KeyMark("wiring"), "expected no `wiring` with `controller: model` (it has no pins), got one");
+  } else if (top.Has("wiring")) {
+    ReadWiring(ctx, top.Get("wiring"), s.wiring);
+  } else {
+    ctx.Fail(root, "expected a `wiring` section naming the pin of every rig signal (" +
+                       JoinedSignals({std::begin(kWiringSignals), std::end(kWiringSignals)}) +
+                       "), or `wiring: default` (the paper firmware's pins) or `wiring: none` (no rig parts), got none");
+  }
   if (top.Has("plant")) ReadPlant(ctx, top.Get("plant"), s);
   if (top.Has("sensors")) ReadSensors(ctx, top.Get("sensors"), s);
   if (top.Has("initial")) ReadInitial(ctx, top.Get("initial"), s.initial);
@@ -504,6 +541,14 @@ Scenario ReadScenario(const YAML::Node& root, const std::filesystem::path& file,
   }
   if (top.Has("recording")) ReadRecording(ctx, top.Get("recording"), s.recording);
   if (top.Has("steps")) detail::ReadSteps(ctx, top.Get("steps"), facts, s.steps);
+  if (!s.wiring.rig_attached) {
+    const YAML::Node nodes = top.Get("steps");
+    for (std::size_t i = 0; i < s.steps.size() && i < nodes.size(); ++i) {
+      const auto* fault = std::get_if<FaultStep>(&s.steps[i].action);
+      if (fault == nullptr || fault->kind != FaultKind::kEncoderChannelStuck) continue;
+      ctx.Fail(nodes[i], "expected no encoder fault with `wiring: none` (no encoder is attached), got one");
+    }
+  }
   if (top.Has("expect")) detail::ReadExpectations(ctx, top.Get("expect"), facts, s.expectations);
   if (top.Has("sweep")) {
     s.sweep.emplace();

@@ -4,6 +4,7 @@
 # input (exit 2), never "the firmware crashed" (3).
 name: bad_firmware_sweep
 firmware: ${BAD_FIRMWARE}
+wiring: default
 duration: 0.2 s
 sweep:
   parameter: plant.cart_viscous_friction

@@ -4,7 +4,7 @@
 # inside it get no echo and the note counts them.
 name: fast_ping
 firmware: ${COSIM_FIRMWARE_DIR}/fixtures/fast_ping/fixture_fast_ping.elf
-wiring: {sonar_trig: 30, sonar_echo: 31}
+wiring: {encoder_a: 2, encoder_b: 3, motor_ena: 5, motor_in1: 22, motor_in2: 23, sonar_trig: 30, sonar_echo: 31}
 duration: 1 s
 expect:
   - {outcome: completed}

@@ -2,6 +2,7 @@
 # same as when the runs go one after another (no state shared between them).
 name: firmware_sweep
 firmware: ${COSIM_FIRMWARE_DIR}/pendulum/pendulum_firmware.elf
+wiring: default
 duration: 4 s
 plant: {preset: rig}
 initial: {theta: 180 deg}

@@ -2,6 +2,7 @@
 # SIGTERM must end the engine at its next yield with every file complete.
 name: interruptible_firmware_run
 firmware: ${COSIM_FIRMWARE_DIR}/pendulum/pendulum_firmware.elf
+wiring: default
 duration: 60 min
 plant: {preset: rig}
 initial: {theta: 180 deg}
