@@ -115,8 +115,6 @@ void WiringUsage::OnDdr(avr_irq_t* irq, std::uint32_t value, void* self) noexcep
       if (s.pin.port != p.name || (value & (1u << s.pin.bit)) == 0) continue;
       if (!s.ddr_ever_set) s.ddr_first_set_cycle = usage->avr_->cycle;
       s.ddr_ever_set = true;
-      // Already high (the pull-up was on): becoming an output is no level change.
-      if (s.pin_irq != nullptr && s.pin_irq->value != 0) s.driven_high = true;
     }
   }
 }
@@ -130,9 +128,9 @@ void WiringUsage::OnPinRead(avr_irq_t* irq, std::uint32_t, void* self) noexcept 
 void WiringUsage::OnOutputLevel(avr_irq_t* irq, std::uint32_t value, void* self) noexcept {
   auto* usage = static_cast<WiringUsage*>(self);
   for (Signal& s : usage->signals_) {
-    if (s.pin_irq != irq || value == 0) continue;
-    // High with the DDR bit clear is the pull-up, not the firmware driving.
-    if (usage->Ddr(s.pin.port) & (1u << s.pin.bit)) s.driven_high = true;
+    if (s.pin_irq != irq || value == 0 || s.pull_up_seen) continue;
+    // High with the DDR bit clear: a PORT write switched the pull-up.
+    if ((usage->Ddr(s.pin.port) & (1u << s.pin.bit)) == 0) s.pull_up_seen = true;
   }
 }
 
@@ -164,9 +162,9 @@ std::vector<std::string> WiringUsage::Warnings() const {
     const std::string ddr_bit = std::string("DDR") + s.pin.port + " bit " + std::to_string(s.pin.bit);
     if (!s.input) {
       if (!s.ddr_ever_set) {
-        out.push_back(label + " is never driven: the firmware never set " + ddr_bit + ", so the pin floated the whole run");
-      } else if (!s.driven_high) {
-        out.push_back(label + " is never driven high: the firmware made it an output but held it low the whole run");
+        out.push_back(label + " is never driven: the firmware never set " + ddr_bit +
+                      (s.pull_up_seen ? " (it only switched the pin's pull-up: no pinMode OUTPUT?)"
+                                      : ", so the pin floated the whole run"));
       }
       continue;
     }

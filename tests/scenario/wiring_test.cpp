@@ -168,6 +168,21 @@ TEST_F(WiringTest, AWiredOutputTheFirmwareNeverDrivesIsAWarningNotAFailure) {
   EXPECT_NE(std::find(notes.begin(), notes.end(), r.wiring_warnings[0]), notes.end()) << "the summary and JSON notes";
 }
 
+TEST_F(WiringTest, AnOutputWrittenButNeverMadeAnOutputSaysItOnlySwitchedThePullUp) {
+  const RunResult r = Run(LoadScenario(Write("no_pin_mode", "wiring: default\n")));
+  ASSERT_EQ(r.outcome, Outcome::kCompleted) << r.detail;
+  const auto in1 = std::find_if(r.wiring_warnings.begin(), r.wiring_warnings.end(),
+                                [](const std::string& w) { return w.rfind("wiring: motor_in1 ", 0) == 0; });
+  ASSERT_NE(in1, r.wiring_warnings.end()) << ::testing::PrintToString(r.wiring_warnings);
+  EXPECT_EQ(*in1,
+            "wiring: motor_in1 (pin 22, PA0) is never driven: the firmware never set DDRA bit 0 (it only switched the "
+            "pin's pull-up: no pinMode OUTPUT?)");
+  const auto in2 = std::find_if(r.wiring_warnings.begin(), r.wiring_warnings.end(),
+                                [](const std::string& w) { return w.rfind("wiring: motor_in2 ", 0) == 0; });
+  ASSERT_NE(in2, r.wiring_warnings.end());
+  EXPECT_NE(in2->find("so the pin floated the whole run"), std::string::npos) << *in2;
+}
+
 TEST_F(WiringTest, AWiredInputTheFirmwareNeverReadsIsAWarning) {
   // The same sketch, its echo wire moved to pin 30 (PC7): nothing reads PINC.
   const RunResult r = Run(LoadScenario(Write("one_way_drive",

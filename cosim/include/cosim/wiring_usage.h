@@ -4,7 +4,9 @@
 //
 // - an output (motor_ena unless jumpered, motor_in1/in2, sonar_trig) the
 //   firmware never drove: its DDR bit was never set during the run (the pin
-//   floated), or it was set but the pin never went high (held low throughout);
+//   floated; the message says if PORT writes switched its pull-up, a missing
+//   pinMode). An output held at one level is not warned about: a short or
+//   held run leaves a healthy firmware's bridge pins low;
 // - an input (encoder_a/b, sonar_echo) the firmware drove against the sensor:
 //   its DDR bit was set at some time (first time and whether still at the end);
 // - an input the firmware never read: the port's PINx register was never
@@ -51,7 +53,7 @@ class WiringUsage {
     // What the run showed.
     bool ddr_ever_set = false;
     std::optional<std::uint64_t> ddr_first_set_cycle;
-    bool driven_high = false;
+    bool pull_up_seen = false;  // the pin went high with its DDR bit clear
     bool interrupt_enabled = false;
     avr_irq_t* pin_irq = nullptr;
   };

@@ -5,7 +5,7 @@
 # keeping every byte took 111 MB).
 name: uart_flood
 firmware: ${COSIM_FIRMWARE_DIR}/fixtures/bridge_flood/fixture_bridge_flood.elf
-wiring: default
+wiring: none  # MCU-only: no rig parts
 duration: 60 s
 recording: {csv: false}
 expect:

@@ -2,7 +2,7 @@
 # expectations decide (exit 0).
 name: watchdog_expected
 firmware: ${COSIM_FIRMWARE_DIR}/fixtures/watchdog_loop/fixture_watchdog_loop.elf
-wiring: default
+wiring: none  # MCU-only: no rig parts
 duration: 1 s
 expect:
   - {name: the watchdog bites, outcome: watchdog_reset}

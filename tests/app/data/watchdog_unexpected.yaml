@@ -2,7 +2,7 @@
 # the watchdog: the reset breaks the run (exit 3, a JUnit error).
 name: watchdog_unexpected
 firmware: ${COSIM_FIRMWARE_DIR}/fixtures/watchdog_loop/fixture_watchdog_loop.elf
-wiring: default
+wiring: none  # MCU-only: no rig parts
 duration: 1 s
 expect:
   - {serial_seen: "^boot 0$"}
