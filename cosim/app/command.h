@@ -40,4 +40,10 @@ void AddExecCommand(CLI::App& app, CommandResult& result);
 // runs a scenario in the lockstep engine, records it and prints a summary.
 void AddRunCommand(CLI::App& app, CommandResult& result);
 
+// `cosim check FILE...`: validates scenarios without running them.
+void AddCheckCommand(CLI::App& app, CommandResult& result);
+
+// `cosim init DIR`: writes starter files (starter_files.h) into a firmware repository.
+void AddInitCommand(CLI::App& app, CommandResult& result);
+
 }  // namespace cosim::app

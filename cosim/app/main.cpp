@@ -4,13 +4,17 @@
 #include <cstdio>
 
 #include "command.h"
+#include "cosim/build_version.h"
 
 int main(int argc, char** argv) {
   CLI::App app{"pendulum-cosim: run unmodified ATmega2560 firmware against a simulated inverted pendulum"};
+  app.set_version_flag("--version", cosim::VersionLine(), "print the cosim, git and simavr versions and exit");
   app.require_subcommand(1);
   cosim::app::CommandResult result;
   cosim::app::AddExecCommand(app, result);
   cosim::app::AddRunCommand(app, result);
+  cosim::app::AddCheckCommand(app, result);
+  cosim::app::AddInitCommand(app, result);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -21,7 +21,7 @@
 #include "cosim/scenario_loader.h"
 #include "cosim/sweep.h"
 #include "cosim/units.h"
-#include "install_paths.h"
+#include "load_defaults.h"
 #include "plot_invoker.h"
 #include "stale_outputs.h"
 #include "stop_signals.h"
@@ -110,17 +110,7 @@ void PrintSummary(const Scenario& s, const RunResult& r) {
 int RunScenario(const RunOptions& options) {
   Scenario scenario;
   try {
-    LoadOptions load;
-    // ${COSIM_FIRMWARE_DIR}: the environment's, else an installed cosim's, else this build's.
-    const std::filesystem::path installed_firmware = InstalledDataDir().empty() ? "" : InstalledDataDir() / "firmware";
-    if (std::getenv("COSIM_FIRMWARE_DIR") == nullptr && !installed_firmware.empty()) {
-      load.variables["COSIM_FIRMWARE_DIR"] = installed_firmware.string();
-    }
-#ifdef COSIM_FIRMWARE_DIR
-    if (std::getenv("COSIM_FIRMWARE_DIR") == nullptr && installed_firmware.empty()) {
-      load.variables["COSIM_FIRMWARE_DIR"] = COSIM_FIRMWARE_DIR;
-    }
-#endif
+    const LoadOptions load = DefaultLoadOptions();
     scenario = LoadScenario(options.scenario, load);
     if (options.seed) scenario.seed = *options.seed;
     if (options.duration_s) scenario.duration_s = *options.duration_s;

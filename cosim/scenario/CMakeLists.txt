@@ -3,7 +3,8 @@
 # model-in-the-loop reference controller and runner.
 find_package(yaml-cpp REQUIRED)
 file(GLOB _scenario_sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp")
-add_library(cosim_scenario STATIC ${_scenario_sources})
+include(CosimVersion)
+add_library(cosim_scenario STATIC ${_scenario_sources} "${PROJECT_BINARY_DIR}/generated/build_version.cpp")
 add_library(cosim::scenario ALIAS cosim_scenario)
 target_include_directories(cosim_scenario PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/include")
 target_link_libraries(cosim_scenario PUBLIC cosim::core Eigen3::Eigen Threads::Threads PRIVATE yaml-cpp)

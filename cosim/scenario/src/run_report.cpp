@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include "cosim/atomic_file.h"
+#include "cosim/build_version.h"
 #include "cosim/run_notes.h"
 #include "cosim/utf8.h"
 
@@ -154,6 +155,27 @@ int CombinedExitCode(const RunSet& set) {
   return code;
 }
 
+namespace {
+// The build that wrote the report (build_version.h), in both formats.
+std::string VersionPropertiesXml() {
+  const BuildVersion& v = CosimBuildVersion();
+  std::string x;
+  for (const auto& [name, value] : {std::pair{"cosim_version", v.project}, std::pair{"cosim_git_commit", v.git_commit},
+                                    std::pair{"simavr_version", v.simavr},
+                                    std::pair{"simavr_patch_series", v.simavr_patches}}) {
+    x += "      <property name=\"" + std::string(name) + "\" value=\"" + XmlEscape(std::string(value)) + "\"/>\n";
+  }
+  return x;
+}
+
+std::string VersionJson() {
+  const BuildVersion& v = CosimBuildVersion();
+  return "{\"version\": " + JsonString(std::string(v.project)) + ", \"git_commit\": " +
+         JsonString(std::string(v.git_commit)) + ", \"simavr\": " + JsonString(std::string(v.simavr)) +
+         ", \"simavr_patch_series\": " + JsonString(std::string(v.simavr_patches)) + "}";
+}
+}  // namespace
+
 std::string JUnitXml(const RunSet& set) {
   int tests = int(set.trends.size()), failures = Failures(set.trends), errors = 0;
   for (const RunReport& r : set.runs) {
@@ -173,8 +195,8 @@ std::string JUnitXml(const RunSet& set) {
     x += "  <testsuite name=\"" + suite + "\" tests=\"" + std::to_string(r.results.size() + (fault ? 1 : 0)) +
          "\" failures=\"" + std::to_string(Failures(r.results)) + "\" errors=\"" + std::to_string(fault ? 1 : 0) +
          "\" file=\"" + XmlEscape(r.scenario_file.string()) + "\">\n";
-    x += "    <properties>\n      <property name=\"end_stop_hits\" value=\"" + std::to_string(r.end_stops.count) +
-         "\"/>\n";
+    x += "    <properties>\n" + VersionPropertiesXml();
+    x += "      <property name=\"end_stop_hits\" value=\"" + std::to_string(r.end_stops.count) + "\"/>\n";
     if (!r.end_stops.first.empty()) {
       char first[32];
       std::snprintf(first, sizeof first, "%.6f", r.end_stops.first.front().t_s);
@@ -203,7 +225,7 @@ std::string JUnitXml(const RunSet& set) {
 }
 
 std::string JsonSummary(const RunSet& set) {
-  std::string j = "{\n  \"scenario\": " + JsonString(set.scenario_name) + ",\n  \"file\": " +
+  std::string j = "{\n  \"cosim_version\": " + VersionJson() + ",\n  \"scenario\": " + JsonString(set.scenario_name) + ",\n  \"file\": " +
                   JsonString(set.scenario_file.string()) + ",\n  \"exit_code\": " + std::to_string(CombinedExitCode(set)) +
                   ",\n  \"runs\": [";
   for (std::size_t i = 0; i < set.runs.size(); ++i) {
