@@ -6,11 +6,17 @@
 #
 #   add_avr_firmware(<target> SOURCES <files...> [INCLUDE_DIRS <dirs...>]
 #                    [LIBRARIES <Arduino library names...>] [OUTPUT_DIR <dir>]
-#                    [MCU <mcu> VARIANT <variant>])
+#                    [MCU <mcu> VARIANT <variant>] [NO_ARDUINO_CORE])
 # MCU/VARIANT default to atmega2560/mega; another MCU exists only so tests can
-# make a wrong-MCU ELF.
+# make a wrong-MCU ELF. NO_ARDUINO_CORE links bare avr-libc firmware (its own
+# main(), no setup()/loop()) without building the core archive.
 # produces <target>.elf, <target>.hex and <target>.map in OUTPUT_DIR (default:
 # the current binary dir), prints flash/RAM use, and sets target properties ELF_FILE and HEX_FILE.
+#
+# Installed with cosim (lib/cmake/PendulumCosim/, beside PrintAvrSize.cmake):
+# a firmware repository gets it with find_package(PendulumCosim COMPONENTS AvrFirmware).
+
+set(_avr_firmware_module_dir "${CMAKE_CURRENT_LIST_DIR}")
 
 find_program(AVR_GCC avr-gcc REQUIRED)
 find_program(AVR_GXX avr-g++ REQUIRED)
@@ -97,7 +103,7 @@ function(_avr_archive name dir_list out_var)
 endfunction()
 
 function(add_avr_firmware target)
-  cmake_parse_arguments(FW "" "OUTPUT_DIR;MCU;VARIANT" "SOURCES;INCLUDE_DIRS;LIBRARIES" ${ARGN})
+  cmake_parse_arguments(FW "NO_ARDUINO_CORE" "OUTPUT_DIR;MCU;VARIANT" "SOURCES;INCLUDE_DIRS;LIBRARIES" ${ARGN})
   if(NOT FW_MCU)
     set(FW_MCU ${AVR_MCU})
     set(FW_VARIANT mega)
@@ -110,7 +116,14 @@ function(add_avr_firmware target)
   if(NOT FW_SOURCES)
     message(FATAL_ERROR "add_avr_firmware(${target}): no SOURCES")
   endif()
-  _avr_archive(${_core_name} "${_avr_core_dir}" _core_lib)
+  set(_core_lib)
+  set(_lib_targets)
+  if(NOT FW_NO_ARDUINO_CORE)
+    _avr_archive(${_core_name} "${_avr_core_dir}" _core_lib)
+    set(_lib_targets avr_archive_${_core_name})
+  elseif(FW_LIBRARIES)
+    message(FATAL_ERROR "add_avr_firmware(${target}): Arduino LIBRARIES need the Arduino core (drop NO_ARDUINO_CORE)")
+  endif()
 
   set(_includes ${FW_INCLUDE_DIRS})
   foreach(s IN LISTS FW_SOURCES)
@@ -120,7 +133,6 @@ function(add_avr_firmware target)
   endforeach()
   list(REMOVE_DUPLICATES _includes)
   set(_libs)
-  set(_lib_targets avr_archive_${_core_name})
   foreach(lib IN LISTS FW_LIBRARIES)
     set(_lib_dir "${ARDUINO_AVR_ROOT}/libraries/${lib}/src")
     if(NOT IS_DIRECTORY "${_lib_dir}")
@@ -145,11 +157,11 @@ function(add_avr_firmware target)
   add_custom_command(OUTPUT "${_elf}" "${_hex}"
     COMMAND ${AVR_GCC} -mmcu=${FW_MCU} -Os -g -flto -fuse-linker-plugin -Wl,--gc-sections
             -Wl,-Map=${FW_OUTPUT_DIR}/${target}.map
-            -o "${_elf}" ${_objs} ${_libs} "${_core_lib}" -lm
+            -o "${_elf}" ${_objs} ${_libs} ${_core_lib} -lm
     COMMAND ${AVR_OBJCOPY} -O ihex -R .eeprom "${_elf}" "${_hex}"
     COMMAND ${CMAKE_COMMAND} -DELF=${_elf} -DAVR_SIZE=${AVR_SIZE} -DNAME=${target} -DMCU=${FW_MCU}
-            -P "${CMAKE_SOURCE_DIR}/cmake/PrintAvrSize.cmake"
-    DEPENDS ${_objs} ${_libs} "${_core_lib}" ${_lib_targets}
+            -P "${_avr_firmware_module_dir}/PrintAvrSize.cmake"
+    DEPENDS ${_objs} ${_libs} ${_core_lib} ${_lib_targets}
     COMMENT "AVR link ${target}.elf" VERBATIM)
   add_custom_target(${target} ALL DEPENDS "${_elf}" "${_hex}")
   set_target_properties(${target} PROPERTIES ELF_FILE "${_elf}" HEX_FILE "${_hex}")

@@ -9,9 +9,31 @@ target_link_libraries(cosim PRIVATE cosim::bridge)
 target_compile_definitions(cosim PRIVATE COSIM_FIRMWARE_DIR="${CMAKE_BINARY_DIR}/firmware"
                                          COSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 # cmake --install: cosim on PATH with what it needs beside it (install_paths.h):
-# the plot script and, if it was built, the paper's firmware.
+# the plot script, the example scenarios, the package files and, if it was
+# built, the paper's firmware.
 install(TARGETS cosim RUNTIME DESTINATION bin)
 install(PROGRAMS "${PROJECT_SOURCE_DIR}/tools/plot/plot_run.py" DESTINATION share/pendulum-cosim)
 install(FILES "${CMAKE_BINARY_DIR}/firmware/pendulum/pendulum_firmware.elf"
               "${CMAKE_BINARY_DIR}/firmware/pendulum/pendulum_firmware.hex"
         DESTINATION share/pendulum-cosim/firmware/pendulum OPTIONAL)
+# The example scenarios (they name the paper firmware through ${COSIM_FIRMWARE_DIR}).
+install(DIRECTORY "${PROJECT_SOURCE_DIR}/scenarios/examples" DESTINATION share/pendulum-cosim/scenarios
+        FILES_MATCHING PATTERN "*.yaml")
+
+# find_package(PendulumCosim) for a firmware repository (cmake/package/):
+# cosim_add_scenario_tests, and add_avr_firmware with the AvrFirmware component.
+include(CMakePackageConfigHelpers)
+set(COSIM_BIN_DIR bin)
+set(COSIM_DATA_DIR share/pendulum-cosim)
+set(_package_dir lib/cmake/PendulumCosim)
+configure_package_config_file("${PROJECT_SOURCE_DIR}/cmake/package/PendulumCosimConfig.cmake.in"
+                              "${PROJECT_BINARY_DIR}/package/PendulumCosimConfig.cmake"
+                              INSTALL_DESTINATION ${_package_dir} PATH_VARS COSIM_BIN_DIR COSIM_DATA_DIR)
+write_basic_package_version_file("${PROJECT_BINARY_DIR}/package/PendulumCosimConfigVersion.cmake"
+                                 VERSION ${PROJECT_VERSION} COMPATIBILITY SameMinorVersion)
+install(FILES "${PROJECT_BINARY_DIR}/package/PendulumCosimConfig.cmake"
+              "${PROJECT_BINARY_DIR}/package/PendulumCosimConfigVersion.cmake"
+              "${PROJECT_SOURCE_DIR}/cmake/package/CosimScenarioTests.cmake"
+              "${PROJECT_SOURCE_DIR}/cmake/AvrFirmware.cmake"
+              "${PROJECT_SOURCE_DIR}/cmake/PrintAvrSize.cmake"
+        DESTINATION ${_package_dir})

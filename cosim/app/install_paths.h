@@ -3,6 +3,8 @@
 //   <prefix>/bin/cosim
 //   <prefix>/share/pendulum-cosim/plot_run.py
 //   <prefix>/share/pendulum-cosim/firmware/pendulum/pendulum_firmware.elf (optional)
+//   <prefix>/share/pendulum-cosim/scenarios/examples/*.yaml
+//   <prefix>/lib/cmake/PendulumCosim/ (find_package(PendulumCosim): cmake/package/)
 // Run from the build tree, these are absent and the build's own paths apply.
 #include <filesystem>
 

@@ -104,6 +104,8 @@ add_test(NAME cli.outputs_are_deterministic
 add_test(NAME cli.installed_cosim_runs_a_scenario
          COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR} -DPREFIX=${CMAKE_CURRENT_BINARY_DIR}/install-prefix
                  -DSCENARIO=${_scenarios}/paper/fig05_07_step_10cm.yaml -P ${CMAKE_CURRENT_SOURCE_DIR}/check_install.cmake)
+# cmake --install writes install_manifest.txt into the build tree: one install at a time.
+set_tests_properties(cli.installed_cosim_runs_a_scenario PROPERTIES RESOURCE_LOCK cmake_install)
 
 # A firmware sweep in parallel threads gives exactly what it gives run by run.
 add_test(NAME cli.parallel_sweep_equals_serial
@@ -293,3 +295,53 @@ add_test(NAME cli.sonar_lockout_leaves_fast_pings_unanswered
                  "-DEXPECT_OUTPUT=sonar           16 echoes, 0 triggers ignored while busy, 84 sooner than its 60 ms echo cycle"
                  -DEXPECT_FILE=${_out}/fast_ping_lockout/fast_ping_lockout.json
                  "-DEXPECT_IN_FILE=84 pings got no echo (0 while ECHO was high, 84 inside the lockout)" -P ${_check})
+
+# Issue 16: which cosim made a report, in the three places it is named:
+# --version, the JSON summary and the JUnit properties.
+add_test(NAME cli.version_flag
+         COMMAND ${CMAKE_COMMAND} "-DCOMMAND=$<TARGET_FILE:cosim>\\;--version" -DEXPECT_RC=0
+                 "-DEXPECT_OUTPUT=cosim ${PROJECT_VERSION} (git " -P ${_command})
+add_test(NAME cli.json_names_the_version
+         COMMAND ${CMAKE_COMMAND} -DCOSIM=$<TARGET_FILE:cosim> -DSCENARIO=${_scenarios}/paper/series_cascade_falls.yaml
+                 -DOUT=${_out}/version_json -DEXPECT_RC=0 -DEXPECT_FILE=${_out}/version_json/series_cascade_falls.json
+                 "-DEXPECT_IN_FILE=\"cosim_version\": {\"version\": \"${PROJECT_VERSION}\", \"git_commit\": " -P ${_check})
+add_test(NAME cli.junit_names_the_version
+         COMMAND ${CMAKE_COMMAND} -DCOSIM=$<TARGET_FILE:cosim> -DSCENARIO=${_scenarios}/paper/series_cascade_falls.yaml
+                 -DOUT=${_out}/version_junit -DEXPECT_RC=0
+                 -DEXPECT_FILE=${_out}/version_junit/series_cascade_falls.junit.xml
+                 "-DEXPECT_IN_FILE=<property name=\"cosim_version\" value=\"${PROJECT_VERSION}\"/>" -P ${_check})
+
+# cosim init: the starter files; never over an existing one (exit 2, nothing written).
+set(_init ${_out}/init)
+add_test(NAME cli.init_writes_the_starter_files
+         COMMAND ${CMAKE_COMMAND} -DCLEAN=${_init}/fresh "-DCOMMAND=$<TARGET_FILE:cosim>\\;init\\;${_init}/fresh/repo"
+                 -DEXPECT_RC=0
+                 "-DEXPECT_FILES=${_init}/fresh/repo/cosim/scenarios/balance.yaml\\;${_init}/fresh/repo/cosim/rigs/my_rig.yaml\\;${_init}/fresh/repo/cosim/cosim-tests.cmake\\;${_init}/fresh/repo/cosim/ci.sh"
+                 -P ${_command})
+add_test(NAME cli.init_never_overwrites
+         COMMAND ${CMAKE_COMMAND} -DCLEAN=${_init}/existing -DMAKE_FILE=${_init}/existing/cosim/ci.sh
+                 "-DCOMMAND=$<TARGET_FILE:cosim>\\;init\\;${_init}/existing" -DEXPECT_RC=2
+                 "-DEXPECT_OUTPUT=cosim: ${_init}/existing/cosim/ci.sh: expected no file here (cosim init never overwrites), got one"
+                 -DEXPECT_NO_FILE=${_init}/existing/cosim/scenarios/balance.yaml -P ${_command})
+# The starter as a user meets it: it validates, runs and passes; its CMake
+# fragment and shell script are checked by the package test's tools.
+add_test(NAME cli.init_starter_checks_and_passes
+         COMMAND ${CMAKE_COMMAND} -DCOSIM=$<TARGET_FILE:cosim> -DDIR=${_init}/starter
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/check_init.cmake)
+
+# cosim check: valid files exit 0 and run nothing; a bad one exits 2 with the
+# loader's file:line:column message, the others still checked.
+add_test(NAME cli.check_valid_scenarios_exit_0
+         COMMAND ${CMAKE_COMMAND} -DCLEAN=${_out}/check_valid
+                 "-DCOMMAND=$<TARGET_FILE:cosim>\\;check\\;${_scenarios}/examples/firmware_every_section.yaml\\;${_scenarios}/examples/sweep.yaml\\;${_scenarios}/paper/fig08_release.yaml"
+                 -DEXPECT_RC=0 "-DEXPECT_OUTPUT=ok              ${_scenarios}/examples/sweep.yaml (" -P ${_command})
+add_test(NAME cli.check_bad_scenario_exits_2
+         COMMAND ${CMAKE_COMMAND}
+                 "-DCOMMAND=$<TARGET_FILE:cosim>\\;check\\;${_data}/bad_unit.yaml\\;${_scenarios}/examples/sweep.yaml"
+                 -DEXPECT_RC=2
+                 "-DEXPECT_OUTPUT=bad_unit.yaml:6:11: expected a time (s, ms, us, ns, min) for `duration`, got a length `10 cm`"
+                 -P ${_command})
+add_test(NAME cli.check_missing_firmware_exits_2
+         COMMAND ${CMAKE_COMMAND} "-DCOMMAND=$<TARGET_FILE:cosim>\\;check\\;${_data}/bad_firmware_sweep.yaml"
+                 -DENV=BAD_FIRMWARE=${_data}/no_such_firmware.elf -DEXPECT_RC=2
+                 "-DEXPECT_OUTPUT=expected an existing firmware file" -P ${_command})

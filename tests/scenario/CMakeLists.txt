@@ -7,3 +7,5 @@ if(TARGET pendulum_firmware)
   add_dependencies(scenario_tests pendulum_firmware)
 endif()
 gtest_discover_tests(scenario_tests DISCOVERY_TIMEOUT 60)
+# The version the reports must name (run_report_test: ReportsNameTheBuild).
+target_compile_definitions(scenario_tests PRIVATE COSIM_TEST_PROJECT_VERSION="${PROJECT_VERSION}")

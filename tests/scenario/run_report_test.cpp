@@ -5,7 +5,10 @@
 
 #include <gtest/gtest.h>
 
+#include "cosim/build_version.h"
 #include "cosim/utf8.h"
+
+#include <regex>
 
 namespace cosim {
 namespace {
@@ -90,6 +93,32 @@ TEST(RunReportTest, ReportsAreUtf8WhateverTheFirmwareSent) {
   EXPECT_NE(xml.find("got `ok\xEF\xBF\xBD\xEF\xBF\xBD`, caf\xC3\xA9"), std::string::npos) << xml;
   EXPECT_FALSE(FirstInvalidUtf8(json).has_value());
   EXPECT_FALSE(FirstInvalidUtf8(xml).has_value());
+}
+
+// Issue 16: both reports name the build that wrote them, as --version does.
+TEST(RunReportTest, ReportsNameTheBuild) {
+  RunSet set{"step", "scenarios/step.yaml", {Report({Result("stays up", true, "", 3)})}, {}};
+  const BuildVersion& v = CosimBuildVersion();
+  EXPECT_EQ(v.project, COSIM_TEST_PROJECT_VERSION);
+  EXPECT_TRUE(std::regex_match(std::string(v.git_commit), std::regex("[0-9a-f]{12}|unknown"))) << v.git_commit;
+  EXPECT_TRUE(std::regex_match(std::string(v.simavr_patches), std::regex("[0-9]+ patches sha256:[0-9a-f]{12}")))
+      << v.simavr_patches;
+  const std::string json = JsonSummary(set);
+  EXPECT_NE(json.find("\"cosim_version\": {\"version\": \"" COSIM_TEST_PROJECT_VERSION "\", \"git_commit\": \"" +
+                      std::string(v.git_commit) + "\", \"simavr\": \"" + std::string(v.simavr) +
+                      "\", \"simavr_patch_series\": \"" + std::string(v.simavr_patches) + "\"}"),
+            std::string::npos)
+      << json;
+  const std::string xml = JUnitXml(set);
+  for (const std::string& property : std::vector<std::string>{
+           "<property name=\"cosim_version\" value=\"" COSIM_TEST_PROJECT_VERSION "\"/>",
+        "<property name=\"cosim_git_commit\" value=\"" + std::string(v.git_commit) + "\"/>",
+        "<property name=\"simavr_version\" value=\"" + std::string(v.simavr) + "\"/>",
+        "<property name=\"simavr_patch_series\" value=\"" + std::string(v.simavr_patches) + "\"/>"}) {
+    EXPECT_NE(xml.find(property), std::string::npos) << property << "\n" << xml;
+  }
+  EXPECT_EQ(VersionLine(), "cosim " COSIM_TEST_PROJECT_VERSION " (git " + std::string(v.git_commit) + "), simavr " +
+                               std::string(v.simavr) + " with " + std::string(v.simavr_patches));
 }
 
 }  // namespace
