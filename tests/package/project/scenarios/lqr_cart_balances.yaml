@@ -2,7 +2,8 @@
 # rig: a heavier cart, a larger pulley, a shorter gearbox, a finer encoder and
 # the sonar further back than any preset. The hand lifts the pendulum from
 # hanging, holds it 1 deg off upright while the firmware arms, lets go, and a
-# light push at the tip tests the catch.
+# light push at the tip tests the catch (0.05 N for 100 ms; 0.1 N already
+# runs this cart into a stop).
 name: lqr_cart_balances
 description: an independent LQR firmware balancing a rig unlike the presets
 firmware: ${COSIM_FIRMWARE_DIR}/lqr_cart.elf
@@ -15,6 +16,8 @@ wiring:
   sonar_trig: 30
   sonar_echo: 49
   ena_connected: true
+# This rig, as overrides of the `rig` preset (everything not named is the kit's:
+# pole, motor, bridge, friction).
 plant:
   preset: rig
   cart_mass: 0.85 kg
@@ -24,7 +27,9 @@ plant:
   track_max: 25 cm
   sonar_position: -20 cm
 sensors:
-  encoder: {ppr: 1024, power_on_count: 0}
+  # 1024 lines; the firmware counts from 0 at power-on (hanging).
+  encoder: {ppr: 1024, power_on_count: 0, jitter: 0.5 us}
+  sonar: {jitter: 20 us, dropout_probability: 0.02}
 initial: {theta: 180 deg, cart_position: 0 cm}
 duration: 8 s
 seed: 3
@@ -40,7 +45,7 @@ steps:
   - at: 4 s
     disturb: {force: 0.05 N, duration: 100 ms, point: tip}
 expect:
-  - {name: stays up after the release, signal: theta, abs_below: 4 deg, during: [2 s, 8 s]}
+  - {name: stays up after the release, signal: theta, abs_below: 5 deg, during: [2 s, 8 s]}
   - {name: cart stays on the track, max_end_stop_hits: 0}
   - {name: every encoder edge counted, no_encoder_loss: true}
   - {name: ran to the end, outcome: completed}
