@@ -9,3 +9,7 @@ endif()
 gtest_discover_tests(scenario_tests DISCOVERY_TIMEOUT 60)
 # The version the reports must name (run_report_test: ReportsNameTheBuild).
 target_compile_definitions(scenario_tests PRIVATE COSIM_TEST_PROJECT_VERSION="${PROJECT_VERSION}")
+# lqr_cart_gains_test: the package test's firmware and scenario, read from the source tree.
+target_compile_definitions(scenario_tests PRIVATE
+  COSIM_TEST_LQR_CART_SOURCE="${PROJECT_SOURCE_DIR}/tests/package/project/firmware/lqr_cart/lqr_cart.c"
+  COSIM_TEST_LQR_CART_SCENARIO="${PROJECT_SOURCE_DIR}/tests/package/project/scenarios/lqr_cart_balances.yaml")

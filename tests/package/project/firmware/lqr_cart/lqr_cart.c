@@ -15,8 +15,8 @@
  *   sonar TRIG 30 (PC7)        sonar ECHO 49 (PL0/ICP4), timed by Timer4 input capture
  *
  * Loop: Timer3 in CTC mode raises a 250 Hz tick; main() sleeps until it, then
- * estimates the state and applies u = -K (x - x_ref). Every 16th tick (64 ms,
- * just above the HC-SR04's 60 ms cycle) it pings the sonar.
+ * estimates the state and applies u = -K x (x = 0: the track origin). Every
+ * 16th tick (64 ms, just above the HC-SR04's 60 ms cycle) it pings the sonar.
  *
  * Sign conventions (the plant's): theta = 0 upright, growing with the encoder
  * count; the cart's x grows away from the sonar; a positive bridge voltage
@@ -34,15 +34,20 @@
  * (cosim::SolveLqr, Hamiltonian + Newton-Kleinman) with Q = diag(100, 1,
  * 1000, 10) and R = 1 V^-2 gives
  *   K = [-10.00  -43.31  98.95  15.34]   (V/m, V s/m, V/rad, V s/rad),
- * closed-loop poles -21.5, -8.43, -3.89, -0.51 1/s. The 250 Hz loop is ten
- * times the fastest pole, so the continuous design is used as is.
+ * closed-loop poles -21.5, -8.43, -3.89, -0.51 1/s. The 250 Hz loop
+ * (1571 rad/s) is over 70 times faster than the fastest of them, so the
+ * continuous design is used as is.
  *
  * Estimation. theta from the count (wrapped to +-pi: the power-on frame is
  * hanging = -pi); theta' a first-order filtered difference (tau 8 ms). The
- * sonar gives x only every 60 ms, so x and x' come from the model's cart row
+ * sonar gives x only every 64 ms, so x and x' come from the model's cart row
  * (x'' = A[1] . state + B[1] u, strongly damped by the back-EMF) run every
  * tick on the applied voltage and pulled towards each sonar reading
- * (alpha-beta gains 0.5 and 2.0 1/s per m of innovation per echo).
+ * (per echo: x += 0.5 e, x' += 2.0 1/s * e for the innovation e in m).
+ *
+ * Arming: the gains feed x' back positively, so the firmware waits for the
+ * pole to be held still near upright (200 ms) and balances from the moment it
+ * moves on its own; past 30 deg it gives up and waits again.
  */
 #include <avr/interrupt.h>
 #include <avr/io.h>
