@@ -44,4 +44,10 @@ void AddRunCommand(CLI::App& app, CommandResult& result);
 // parameters, their sources, derived figures and linear model at upright.
 void AddDescribeCommand(CLI::App& app, CommandResult& result);
 
+// `cosim check FILE...`: validates scenarios without running them.
+void AddCheckCommand(CLI::App& app, CommandResult& result);
+
+// `cosim init DIR`: writes starter files (starter_files.h) into a firmware repository.
+void AddInitCommand(CLI::App& app, CommandResult& result);
+
 }  // namespace cosim::app
