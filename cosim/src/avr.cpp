@@ -77,14 +77,18 @@ Avr::Avr(const std::filesystem::path& firmware, const AvrOptions& options)
     avr_loadcode(avr_.get(), elf.flash.data(), std::uint32_t(elf.flash.size()), elf.flash_base);
     avr_->codeend = elf.code_end_byte;
     if (!elf.eeprom.empty()) {
-      avr_eeprom_desc_t eeprom{elf.eeprom.data(), 0, std::uint32_t(elf.eeprom.size())};
-      avr_ioctl(avr_.get(), AVR_IOCTL_EEPROM_SET, &eeprom);
+      firmware_eeprom_.assign(eeprom_bytes(), 0xFF);
+      std::copy(elf.eeprom.begin(), elf.eeprom.end(), firmware_eeprom_.begin());
     }
     std::copy(elf.fuses.begin(), elf.fuses.end(), avr_->fuse);
     if (elf.lockbits) avr_->lockbits = *elf.lockbits;
   } else {
     // Our reader, not simavr's: it checks the whole file before a byte is loaded.
-    const HexImage hex = ReadIntelHex(firmware, avr_->flashend + 1u, options.mcu);
+    const HexImage hex = ReadIntelHex(firmware, avr_->flashend + 1u, options.mcu, eeprom_bytes());
+    if (!hex.eeprom.empty()) firmware_eeprom_.assign(eeprom_bytes(), 0xFF);
+    for (const HexSegment& segment : hex.eeprom) {
+      std::copy(segment.bytes.begin(), segment.bytes.end(), firmware_eeprom_.begin() + segment.address);
+    }
     for (const HexSegment& segment : hex.segments) {
       avr_loadcode(avr_.get(), const_cast<std::uint8_t*>(segment.bytes.data()), std::uint32_t(segment.bytes.size()),
                    segment.address);
@@ -139,6 +143,23 @@ int Avr::RunUntil(Cycles until) {
   }
   avr_cycle_timer_cancel(avr, &Avr::RunUntilTimer, this);
   return state;
+}
+
+void Avr::SetEeprom(const std::vector<std::uint8_t>& image) {
+  if (image.size() != eeprom_bytes()) {
+    throw std::invalid_argument("an EEPROM image of " + std::to_string(image.size()) + " bytes for the " +
+                                std::to_string(eeprom_bytes()) + " bytes of the MCU");
+  }
+  std::vector<std::uint8_t> copy = image;  // simavr copies from a non-const pointer
+  avr_eeprom_desc_t desc{copy.data(), 0, std::uint32_t(copy.size())};
+  avr_ioctl(avr_.get(), AVR_IOCTL_EEPROM_SET, &desc);
+}
+
+std::vector<std::uint8_t> Avr::Eeprom() const {
+  std::vector<std::uint8_t> image(eeprom_bytes());
+  avr_eeprom_desc_t desc{image.data(), 0, std::uint32_t(image.size())};
+  avr_ioctl(avr_.get(), AVR_IOCTL_EEPROM_GET, &desc);
+  return image;
 }
 
 avr_irq_t* Avr::PinIrq(char port, int bit) const {

@@ -8,6 +8,7 @@
 #include <thread>
 
 #include "cosim/csv_recorder.h"
+#include "cosim/eeprom_image.h"
 #include "cosim/firmware_image.h"
 #include "cosim/instruction_batch.h"
 #include "cosim/pin_probe.h"
@@ -94,6 +95,7 @@ Engine::Engine(const Scenario& scenario, EngineOptions options)
   if (!(scenario_.recording.sample_period_s > 0.0)) throw std::invalid_argument("sample_period_s must be > 0");
 
   avr_ = std::make_unique<Avr>(scenario_.firmware);
+  LoadInitialEeprom(scenario_.eeprom, *avr_, "atmega2560");
   if (CheckFirmwareFile(scenario_.firmware, "atmega2560") == FirmwareFormat::kElf) {
     symbols_ = ElfSymbols::Read(scenario_.firmware);
   }
@@ -131,6 +133,7 @@ Engine::Engine(const Scenario& scenario, EngineOptions options)
       *avr_, MotorDriverConfig{w.motor_ena, w.motor_in1, w.motor_in2, w.ena_connected, w.ena_jumpered}, quantum_);
   motor_->Listen(&Engine::OnBridgeChange, this);
   serial_ = std::make_unique<SerialPort>(*avr_);
+  switches_ = std::make_unique<InputSwitches>(*avr_, *pins_, w, scenario_.steps, scenario_.seed);
 
   FaultMonitorConfig monitor;
   monitor.hang_timeout_cycles = SecondsToCycles(scenario_.hang_timeout_s, f_cpu_hz_);
@@ -327,6 +330,7 @@ RunResult Engine::Run() {
   }
   for (EngineHook* hook : hooks_) hook->OnFinish(*this, result_);
   FinishRecording(result_);
+  KeepEeprom(scenario_.eeprom, *avr_);  // whatever the outcome: a board keeps it too
   return std::move(result_);
 }
 
@@ -684,6 +688,7 @@ void Engine::HandleMcuReset() {
   encoder_->RearmAfterReset();
   sonar_->RearmAfterReset();
   serial_->RearmAfterReset();
+  switches_->RearmAfterReset();
   monitor_->Restart(now);
   normal_run_ = avr->run;
   for (EngineHook* hook : hooks_) hook->OnMcuReset(*this, now);
@@ -846,6 +851,8 @@ void Engine::Set(const SetStep& step, Cycles) {
                       sensor_params_.sonar.lockout_s);
   }
 }
+
+void Engine::PressPin(const PinStep& step, Cycles now) { switches_->Press(step, now); }
 
 void Engine::Fault(const FaultStep& step, Cycles now) {
   TimedEffect e;

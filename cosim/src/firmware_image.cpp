@@ -49,6 +49,16 @@ std::uint32_t FlashBytes(const std::string& mcu) {
   return 16 * 1024 * 1024;
 }
 
+std::uint32_t EepromBytes(const std::string& mcu) {
+  if (mcu == "atmega328p" || mcu == "atmega328" || mcu == "atmega32u4") return 1024;
+  if (mcu == "atmega644p") return 2048;
+  if (mcu == "atmega2560" || mcu == "atmega2561" || mcu == "atmega1280" || mcu == "atmega1281" ||
+      mcu == "atmega1284p" || mcu == "atmega1284") {
+    return 4096;
+  }
+  return 0x10000;
+}
+
 InputError Error(const std::filesystem::path& path, const std::string& what) {
   return InputError(path.string() + ": " + what);
 }
@@ -83,7 +93,7 @@ FirmwareFormat CheckFirmwareFile(const std::filesystem::path& path, const std::s
     return FirmwareFormat::kElf;
   }
   if (got >= 1 && header[0] == ':') {
-    ReadIntelHex(path, FlashBytes(mcu), mcu);  // the whole file, so that a corrupt one fails here
+    ReadIntelHex(path, FlashBytes(mcu), mcu, EepromBytes(mcu));  // the whole file, so that a corrupt one fails here
     return FirmwareFormat::kIntelHex;
   }
   throw Error(path, "neither an AVR ELF nor an Intel HEX file");

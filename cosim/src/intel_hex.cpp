@@ -35,8 +35,11 @@ struct DataRecord {
 
 class Parser {
  public:
-  Parser(const std::string& file, std::uint32_t flash_bytes, const std::string& mcu)
-      : file_(file), flash_bytes_(flash_bytes), mcu_(mcu) {}
+  // `eeprom_base`: where EEPROM records start (kHexEepromBase in a firmware
+  // HEX, 0 in an EEPROM-only file with flash_bytes 0).
+  Parser(const std::string& file, std::uint32_t flash_bytes, const std::string& mcu, std::uint32_t eeprom_bytes,
+         std::uint32_t eeprom_base)
+      : file_(file), flash_bytes_(flash_bytes), mcu_(mcu), eeprom_bytes_(eeprom_bytes), eeprom_base_(eeprom_base) {}
 
   HexImage Parse(std::string_view text) {
     std::size_t line_number = 0;
@@ -62,11 +65,14 @@ class Parser {
     if (data_.empty()) Fail(eof_line, "expected data records before the end-of-file record, got none");
     HexImage image;
     for (auto& [start, d] : data_) {
-      if (!image.segments.empty() && image.end() == start) {
-        auto& bytes = image.segments.back().bytes;
+      const bool eeprom = InEeprom(start);
+      auto& segments = eeprom ? image.eeprom : image.segments;
+      const std::uint32_t address = eeprom ? start - eeprom_base_ : start;
+      if (!segments.empty() && segments.back().address + segments.back().bytes.size() == address) {
+        auto& bytes = segments.back().bytes;
         bytes.insert(bytes.end(), d.bytes.begin(), d.bytes.end());
       } else {
-        image.segments.push_back(HexSegment{start, std::move(d.bytes)});
+        segments.push_back(HexSegment{address, std::move(d.bytes)});
       }
     }
     return image;
@@ -135,10 +141,16 @@ class Parser {
     }
     const std::uint64_t start = std::uint64_t(base_) + offset;
     const std::uint64_t end = start + bytes.size();
-    if (end > flash_bytes_) {
-      Fail(n, "expected data inside the " + HexText(flash_bytes_, 5) + " bytes of " + mcu_ + " flash, got " +
-                  std::to_string(bytes.size()) + " bytes at " + HexText(std::uint32_t(start), 5) + ".." +
-                  HexText(std::uint32_t(end - 1), 5));
+    const bool in_flash = end <= flash_bytes_;
+    const bool in_eeprom = eeprom_bytes_ > 0 && start >= eeprom_base_ && end <= std::uint64_t(eeprom_base_) + eeprom_bytes_;
+    if (!in_flash && !in_eeprom) {
+      std::string room = flash_bytes_ > 0 ? "the " + HexText(flash_bytes_, 5) + " bytes of " + mcu_ + " flash" : "";
+      if (eeprom_bytes_ > 0) {
+        room += (room.empty() ? "the " : " or the ") + HexText(eeprom_bytes_, 4) + " bytes of " + mcu_ + " EEPROM at " +
+                HexText(eeprom_base_, eeprom_base_ == 0 ? 4 : 6);
+      }
+      Fail(n, "expected data inside " + room + ", got " + std::to_string(bytes.size()) + " bytes at " +
+                  HexText(std::uint32_t(start), 5) + ".." + HexText(std::uint32_t(end - 1), 5));
     }
     // Overlap: the record starting at or before `start`, and the one after it.
     auto next = data_.upper_bound(std::uint32_t(start));
@@ -158,9 +170,16 @@ class Parser {
                 HexText(std::uint32_t(to), 5) + " also written by line " + std::to_string(other.line));
   }
 
+  bool InEeprom(std::uint32_t address) const noexcept {
+    return eeprom_bytes_ > 0 && address >= eeprom_base_ && address - eeprom_base_ < eeprom_bytes_ &&
+           (flash_bytes_ == 0 || address >= flash_bytes_);
+  }
+
   const std::string& file_;
   std::uint32_t flash_bytes_;
   const std::string& mcu_;
+  std::uint32_t eeprom_bytes_;
+  std::uint32_t eeprom_base_;
   std::uint32_t base_ = 0;
   std::map<std::uint32_t, DataRecord> data_;  // by start address
 };
@@ -168,11 +187,13 @@ class Parser {
 }  // namespace
 
 HexImage ParseIntelHex(std::string_view text, const std::string& file, std::uint32_t flash_bytes,
-                       const std::string& mcu) {
-  return Parser(file, flash_bytes, mcu).Parse(text);
+                       const std::string& mcu, std::uint32_t eeprom_bytes) {
+  return Parser(file, flash_bytes, mcu, eeprom_bytes, kHexEepromBase).Parse(text);
 }
 
-HexImage ReadIntelHex(const std::filesystem::path& path, std::uint32_t flash_bytes, const std::string& mcu) {
+namespace {
+
+std::string ReadHexText(const std::filesystem::path& path, std::uint32_t flash_bytes, const std::string& mcu) {
   // Each flash byte costs at most 15 characters (a one-byte record and its
   // line end), and the address records add at most one line per 64 KiB.
   const std::uintmax_t max_bytes = 16 * std::uintmax_t(flash_bytes) + 4096;
@@ -190,7 +211,23 @@ HexImage ReadIntelHex(const std::filesystem::path& path, std::uint32_t flash_byt
   text.resize(std::size_t(size));
   in.read(text.data(), std::streamsize(size));
   text.resize(std::size_t(in.gcount()));
-  return ParseIntelHex(text, path.string(), flash_bytes, mcu);
+  return text;
+}
+
+}  // namespace
+
+HexImage ReadIntelHex(const std::filesystem::path& path, std::uint32_t flash_bytes, const std::string& mcu,
+                      std::uint32_t eeprom_bytes) {
+  return ParseIntelHex(ReadHexText(path, flash_bytes + eeprom_bytes, mcu), path.string(), flash_bytes, mcu,
+                       eeprom_bytes);
+}
+
+HexImage ReadEepromHex(const std::filesystem::path& path, std::uint32_t eeprom_bytes, const std::string& mcu) {
+  const std::string text = ReadHexText(path, eeprom_bytes, mcu);
+  // Addresses from 0 (avr-objcopy --change-section-lma .eeprom=0, the IDE's
+  // .eep) unless an extended linear address record moves them to 0x810000.
+  const bool based = text.find(":020000040081") != std::string::npos;
+  return Parser(path.string(), 0, mcu, eeprom_bytes, based ? kHexEepromBase : 0).Parse(text);
 }
 
 }  // namespace cosim

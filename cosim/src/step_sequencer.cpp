@@ -83,6 +83,7 @@ void StepSequencer::Poll(Cycles now, StepTarget& target, std::vector<std::string
             else if constexpr (std::is_same_v<T, SerialWriteStep>) target.SerialWrite(a.text, now);
             else if constexpr (std::is_same_v<T, SetStep>) target.Set(a, now);
             else if constexpr (std::is_same_v<T, FaultStep>) target.Fault(a, now);
+            else if constexpr (std::is_same_v<T, PinStep>) target.PressPin(a, now);
           },
           action);
       // Instant steps end when they were due (not at the quantum boundary

@@ -62,6 +62,17 @@ class Avr {
   avr_irq_t* PinIrq(char port, int bit) const;
   void DrivePin(char port, int bit, bool level) const;
 
+  // EEPROM. The MCU starts erased (0xFF); the firmware file's EEPROM data
+  // (an ELF's .eeprom, a HEX's records at 0x810000) is kept aside and loaded
+  // only when asked (eeprom_image.h): an IDE upload never writes it.
+  std::uint32_t eeprom_bytes() const noexcept { return std::uint32_t(avr_->e2end) + 1; }
+  // The firmware's EEPROM data as a whole image (0xFF where it has none);
+  // empty when the file has none.
+  const std::vector<std::uint8_t>& firmware_eeprom() const noexcept { return firmware_eeprom_; }
+  // Throws std::invalid_argument unless `image` is eeprom_bytes() long.
+  void SetEeprom(const std::vector<std::uint8_t>& image);
+  std::vector<std::uint8_t> Eeprom() const;
+
   // Warnings and errors simavr logged for this MCU so far.
   const std::vector<AvrLogLine>& log() const noexcept { return log_; }
   // Messages that mean the emulation is not faithful (unsupported mode,
@@ -75,6 +86,7 @@ class Avr {
   std::filesystem::path firmware_path_;
   AvrPtr avr_;
   std::vector<AvrLogLine> log_;
+  std::vector<std::uint8_t> firmware_eeprom_;
   bool stop_requested_ = false;
   bool batch_instructions_ = true;
 };

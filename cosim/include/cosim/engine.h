@@ -50,6 +50,7 @@
 #include "cosim/firmware_variables.h"
 #include "cosim/hcsr04.h"
 #include "cosim/input_pins.h"
+#include "cosim/input_switch.h"
 #include "cosim/motor_driver.h"
 #include "cosim/plant_config.h"
 #include "cosim/quadrature_encoder.h"
@@ -165,6 +166,7 @@ class Engine final : private StepTarget, private SonarEchoSource {
   void SerialWrite(const std::string& text, Cycles now) override;
   void Set(const SetStep& step, Cycles now) override;
   void Fault(const FaultStep& step, Cycles now) override;
+  void PressPin(const PinStep& step, Cycles now) override;
   bool SerialLineMatches(const std::regex& pattern, std::size_t& cursor) override;
   bool ConditionHolds(const Condition& condition) override;
   // SonarEchoSource
@@ -221,6 +223,7 @@ class Engine final : private StepTarget, private SonarEchoSource {
   std::int64_t count_offset_ = 0;  // firmware frame = plant count + offset
 
   std::unique_ptr<InputPins> pins_;
+  std::unique_ptr<InputSwitches> switches_;  // the pins `pin` steps press
   std::unique_ptr<QuadratureEncoder> encoder_;
   std::unique_ptr<Hcsr04> sonar_;
   std::unique_ptr<MotorDriver> motor_;

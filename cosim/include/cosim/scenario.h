@@ -95,8 +95,19 @@ struct FaultStep {
   double supply_v = 0.0;     // kMotorSupplySag: the sagged supply
 };
 
+// A person or a switch at an input pin (input_switch.h): from the start of
+// the run the pin is held at the idle level (the opposite of `level`, what the
+// switch's resistor gives); the step drives it to `level` for `duration_s`,
+// then lets it go back. Every step on one pin presses at the same level.
+struct PinStep {
+  PinRef pin;
+  bool level = false;       // while pressed
+  double duration_s = 0.0;  // 0: pressed for the rest of the run
+  double bounce_s = 0.0;    // contact bounce after each change (0: a clean edge)
+};
+
 using StepAction = std::variant<HoldStep, ReleaseStep, DisturbStep, SerialWriteStep, WaitSerialStep,
-                                WaitUntilStep, SetStep, FaultStep>;
+                                WaitUntilStep, SetStep, FaultStep, PinStep>;
 
 // `at` is absolute; `after` is relative to the end of the previous step
 // (wait_* steps end when their condition holds).
@@ -155,6 +166,16 @@ struct RecordingOptions {
   // (`encoder_counter_symbol: X` or `encoder_counter: {symbol: X, ...}`).
   std::string encoder_counter_symbol = "encoder_count";
   EncoderCounterConvention encoder_counter;
+};
+
+// The MCU's EEPROM as a board keeps it (eeprom_image.h): erased (0xFF), the
+// firmware file's EEPROM data (an ELF's .eeprom, a HEX's 0x810000 records:
+// what `avrdude -U eeprom:w:` would write, never an IDE upload), or a file;
+// `keep_file` receives the contents when the run ends.
+struct EepromConfig {
+  enum class Initial { kErased, kFirmware, kFile } initial = Initial::kErased;
+  std::filesystem::path initial_file;  // kFile: a raw image (.bin, ...) or Intel HEX (.hex, .eep)
+  std::filesystem::path keep_file;     // empty: not kept
 };
 
 struct InitialState {
@@ -226,6 +247,7 @@ struct Scenario {
   // "encoder.edge_jitter_s", "sonar.jitter_sigma_s", ...
   std::map<std::string, double> sensor_overrides;
   InitialState initial;
+  EepromConfig eeprom;
 
   double duration_s = 10.0;
   std::uint32_t quantum_cycles = 160;

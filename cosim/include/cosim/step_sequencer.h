@@ -25,6 +25,7 @@ class StepTarget {
   virtual void SerialWrite(const std::string& text, Cycles now) = 0;
   virtual void Set(const SetStep& step, Cycles now) = 0;
   virtual void Fault(const FaultStep& step, Cycles now) = 0;
+  virtual void PressPin(const PinStep& step, Cycles now) = 0;
   // A line received since `cursor` (a byte index, advanced) matches.
   virtual bool SerialLineMatches(const std::regex& pattern, std::size_t& cursor) = 0;
   virtual bool ConditionHolds(const Condition& condition) = 0;

@@ -3,6 +3,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include <array>
+#include <filesystem>
 
 #include "cosim/scenario.h"
 #include "yaml_reader.h"
@@ -15,6 +16,10 @@ struct LoadFacts {
   bool model_controller = false;
 };
 
+// `eeprom: {initial: erased | firmware | FILE, keep: FILE}`, files relative
+// to the scenario; `check_files`: the initial file is read now.
+void ReadEeprom(const YamlContext& ctx, const YAML::Node& node, const std::filesystem::path& source_file,
+                const std::filesystem::path& firmware, bool check_files, EepromConfig& eeprom);
 void ReadSteps(const YamlContext& ctx, const YAML::Node& node, const LoadFacts& facts,
                std::vector<TimedStep>& steps);
 void ReadExpectations(const YamlContext& ctx, const YAML::Node& node, const LoadFacts& facts,

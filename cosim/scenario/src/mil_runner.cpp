@@ -255,6 +255,7 @@ class MilRun final : private StepTarget {
   }
   void SerialWrite(const std::string&, Cycles) override {}
   void Fault(const FaultStep&, Cycles) override {}
+  void PressPin(const PinStep&, Cycles) override {}  // refused at load: a model run has no pins
   bool SerialLineMatches(const std::regex&, std::size_t&) override { return false; }
   void Set(const SetStep& step, Cycles) override {
     const std::string& name = step.parameter;

@@ -134,6 +134,27 @@ void ReadWiring(const YamlContext& ctx, const YAML::Node& node, Wiring& wiring) 
   }
 }
 
+// A `pin` step presses an input no rig part uses: a wired signal is driven
+// or read by the rig already.
+void CheckPinStepsUnwired(const YamlContext& ctx, const YAML::Node& steps, const Scenario& s) {
+  const Wiring& w = s.wiring;
+  const std::pair<const char*, const PinRef*> wired[] = {
+      {"encoder_a", &w.encoder_a}, {"encoder_b", &w.encoder_b},   {"motor_ena", &w.motor_ena},
+      {"motor_in1", &w.motor_in1}, {"motor_in2", &w.motor_in2},   {"sonar_trig", &w.sonar_trig},
+      {"sonar_echo", &w.sonar_echo}};
+  for (std::size_t i = 0; i < s.steps.size(); ++i) {
+    const auto* press = std::get_if<PinStep>(&s.steps[i].action);
+    if (press == nullptr) continue;
+    for (const auto& [name, pin] : wired) {
+      if (pin->arduino_pin != press->pin.arduino_pin) continue;
+      if (pin == &w.motor_ena && w.ena_jumpered) continue;
+      ctx.Fail(steps[i]["pin"]["pin"], "expected a pin no rig signal uses for `steps[" + std::to_string(i) +
+                                           "].pin.pin`, got pin " + std::to_string(press->pin.arduino_pin) +
+                                           " (wiring." + name + ")");
+    }
+  }
+}
+
 void ReadOverrides(const YamlContext& ctx, const MapReader& map, std::span<const ParameterSpec> table,
                    std::string_view stored_prefix, std::map<std::string, double>& out) {
   for (const ParameterSpec& p : table) {
@@ -448,8 +469,8 @@ Scenario ReadScenario(const YAML::Node& root, const std::filesystem::path& file,
   if (!root.IsMap()) ctx.Expected(root, "a map of scenario fields (name, duration, ...)");
   const MapReader top(ctx, root, "",
                       {"name", "description", "controller", "firmware", "model", "wiring", "plant", "sensors",
-                       "initial", "duration", "quantum", "seed", "wall_clock_limit", "hang_timeout", "recording",
-                       "steps", "expect", "sweep"});
+                       "initial", "eeprom", "duration", "quantum", "seed", "wall_clock_limit", "hang_timeout",
+                       "recording", "steps", "expect", "sweep"});
   Scenario s;
   s.source_file = file;
   s.name = detail::ReadString(ctx, top.Require("name", "a short name for reports"), "name");
@@ -482,6 +503,12 @@ Scenario ReadScenario(const YAML::Node& root, const std::filesystem::path& file,
   if (top.Has("plant")) ReadPlant(ctx, top.Get("plant"), s);
   if (top.Has("sensors")) ReadSensors(ctx, top.Get("sensors"), s);
   if (top.Has("initial")) ReadInitial(ctx, top.Get("initial"), s.initial);
+  if (top.Has("eeprom")) {
+    if (s.controller == Scenario::Controller::kModel) {
+      ctx.Fail(top.KeyMark("eeprom"), "expected no `eeprom` with `controller: model` (there is no MCU), got one");
+    }
+    detail::ReadEeprom(ctx, top.Get("eeprom"), file, s.firmware, options.check_firmware_file, s.eeprom);
+  }
 
   if (top.Has("quantum")) {
     const YAML::Node q = top.Get("quantum");
@@ -503,7 +530,10 @@ Scenario ReadScenario(const YAML::Node& root, const std::filesystem::path& file,
         detail::ReadQuantity(ctx, top.Get("hang_timeout"), "hang_timeout", Dimension::kTime, 0.0, kInf, true);
   }
   if (top.Has("recording")) ReadRecording(ctx, top.Get("recording"), s.recording);
-  if (top.Has("steps")) detail::ReadSteps(ctx, top.Get("steps"), facts, s.steps);
+  if (top.Has("steps")) {
+    detail::ReadSteps(ctx, top.Get("steps"), facts, s.steps);
+    CheckPinStepsUnwired(ctx, top.Get("steps"), s);
+  }
   if (top.Has("expect")) detail::ReadExpectations(ctx, top.Get("expect"), facts, s.expectations);
   if (top.Has("sweep")) {
     s.sweep.emplace();

@@ -14,8 +14,8 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 
 std::string Backticked(std::string_view s) { return "`" + std::string(s) + "`"; }
 
-const std::vector<std::string_view> kActions = {"hold",        "release",    "disturb", "serial_write",
-                                                              "wait_serial", "wait_until", "set",     "fault"};
+const std::vector<std::string_view> kActions = {"hold",       "release", "disturb", "serial_write", "wait_serial",
+                                                "wait_until", "set",     "fault",   "pin"};
 // What a model-in-the-loop run can do: there is no UART and no sensor to fault.
 const std::vector<std::string_view> kModelActions = {"hold", "release", "disturb", "wait_until", "set"};
 
@@ -153,6 +153,32 @@ StepAction ReadFault(const YamlContext& ctx, const YAML::Node& node, const std::
   return f;
 }
 
+// `pin: {pin: 30, level: low, for: 100 ms, bounce: 5 ms}`: a button or switch.
+StepAction ReadPin(const YamlContext& ctx, const YAML::Node& node, const std::string& field) {
+  const MapReader map(ctx, node, field, {"pin", "level", "for", "bounce"});
+  const YAML::Node pin_node = map.Require("pin", "an Arduino Mega pin (0-53 or A0-A15)");
+  const auto pin = pin_node.IsScalar() ? MegaPinByName(pin_node.Scalar()) : std::nullopt;
+  if (!pin) ctx.Expected(pin_node, "an Arduino Mega pin (0-53 or A0-A15) for " + Backticked(map.Field("pin")));
+  if (pin->arduino_pin <= 1) {
+    ctx.Expected(pin_node, "a pin other than 0 and 1 (UART0 RX/TX, the serial port) for " +
+                               Backticked(map.Field("pin")));
+  }
+  PinStep p;
+  p.pin = *pin;
+  p.level = ReadChoice(ctx, map.Require("level", "low or high, the level while pressed"), map.Field("level"),
+                       {"low", "high"}) == "high";
+  if (map.Has("for")) {
+    p.duration_s = ReadQuantity(ctx, map.Get("for"), map.Field("for"), Dimension::kTime, 0.0, kInf, true);
+  }
+  if (map.Has("bounce")) {
+    p.bounce_s = ReadQuantity(ctx, map.Get("bounce"), map.Field("bounce"), Dimension::kTime, 0.0, 0.1, false);
+    if (p.duration_s > 0.0 && p.bounce_s >= p.duration_s) {
+      ctx.Expected(map.Get("bounce"), "a bounce shorter than the press (`for`) for " + Backticked(map.Field("bounce")));
+    }
+  }
+  return p;
+}
+
 }  // namespace
 
 std::string OperatorSymbol(std::string_view key) {
@@ -238,7 +264,7 @@ void ReadSteps(const YamlContext& ctx, const YAML::Node& node, const LoadFacts& 
     }
     if (action.empty()) {
       ctx.Fail(node[i], "expected one action (hold, release, disturb, serial_write, wait_serial, wait_until, set, "
-                        "fault) in " + map.Where() + ", got none");
+                        "fault, pin) in " + map.Where() + ", got none");
     }
     if (facts.model_controller &&
         std::none_of(kModelActions.begin(), kModelActions.end(), [&](std::string_view a) { return a == action; })) {
@@ -255,6 +281,7 @@ void ReadSteps(const YamlContext& ctx, const YAML::Node& node, const LoadFacts& 
     if (action == "wait_until") step.action = ReadWaitUntil(ctx, value, field, facts);
     if (action == "set") step.action = ReadSet(ctx, value, field);
     if (action == "fault") step.action = ReadFault(ctx, value, field);
+    if (action == "pin") step.action = ReadPin(ctx, value, field);
     steps.push_back(std::move(step));
   }
 }
