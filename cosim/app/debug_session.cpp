@@ -195,7 +195,9 @@ void DebugSession::Report(RunResult& result) {
   if (profiler_) {
     const IsrReport& report = profiler_->report();
     std::printf("%s", FormatIsrReportTable(report, &engine_.symbols()).c_str());
-    if (!profiler_->has_encoder_counter()) {
+    if (engine_.symbols().all().empty()) {
+      std::printf("encoder check   off: the firmware is a HEX, and its counter is found by ELF symbol\n");
+    } else if (!profiler_->has_encoder_counter()) {
       std::printf("encoder check   off: the ELF has no counter symbol '%s'\n",
                   engine_.scenario().recording.encoder_counter_symbol.c_str());
     }

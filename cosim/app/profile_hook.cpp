@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cstdlib>
 #include <cxxabi.h>
+#include <map>
 #include <stdexcept>
 
 #include "cosim/atmega2560_vectors.h"
@@ -41,6 +42,35 @@ std::optional<ElfSymbol> FindFunction(const ElfSymbols& symbols, const std::stri
   return std::nullopt;
 }
 
+// Without symbols (a HEX): the vectors whose table slot jumps somewhere
+// other than where most slots go (avr-libc's __bad_interrupt, the default
+// handler every unused vector shares).
+std::vector<int> HandledVectors(const Avr& avr) {
+  const avr_t* mcu = avr.raw();
+  std::map<std::uint32_t, int> slots_by_target;
+  std::vector<std::optional<std::uint32_t>> targets(kAtmega2560VectorCount);
+  for (int v = 1; v < kAtmega2560VectorCount; ++v) {
+    const std::uint32_t at = std::uint32_t(v * kAtmega2560VectorSlotBytes);
+    if (at + 3 > mcu->flashend) break;
+    const std::uint16_t first = std::uint16_t(mcu->flash[at] | (mcu->flash[at + 1] << 8));
+    const std::uint16_t second = std::uint16_t(mcu->flash[at + 2] | (mcu->flash[at + 3] << 8));
+    if ((first & 0xFE0E) != 0x940C) continue;  // not a JMP
+    const std::uint32_t target = (std::uint32_t((first >> 3) & 0x3E) | (first & 1)) << 16 | second;
+    targets[std::size_t(v)] = target;
+    ++slots_by_target[target];
+  }
+  std::uint32_t shared = 0;
+  int most = 0;
+  for (const auto& [target, count] : slots_by_target) {
+    if (count > most) most = count, shared = target;
+  }
+  std::vector<int> handled;
+  for (int v = 1; v < kAtmega2560VectorCount; ++v) {
+    if (targets[std::size_t(v)] && (most < 2 || *targets[std::size_t(v)] != shared)) handled.push_back(v);
+  }
+  return handled;
+}
+
 }  // namespace
 
 ProfileHook::ProfileHook(Engine& engine, const std::string& loop_symbol)
@@ -49,8 +79,11 @@ ProfileHook::ProfileHook(Engine& engine, const std::string& loop_symbol)
       trig_(engine.avr(), engine.scenario().wiring.sonar_trig.port, engine.scenario().wiring.sonar_trig.bit) {
   vcd_ids_.fill(-1);
   const std::string firmware = engine.scenario().firmware.string();
-  if (engine.symbols().all().empty()) {
-    throw std::invalid_argument("--profile needs the firmware as an ELF (vector and variable names): " + firmware);
+  const bool hex = engine.symbols().all().empty();
+  if (hex && !loop_symbol.empty()) {
+    throw std::invalid_argument("--profile-loop " + loop_symbol + " needs the firmware as an ELF (names are ELF "
+                                "symbols), got a HEX: " + firmware + " (without --profile-loop the loop is found "
+                                "from the timer ISRs or the TRIG pin)");
   }
   if (loop_symbol.empty()) {
     calls_.emplace(engine.avr(), engine.symbols(), std::nullopt, true);
@@ -113,8 +146,13 @@ void ProfileHook::OnMcuReset(Engine&, Cycles) {
 
 void ProfileHook::OnVcdOpen(Engine& engine, VcdWriter& vcd) {
   // One wire per vector the firmware handles: its ELF has __vector_N.
+  const std::vector<int> from_table =
+      engine.symbols().all().empty() ? HandledVectors(engine.avr()) : std::vector<int>{};  // a HEX: its jump table
   for (int v = 1; v < kAtmega2560VectorCount; ++v) {
-    if (!engine.symbols().Find(AvrGccVectorSymbol(v))) continue;
+    const bool handled = engine.symbols().all().empty()
+                             ? std::find(from_table.begin(), from_table.end(), v) != from_table.end()
+                             : engine.symbols().Find(AvrGccVectorSymbol(v)).has_value();
+    if (!handled) continue;
     vcd_ids_[std::size_t(v)] = vcd.AddWire("isr_" + std::string(Atmega2560VectorName(v)));
   }
   vcd_ = &vcd;

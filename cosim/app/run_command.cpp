@@ -90,6 +90,11 @@ void PrintSummary(const Scenario& s, const RunResult& r) {
     std::printf(" (no firmware counter symbol '%s')", s.recording.encoder_counter_symbol.c_str());
   }
   std::printf("\n");
+  if (!r.needs_elf.empty()) {
+    std::printf("needs the ELF   (the firmware is a HEX)");
+    for (std::size_t i = 0; i < r.needs_elf.size(); ++i) std::printf("%s%s", i == 0 ? " " : "; ", r.needs_elf[i].c_str());
+    std::printf("\n");
+  }
   std::printf("sonar           %" PRIu64 " echoes, %" PRIu64 " triggers ignored while busy, %" PRIu64
               " sooner than its %.4g ms echo cycle\n",
               r.sonar_measurements, r.sonar_ignored_triggers, r.sonar_early_triggers, r.sonar_min_cycle_s * 1e3);

@@ -98,6 +98,8 @@ Engine::Engine(const Scenario& scenario, EngineOptions options)
   LoadInitialEeprom(scenario_.eeprom, *avr_, "atmega2560");
   if (CheckFirmwareFile(scenario_.firmware, "atmega2560") == FirmwareFormat::kElf) {
     symbols_ = ElfSymbols::Read(scenario_.firmware);
+  } else {
+    result_.needs_elf = HexModeLimits();
   }
   f_cpu_hz_ = avr_->f_cpu_hz();
   quantum_ = Cycles{scenario_.quantum_cycles};
@@ -148,6 +150,7 @@ Engine::Engine(const Scenario& scenario, EngineOptions options)
   const EncoderCounterVariable counter = ResolveEncoderCounter(
       symbols_, scenario_.recording.encoder_counter_symbol, scenario_.recording.encoder_counter);
   result_.encoder_check.unavailable_reason = counter.unusable;
+  if (!result_.needs_elf.empty()) result_.encoder_check.unavailable_reason = "a HEX has no symbols: the counter needs the ELF";
   if (counter.variable) {
     for (std::size_t i = 0; i < firmware_vars_.size(); ++i) {
       if (firmware_vars_[i].name == counter.variable->name) encoder_counter_index_ = int(i);

@@ -319,12 +319,33 @@ TEST(CosimRunProfile, NotForTheModelController) {
   EXPECT_NE(run.err().find("runs the model controller"), std::string::npos) << run.err();
 }
 
-TEST(CosimRunProfile, NeedsAnElf) {
+// A HEX (what the IDE exports): vectors named from the chip's table, their
+// VCD wires from the HEX's jump table, and what needs the ELF listed once.
+TEST(CosimRunProfile, WorksOnAHexWithTheChipsVectorNames) {
+  const TestDir dir;
+  const fs::path scenario = WriteScenario(dir, "hex", FixtureHex("hello"), "100 ms", "recording: {vcd: true}\n");
+  ChildProcess run(Cosim(scenario, dir / "out", {"--profile", "--json", (dir / "out" / "summary.json").string()}),
+                   dir / "cosim");
+  ASSERT_EQ(run.Wait(kRunTimeout), 0) << run.out() << run.err();
+  const std::string profile = ReadFile(dir / "out" / "hex.profile.json");
+  EXPECT_NE(profile.find("\"name\":\"TIMER0_OVF\",\"handler\":null"), std::string::npos) << profile;
+  const std::string vcd = ReadFile(dir / "out" / "hex.vcd");
+  EXPECT_NE(vcd.find("isr_TIMER0_OVF"), std::string::npos) << "millis()'s ISR has its own slot in the table";
+  EXPECT_NE(vcd.find("isr_USART0_UDRE"), std::string::npos);
+  EXPECT_EQ(vcd.find("isr_INT0"), std::string::npos) << "unused vectors share __bad_interrupt";
+  const std::string summary = ReadFile(dir / "out" / "summary.json");
+  const auto at = summary.find("\"needs_elf\": [");
+  ASSERT_NE(at, std::string::npos) << summary;
+  EXPECT_EQ(summary.find("\"needs_elf\"", at + 1), std::string::npos) << "listed once";
+  EXPECT_NE(summary.find("the encoder counter check", at), std::string::npos) << summary;
+}
+
+TEST(CosimRunProfile, ProfileLoopByNameNeedsAnElf) {
   const TestDir dir;
   const fs::path scenario = WriteScenario(dir, "hex", FixtureHex("hello"), "10 ms");
-  ChildProcess run(Cosim(scenario, dir / "out", {"--profile"}), dir / "cosim");
+  ChildProcess run(Cosim(scenario, dir / "out", {"--profile", "--profile-loop", "loop"}), dir / "cosim");
   EXPECT_EQ(run.Wait(kRunTimeout), 2);
-  EXPECT_NE(run.err().find("--profile needs the firmware as an ELF"), std::string::npos) << run.err();
+  EXPECT_NE(run.err().find("--profile-loop loop needs the firmware as an ELF"), std::string::npos) << run.err();
 }
 
 // --- --serial-tcp ------------------------------------------------------------

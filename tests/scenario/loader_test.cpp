@@ -266,7 +266,7 @@ TEST_F(LoaderTest, BadPins) {
 TEST_F(LoaderTest, BadSteps) {
   EXPECT_EQ(ErrorOf(std::string(kHead) + "steps:\n  - at: 1 s\n"),
             "s.yaml:5:5: expected one action (hold, release, disturb, serial_write, wait_serial, wait_until, set, "
-            "fault) in `steps[0]`, got none");
+            "fault, pin) in `steps[0]`, got none");
   EXPECT_EQ(ErrorOf(std::string(kHead) + "steps:\n  - {at: 1 s, hold: 3 deg, release: }\n"),
             "s.yaml:5:28: expected one action in `steps[0]`, got both `hold` and `release`");
   EXPECT_EQ(ErrorOf(std::string(kHead) + "steps:\n  - {at: 2 s, release: }\n  - {at: 1 s, hold: 0 deg}\n"),

@@ -100,6 +100,10 @@ struct RunResult {
   std::uint64_t plan_cuts = 0;
   std::uint64_t simavr_runs = 0;  // avr_run calls: batches of instructions (instruction_batch.h)
 
+  // A HEX firmware (no ELF): what this run could not do, each once, for the
+  // summary and the JSON (empty with an ELF).
+  std::vector<std::string> needs_elf;
+
   // The parts.
   std::uint64_t encoder_edges_sent = 0;
   std::int64_t encoder_count_sent = 0;
@@ -130,5 +134,8 @@ struct RunResult {
   // Files written (empty when not recording to disk).
   std::filesystem::path csv_path, vcd_path, serial_log_path;
 };
+
+// What a run with a HEX firmware lacks, as RunResult::needs_elf lists it.
+std::vector<std::string> HexModeLimits();
 
 }  // namespace cosim

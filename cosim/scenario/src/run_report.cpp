@@ -131,6 +131,7 @@ RunReport MakeRunReport(const Scenario& scenario, const RunResult& run, std::str
   r.results = EvaluateExpectations(scenario, run);
   r.metrics = SummaryMetrics(scenario, run);
   r.notes = RunNotes(run);
+  r.needs_elf = run.needs_elf;
   r.end_stops.count = run.end_stops.count;
   for (const EndStopHit& hit : run.end_stops.first) {
     if (r.end_stops.first.size() == EndStopLog::kKept) break;
@@ -227,7 +228,14 @@ std::string JsonSummary(const RunSet& set) {
     for (std::size_t k = 0; k < r.results.size(); ++k) j += (k == 0 ? "\n" : ",\n") + std::string(8, ' ') + ExpectationJson(r.results[k]);
     j += "\n      ],\n      \"notes\": [";
     for (std::size_t k = 0; k < r.notes.size(); ++k) j += (k == 0 ? "" : ", ") + JsonString(r.notes[k]);
-    j += "]\n    }";
+    j += "]";
+    // Only for a HEX firmware, so an ELF run's summary is as it was.
+    if (!r.needs_elf.empty()) {
+      j += ",\n      \"needs_elf\": [";
+      for (std::size_t k = 0; k < r.needs_elf.size(); ++k) j += (k == 0 ? "" : ", ") + JsonString(r.needs_elf[k]);
+      j += "]";
+    }
+    j += "\n    }";
   }
   j += "\n  ],\n  \"sweep_trends\": [";
   for (std::size_t k = 0; k < set.trends.size(); ++k) j += (k == 0 ? "\n" : ",\n") + std::string(4, ' ') + ExpectationJson(set.trends[k]);
