@@ -30,6 +30,10 @@ sensors:
   # lockout: a ping sooner than this after the last answered one gets no echo (0 s: none).
   sonar: {temperature: 20 degC, jitter: 10 us, dropout_probability: 0.01, echo_cycle: 60 ms, lockout: 0 s}
 initial: {cart_position: 0 cm, cart_velocity: 0 m/s, theta: 180 deg, theta_rate: 0 deg/s}
+# The board's EEPROM: erased (0xFF, the default), firmware (the ELF's .eeprom
+# or the HEX's 0x810000 records) or a file (raw 4096 bytes, or *.hex/*.eep);
+# `keep: FILE` writes it at the end, for the next run's `initial: FILE`.
+eeprom: {initial: erased}
 duration: 8 s
 quantum: 10 us
 seed: 7
@@ -67,6 +71,8 @@ steps:
     fault: {kind: sonar_dropout, duration: 200 ms}
   - at: 6.5 s
     fault: {kind: encoder_stuck, channel: A, level: high, duration: 1 ms}
+  - at: 6.75 s                   # a button on pin 30 (unused by this firmware), with contact bounce
+    pin: {pin: 30, level: low, for: 100 ms, bounce: 5 ms}
   - at: 7 s
     fault: {kind: supply_sag, voltage: 9 V, duration: 300 ms}
 expect:

@@ -538,6 +538,11 @@ Scenario ReadScenario(const YAML::Node& root, const std::filesystem::path& file,
   if (top.Has("sweep")) {
     s.sweep.emplace();
     ReadSweep(ctx, top.Get("sweep"), *s.sweep);
+    // The runs of a sweep run side by side: one file cannot keep them all.
+    if (!s.eeprom.keep_file.empty()) {
+      ctx.Fail(top.Get("eeprom")["keep"], "expected no `eeprom.keep` in a scenario with `sweep` (its runs would "
+                                          "write one file at once), got one");
+    }
   }
   if (options.check_firmware_file) CheckSymbols(ctx, top, s);
   return s;
