@@ -80,6 +80,16 @@ TEST_F(EepromPinLoader, EepromInitialFileIsReadAtLoad) {
             std::string::npos);
 }
 
+TEST_F(EepromPinLoader, EepromKeepBesideAScenarioNamedWithoutADirectory) {
+  Write(std::string(kElf) + "eeprom: {keep: board.bin}\n");
+  const fs::path before = fs::current_path();
+  fs::current_path(dir_);
+  Scenario s;
+  EXPECT_NO_THROW(s = LoadScenario("s.yaml"));
+  fs::current_path(before);
+  EXPECT_EQ(s.eeprom.keep_file, fs::path("board.bin"));
+}
+
 TEST_F(EepromPinLoader, EepromKeepNeedsAnExistingDirectory) {
   EXPECT_EQ(ErrorOf(std::string(kElf) + "eeprom: {keep: no/such/dir.bin}\n"),
             "s.yaml:4:16: expected a file in an existing directory, relative to the scenario, for `eeprom.keep`, got "

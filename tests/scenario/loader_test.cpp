@@ -176,8 +176,8 @@ TEST_F(LoaderTest, UnknownKey) {
 TEST_F(LoaderTest, UnknownTopLevelKey) {
   EXPECT_EQ(ErrorOf("name: t\nduraton: 1 s\n"),
             "s.yaml:2:1: expected one of the keys name, description, controller, firmware, model, wiring, plant, "
-            "sensors, initial, duration, quantum, seed, wall_clock_limit, hang_timeout, recording, steps, expect, "
-            "sweep in the scenario, got `duraton`");
+            "sensors, initial, eeprom, duration, quantum, seed, wall_clock_limit, hang_timeout, recording, steps, "
+            "expect, sweep in the scenario, got `duraton`");
 }
 
 TEST_F(LoaderTest, DuplicateKey) {

@@ -51,8 +51,11 @@ void ReadEeprom(const YamlContext& ctx, const YAML::Node& node, const std::files
     const std::string written = ReadString(ctx, value, "eeprom.keep");
     eeprom.keep_file = Resolve(written, source_file);
     std::error_code ec;
+    // A scenario named by a bare file name: its directory is the current one.
+    const std::filesystem::path dir =
+        eeprom.keep_file.has_parent_path() ? eeprom.keep_file.parent_path() : std::filesystem::path(".");
     if (written.empty() || std::filesystem::is_directory(eeprom.keep_file, ec) ||
-        !std::filesystem::is_directory(eeprom.keep_file.parent_path(), ec)) {
+        !std::filesystem::is_directory(dir, ec)) {
       ctx.Fail(value, "expected a file in an existing directory, relative to the scenario, for `eeprom.keep`, got " +
                           Backticked(written));
     }
