@@ -8,6 +8,7 @@
 #include <thread>
 
 #include "cosim/csv_recorder.h"
+#include "cosim/eeprom_image.h"
 #include "cosim/firmware_image.h"
 #include "cosim/instruction_batch.h"
 #include "cosim/pin_probe.h"
@@ -98,8 +99,11 @@ Engine::Engine(const Scenario& scenario, EngineOptions options)
   if (!(scenario_.recording.sample_period_s > 0.0)) throw std::invalid_argument("sample_period_s must be > 0");
 
   avr_ = std::make_unique<Avr>(scenario_.firmware);
+  LoadInitialEeprom(scenario_.eeprom, *avr_, "atmega2560");
   if (CheckFirmwareFile(scenario_.firmware, "atmega2560") == FirmwareFormat::kElf) {
     symbols_ = ElfSymbols::Read(scenario_.firmware);
+  } else {
+    result_.needs_elf = HexModeLimits();
   }
   f_cpu_hz_ = avr_->f_cpu_hz();
   quantum_ = Cycles{scenario_.quantum_cycles};
@@ -136,6 +140,7 @@ Engine::Engine(const Scenario& scenario, EngineOptions options)
   motor_->Listen(&Engine::OnBridgeChange, this);
   wiring_usage_ = std::make_unique<WiringUsage>(*avr_, w);
   serial_ = std::make_unique<SerialPort>(*avr_);
+  switches_ = std::make_unique<InputSwitches>(*avr_, *pins_, w, scenario_.steps, scenario_.seed);
 
   FaultMonitorConfig monitor;
   monitor.hang_timeout_cycles = SecondsToCycles(scenario_.hang_timeout_s, f_cpu_hz_);
@@ -150,6 +155,7 @@ Engine::Engine(const Scenario& scenario, EngineOptions options)
   const EncoderCounterVariable counter = ResolveEncoderCounter(
       symbols_, scenario_.recording.encoder_counter_symbol, scenario_.recording.encoder_counter);
   result_.encoder_check.unavailable_reason = counter.unusable;
+  if (!result_.needs_elf.empty()) result_.encoder_check.unavailable_reason = "a HEX has no symbols: the counter needs the ELF";
   if (counter.variable) {
     for (std::size_t i = 0; i < firmware_vars_.size(); ++i) {
       if (firmware_vars_[i].name == counter.variable->name) encoder_counter_index_ = int(i);
@@ -340,6 +346,7 @@ RunResult Engine::Run() {
   result_.wiring_warnings = wiring_usage_->Warnings();
   for (EngineHook* hook : hooks_) hook->OnFinish(*this, result_);
   FinishRecording(result_);
+  KeepEeprom(scenario_.eeprom, *avr_);  // whatever the outcome: a board keeps it too
   return std::move(result_);
 }
 
@@ -722,6 +729,7 @@ void Engine::HandleMcuReset() {
   encoder_->RearmAfterReset();
   sonar_->RearmAfterReset();
   serial_->RearmAfterReset();
+  switches_->RearmAfterReset();
   monitor_->Restart(now);
   normal_run_ = avr->run;
   for (EngineHook* hook : hooks_) hook->OnMcuReset(*this, now);
@@ -884,6 +892,8 @@ void Engine::Set(const SetStep& step, Cycles) {
                       sensor_params_.sonar.lockout_s);
   }
 }
+
+void Engine::PressPin(const PinStep& step, Cycles now) { switches_->Press(step, now); }
 
 void Engine::Fault(const FaultStep& step, Cycles now) {
   TimedEffect e;

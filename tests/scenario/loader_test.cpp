@@ -190,8 +190,8 @@ TEST_F(LoaderTest, UnknownKey) {
 TEST_F(LoaderTest, UnknownTopLevelKey) {
   EXPECT_EQ(ErrorOf("name: t\nduraton: 1 s\n"),
             "s.yaml:2:1: expected one of the keys name, description, controller, firmware, model, wiring, plant, "
-            "sensors, initial, duration, quantum, seed, wall_clock_limit, hang_timeout, recording, steps, expect, "
-            "sweep in the scenario, got `duraton`");
+            "sensors, initial, eeprom, duration, quantum, seed, wall_clock_limit, hang_timeout, recording, steps, "
+            "expect, sweep in the scenario, got `duraton`");
 }
 
 TEST_F(LoaderTest, DuplicateKey) {
@@ -285,7 +285,7 @@ TEST_F(LoaderTest, BadPins) {
 TEST_F(LoaderTest, BadSteps) {
   EXPECT_EQ(ErrorOf(std::string(kHead) + "steps:\n  - at: 1 s\n"),
             "s.yaml:5:5: expected one action (hold, release, disturb, serial_write, wait_serial, wait_until, set, "
-            "fault) in `steps[0]`, got none");
+            "fault, pin) in `steps[0]`, got none");
   EXPECT_EQ(ErrorOf(std::string(kHead) + "steps:\n  - {at: 1 s, hold: 3 deg, release: }\n"),
             "s.yaml:5:28: expected one action in `steps[0]`, got both `hold` and `release`");
   EXPECT_EQ(ErrorOf(std::string(kHead) + "steps:\n  - {at: 2 s, release: }\n  - {at: 1 s, hold: 0 deg}\n"),
