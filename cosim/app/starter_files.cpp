@@ -1,8 +1,7 @@
 #include "starter_files.h"
 
-#include <cstdio>
-
 #include "cosim/plant_config.h"
+#include "cosim/rig_description.h"
 
 namespace cosim::app {
 namespace {
@@ -30,13 +29,10 @@ wiring:
   sonar_trig: 24        # HC-SR04 TRIG (an output of the firmware)
   sonar_echo: 25        # HC-SR04 ECHO
   ena_connected: true   # false: the ENA jumper is off
-# The physical rig: a preset (table1, rig, fig12_heavy) and overrides by name,
-# in units (e.g. cart_mass: 0.85 kg, pulley_radius: 9 mm, gear_ratio: 6.3).
-# Your own rig will go into a file of its own, ../rigs/my_rig.yaml (a
-# placeholder until cosim reads rig files):
-#   plant: {file: ../rigs/my_rig.yaml}
-plant: {preset: rig}
-# sensors: {encoder: {ppr: 600}}
+# The physical rig: your rig file (the `rig` preset until you edit it), and
+# overrides by name on top, in units (e.g. cart_mass: 0.85 kg); or a preset
+# (table1, rig, fig12_heavy) instead of the file.
+plant: {file: ../rigs/my_rig.yaml}
 initial: {theta: 180 deg, cart_position: 0 cm}   # hanging, at the track origin
 duration: 6 s
 seed: 1
@@ -52,38 +48,13 @@ expect:
   - {name: firmware ran to the end, outcome: completed}
 )yaml";
 
-// The rig preset's own values (plant_config.h), so the placeholder never
-// drifts from what `plant: {preset: rig}` means.
-std::string RigPlaceholder() {
-  const plant::PlantParams p = MakePlantParams("rig", {});
-  const SensorParams sensors;
-  char text[2048];
-  std::snprintf(text, sizeof text,
-                "# A placeholder for your rig's physical description, written by `cosim init`.\n"
-                "# cosim will read rig files as `plant: {file: ../rigs/my_rig.yaml}`; until then\n"
-                "# put the parameters that differ from the `rig` preset into the scenario's\n"
-                "# `plant:` section (and the encoder's lines into `sensors: {encoder: {ppr: N}}`);\n"
-                "# `cosim check` validates their names and units there. The rig preset's values:\n"
-                "#   cart_mass: %.4g kg\n"
-                "#   pole_mass: %.4g kg\n"
-                "#   pole_length: %.4g m\n"
-                "#   pivot_to_com: %.4g m\n"
-                "#   pulley_radius: %.4g mm\n"
-                "#   gear_ratio: %.4g\n"
-                "#   motor_resistance: %.4g ohm\n"
-                "#   supply_voltage: %.4g V\n"
-                "#   cart_viscous_friction: %.4g N s/m\n"
-                "#   cart_coulomb_friction: %.4g N\n"
-                "#   track_min: %.4g cm\n"
-                "#   track_max: %.4g cm\n"
-                "#   sonar_position: %.4g cm\n"
-                "# and the encoder: ppr: %d.\n",
-                p.cart_pendulum.cart_mass_kg, p.cart_pendulum.pole_mass_kg, p.cart_pendulum.pole_length_m,
-                p.cart_pendulum.pivot_to_com_m, p.belt.pulley_radius_m * 1e3, p.motor.gear_ratio, p.motor.resistance_ohm,
-                p.bridge.supply_voltage_v, p.friction.cart_viscous_n_s_per_m, p.friction.cart_coulomb_n,
-                p.track.min_cart_pos_m * 1e2, p.track.max_cart_pos_m * 1e2, p.sonar.sonar_face_pos_m * 1e2,
-                sensors.encoder.pulses_per_rev);
-  return text;
+// The rig preset as a rig file (rig_description.h), so the starter never
+// drifts from what `plant: {preset: rig}` means: edit it to your rig.
+std::string StarterRigFile() {
+  return "# Your rig, written by `cosim init` from the `rig` preset: every physical\n"
+         "# parameter in units (README.md, \"Rig files\"). Edit the ones your rig differs\n"
+         "# in; `cosim describe cosim/rigs/my_rig.yaml` prints what they add up to.\n" +
+         DescriptionRigFile(DescribePreset("rig"), "my_rig");
 }
 
 constexpr const char* kCmake = R"cmake(# Scenario tests for CTest, written by `cosim init`. From the top-level
@@ -117,7 +88,7 @@ for f in cosim/scenarios/*.yaml; do cosim run "$f" --quiet; done
 
 std::vector<StarterFile> StarterFiles() {
   return {{"cosim/scenarios/balance.yaml", kScenario},
-          {"cosim/rigs/my_rig.yaml", RigPlaceholder()},
+          {"cosim/rigs/my_rig.yaml", StarterRigFile()},
           {"cosim/cosim-tests.cmake", kCmake},
           {"cosim/ci.sh", kShell, true}};
 }

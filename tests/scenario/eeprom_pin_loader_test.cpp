@@ -6,6 +6,7 @@
 
 #include "cosim/scenario_loader.h"
 #include "fixture_path.h"
+#include "scenario_text.h"
 
 namespace cosim {
 namespace {
@@ -26,7 +27,7 @@ class EepromPinLoader : public ::testing::Test {
 
   fs::path Write(const std::string& text) {
     const fs::path file = dir_ / "s.yaml";
-    std::ofstream(file) << text;
+    std::ofstream(file) << test::WithDefaultWiring(text);
     return file;
   }
   Scenario Load(const std::string& text) { return LoadScenario(Write(text)); }

@@ -12,6 +12,7 @@
 
 #include "cosim/scenario_parameters.h"
 #include "fixture_path.h"
+#include "scenario_text.h"
 
 namespace cosim {
 namespace {
@@ -29,18 +30,9 @@ class LoaderTest : public ::testing::Test {
   }
   void TearDown() override { fs::remove_all(dir_); }
 
-  // The tests here are about the other sections: a firmware scenario naming
-  // no wiring gets `wiring: default` appended (after the text, so the lines
-  // in its messages stay). wiring_test.cpp tests the wiring itself.
   fs::path Write(const std::string& text) {
-    std::string full = text;
-    const bool firmware = full.find("firmware:") != std::string::npos && full.find("controller: model") == std::string::npos;
-    if (firmware && full.find("wiring:") == std::string::npos) {
-      if (!full.empty() && full.back() != '\n') full += '\n';
-      full += "wiring: default\n";
-    }
     const fs::path file = dir_ / "s.yaml";
-    std::ofstream(file) << full;
+    std::ofstream(file) << test::WithDefaultWiring(text);
     return file;
   }
   Scenario Load(const std::string& text) { return LoadScenario(Write(text)); }

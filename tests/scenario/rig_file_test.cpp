@@ -11,6 +11,7 @@
 #include "cosim/scenario_loader.h"
 #include "cosim/scenario_parameters.h"
 #include "fixture_path.h"
+#include "scenario_text.h"
 
 namespace cosim {
 namespace {
@@ -85,7 +86,7 @@ class RigFileTest : public ::testing::Test {
 
   fs::path Write(const std::string& name, const std::string& text) {
     const fs::path file = dir_ / name;
-    std::ofstream(file) << text;
+    std::ofstream(file) << test::WithDefaultWiring(text);
     return file;
   }
   // The shipped rig.yaml with `from` replaced by `to` (one occurrence).

@@ -16,20 +16,7 @@ wiring:
   sonar_trig: 30
   sonar_echo: 49
   ena_connected: true
-# This rig, as overrides of the `rig` preset (everything not named is the kit's:
-# pole, motor, bridge, friction).
-plant:
-  preset: rig
-  cart_mass: 0.85 kg
-  pulley_radius: 9 mm
-  gear_ratio: 6.3
-  track_min: -25 cm
-  track_max: 25 cm
-  sonar_position: -20 cm
-sensors:
-  # 1024 lines; the firmware counts from 0 at power-on (hanging).
-  encoder: {ppr: 1024, power_on_count: 0, jitter: 0.5 us}
-  sonar: {jitter: 20 us, dropout_probability: 0.02}
+plant: {file: ../rigs/lqr_cart.yaml}    # every physical parameter, the encoder and the sonar
 initial: {theta: 180 deg, cart_position: 0 cm}
 duration: 8 s
 seed: 3
