@@ -6,6 +6,7 @@
 
 #include "cosim/scenario_loader.h"
 #include "fixture_path.h"
+#include "scenario_dir_test.h"
 #include "scenario_text.h"
 
 namespace cosim {
@@ -13,38 +14,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-class EepromPinLoader : public ::testing::Test {
- protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("eeprom_pin_loader_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
-    fs::remove_all(dir_);
-    fs::create_directories(dir_ / "fw");
-    fs::copy_file(test::FixtureElf("hello"), dir_ / "fw" / "hello.elf");
-    fs::copy_file(test::FixtureHex("hello"), dir_ / "fw" / "hello.hex");
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-
-  fs::path Write(const std::string& text) {
-    const fs::path file = dir_ / "s.yaml";
-    std::ofstream(file) << test::WithDefaultWiring(text);
-    return file;
-  }
-  Scenario Load(const std::string& text) { return LoadScenario(Write(text)); }
-  std::string ErrorOf(const std::string& text) {
-    const fs::path file = Write(text);
-    try {
-      LoadScenario(file);
-    } catch (const ScenarioError& e) {
-      std::string m = e.what();
-      if (m.rfind(file.string(), 0) == 0) m = "s.yaml" + m.substr(file.string().size());
-      return m;
-    }
-    return "no error";
-  }
-
-  fs::path dir_;
-};
+using EepromPinLoader = test::ScenarioDirTest;
 
 constexpr const char* kElf = "name: t\nfirmware: fw/hello.elf\nduration: 10 s\n";
 constexpr const char* kHex = "name: t\nfirmware: fw/hello.hex\nduration: 10 s\n";

@@ -12,6 +12,7 @@
 
 #include "cosim/scenario_parameters.h"
 #include "fixture_path.h"
+#include "scenario_dir_test.h"
 #include "scenario_text.h"
 
 namespace cosim {
@@ -19,39 +20,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-class LoaderTest : public ::testing::Test {
- protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("scenario_loader_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
-    fs::remove_all(dir_);
-    fs::create_directories(dir_ / "fw");
-    fs::copy_file(test::FixtureElf("hello"), dir_ / "fw" / "hello.elf");
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-
-  fs::path Write(const std::string& text) {
-    const fs::path file = dir_ / "s.yaml";
-    std::ofstream(file) << test::WithDefaultWiring(text);
-    return file;
-  }
-  Scenario Load(const std::string& text) { return LoadScenario(Write(text)); }
-  // The whole message, with the file path replaced by "s.yaml".
-  std::string ErrorOf(const std::string& text) {
-    const fs::path file = Write(text);
-    try {
-      LoadScenario(file);
-    } catch (const ScenarioError& e) {
-      std::string m = e.what();
-      const std::string prefix = file.string();
-      if (m.rfind(prefix, 0) == 0) m = "s.yaml" + m.substr(prefix.size());
-      return m;
-    }
-    return "no error";
-  }
-
-  fs::path dir_;
-};
+using LoaderTest = test::ScenarioDirTest;
 
 constexpr const char* kHead = "name: t\nfirmware: fw/hello.elf\nduration: 10 s\n";
 

@@ -13,6 +13,7 @@
 #include "cosim/run_notes.h"
 #include "cosim/scenario_loader.h"
 #include "fixture_path.h"
+#include "scenario_dir_test.h"
 
 namespace cosim {
 namespace {
@@ -21,16 +22,8 @@ namespace fs = std::filesystem;
 
 constexpr const char* kAllSignals = "encoder_a, encoder_b, motor_ena, motor_in1, motor_in2, sonar_trig, sonar_echo";
 
-class WiringTest : public ::testing::Test {
+class WiringTest : public test::ScenarioDirTest {
  protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("wiring_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-
   // A firmware scenario for the fixture, its lines after the head.
   fs::path Write(const std::string& fixture, const std::string& rest, const std::string& duration = "300 ms") {
     const fs::path file = dir_ / "s.yaml";
@@ -38,25 +31,13 @@ class WiringTest : public ::testing::Test {
                         << "\n" << rest;
     return file;
   }
-  std::string ErrorOf(const std::string& rest) {
-    const fs::path file = Write("hello", rest);
-    try {
-      LoadScenario(file);
-    } catch (const ScenarioError& e) {
-      std::string m = e.what();
-      if (m.rfind(file.string(), 0) == 0) m = "s.yaml" + m.substr(file.string().size());
-      return m;
-    }
-    return "no error";
-  }
+  std::string ErrorOf(const std::string& rest) { return LoadError(Write("hello", rest)); }
   static RunResult Run(const Scenario& s) {
     EngineOptions options;
     options.keep_samples = false;
     Engine engine(s, options);
     return engine.Run();
   }
-
-  fs::path dir_;
 };
 
 // --- the loader -----------------------------------------------------------
