@@ -8,6 +8,7 @@
 
 #include "cosim/input_error.h"
 #include "cosim/intel_hex.h"
+#include "hex_record.h"
 
 namespace cosim {
 namespace {
@@ -15,23 +16,9 @@ namespace {
 constexpr std::uint32_t kFlashBytes = 256 * 1024;
 constexpr std::uint32_t kEepromBytes = 4096;
 
-std::string Record(std::uint8_t type, std::uint16_t address, const std::vector<std::uint8_t>& data) {
-  std::vector<std::uint8_t> bytes{std::uint8_t(data.size()), std::uint8_t(address >> 8), std::uint8_t(address), type};
-  bytes.insert(bytes.end(), data.begin(), data.end());
-  unsigned sum = 0;
-  for (std::uint8_t b : bytes) sum += b;
-  bytes.push_back(std::uint8_t(0x100 - (sum & 0xFF)));
-  std::string line = ":";
-  char hex[3];
-  for (std::uint8_t b : bytes) {
-    std::snprintf(hex, sizeof hex, "%02X", b);
-    line += hex;
-  }
-  return line + "\n";
-}
-
-const std::string kEof = ":00000001FF\n";
-const std::string kToEeprom = Record(0x04, 0, {0x00, 0x81});  // upper address 0x0081: 0x810000
+using test::HexRecord;
+using test::kHexEof;
+const std::string kToEeprom = HexRecord(0x04, 0, {0x00, 0x81});  // upper address 0x0081: 0x810000
 
 std::string ErrorOf(const std::string& text, std::uint32_t eeprom_bytes) {
   try {
@@ -43,8 +30,8 @@ std::string ErrorOf(const std::string& text, std::uint32_t eeprom_bytes) {
 }
 
 TEST(HexEeprom, RecordsAt0x810000AreTheEeprom) {
-  const std::string text = Record(0, 0x0000, {0x0C, 0x94}) + kToEeprom + Record(0, 0x0010, {1, 2, 3}) +
-                           Record(0, 0x0013, {4}) + kEof;
+  const std::string text = HexRecord(0, 0x0000, {0x0C, 0x94}) + kToEeprom + HexRecord(0, 0x0010, {1, 2, 3}) +
+                           HexRecord(0, 0x0013, {4}) + kHexEof;
   const HexImage image = ParseIntelHex(text, "f.hex", kFlashBytes, "atmega2560", kEepromBytes);
   ASSERT_EQ(image.segments.size(), 1u);
   EXPECT_EQ(image.segments[0].address, 0u);
@@ -55,13 +42,13 @@ TEST(HexEeprom, RecordsAt0x810000AreTheEeprom) {
 }
 
 TEST(HexEeprom, WithoutRoomForEepromTheRecordsAreRefusedAsBefore) {
-  const std::string text = Record(0, 0, {0x0C}) + kToEeprom + Record(0, 0, {1}) + kEof;
+  const std::string text = HexRecord(0, 0, {0x0C}) + kToEeprom + HexRecord(0, 0, {1}) + kHexEof;
   EXPECT_EQ(ErrorOf(text, 0),
             "f.hex:3: expected data inside the 0x40000 bytes of atmega2560 flash, got 1 bytes at 0x810000..0x810000");
 }
 
 TEST(HexEeprom, PastTheEepromEndIsRefused) {
-  const std::string text = Record(0, 0, {0x0C}) + kToEeprom + Record(0, 0x0FFF, {1, 2}) + kEof;
+  const std::string text = HexRecord(0, 0, {0x0C}) + kToEeprom + HexRecord(0, 0x0FFF, {1, 2}) + kHexEof;
   EXPECT_EQ(ErrorOf(text, kEepromBytes),
             "f.hex:3: expected data inside the 0x40000 bytes of atmega2560 flash or the 0x1000 bytes of atmega2560 "
             "EEPROM at 0x810000, got 2 bytes at 0x810FFF..0x811000");
@@ -69,12 +56,12 @@ TEST(HexEeprom, PastTheEepromEndIsRefused) {
 
 TEST(HexEeprom, EepOnlyFileAddressesFromZero) {
   const std::filesystem::path path = std::filesystem::temp_directory_path() / "hex_eeprom_test.eep";
-  std::ofstream(path) << Record(0, 0x0FFE, {0xAB, 0xCD}) << kEof;
+  std::ofstream(path) << HexRecord(0, 0x0FFE, {0xAB, 0xCD}) << kHexEof;
   const HexImage image = ReadEepromHex(path, kEepromBytes, "atmega2560");
   ASSERT_EQ(image.eeprom.size(), 1u);
   EXPECT_EQ(image.eeprom[0].address, 0x0FFEu);
   EXPECT_TRUE(image.segments.empty());
-  std::ofstream(path) << Record(0, 0x0FFF, {0xAB, 0xCD}) << kEof;
+  std::ofstream(path) << HexRecord(0, 0x0FFF, {0xAB, 0xCD}) << kHexEof;
   try {
     ReadEepromHex(path, kEepromBytes, "atmega2560");
     ADD_FAILURE() << "expected an InputError";

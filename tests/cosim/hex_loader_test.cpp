@@ -18,6 +18,7 @@
 
 extern "C" {
 #include <simavr/sim_hex.h>
+#include "hex_record.h"
 }
 
 namespace cosim {
@@ -25,23 +26,8 @@ namespace {
 
 constexpr std::uint32_t kFlashBytes = 256 * 1024;
 
-// One record, its checksum computed.
-std::string Record(std::uint8_t type, std::uint16_t address, const std::vector<std::uint8_t>& data) {
-  std::vector<std::uint8_t> bytes{std::uint8_t(data.size()), std::uint8_t(address >> 8), std::uint8_t(address), type};
-  bytes.insert(bytes.end(), data.begin(), data.end());
-  unsigned sum = 0;
-  for (std::uint8_t b : bytes) sum += b;
-  bytes.push_back(std::uint8_t(0x100 - (sum & 0xFF)));
-  std::string line = ":";
-  char hex[3];
-  for (std::uint8_t b : bytes) {
-    std::snprintf(hex, sizeof hex, "%02X", b);
-    line += hex;
-  }
-  return line + "\n";
-}
-
-const std::string kEof = ":00000001FF\n";
+using test::HexRecord;
+using test::kHexEof;
 
 std::string ErrorOf(const std::string& text) {
   try {
@@ -67,8 +53,8 @@ std::vector<std::string> Lines(const std::string& text) {
 }
 
 TEST(IntelHex, RecordsBecomeContiguousSegments) {
-  const std::string text = Record(0, 0x0000, {1, 2, 3}) + Record(0, 0x0003, {4}) + Record(4, 0, {0x00, 0x01}) +
-                           Record(0, 0x0010, {9, 8}) + Record(5, 0, {0, 0, 0, 0}) + kEof + "\n";
+  const std::string text = HexRecord(0, 0x0000, {1, 2, 3}) + HexRecord(0, 0x0003, {4}) + HexRecord(4, 0, {0x00, 0x01}) +
+                           HexRecord(0, 0x0010, {9, 8}) + HexRecord(5, 0, {0, 0, 0, 0}) + kHexEof + "\n";
   const HexImage image = ParseIntelHex(text, "f.hex", kFlashBytes, "atmega2560");
   ASSERT_EQ(image.segments.size(), 2u);
   EXPECT_EQ(image.segments[0].address, 0u);
@@ -78,19 +64,19 @@ TEST(IntelHex, RecordsBecomeContiguousSegments) {
   EXPECT_EQ(image.end(), 0x10012u);
   // Type 02 (segment) addresses too, and CR LF line ends.
   const HexImage segmented =
-      ParseIntelHex(":020000021000EC\r\n" + Record(0, 0x0001, {7}) + kEof, "f.hex", kFlashBytes, "atmega2560");
+      ParseIntelHex(":020000021000EC\r\n" + HexRecord(0, 0x0001, {7}) + kHexEof, "f.hex", kFlashBytes, "atmega2560");
   EXPECT_EQ(segmented.segments.at(0).address, 0x10001u);
 }
 
 TEST(IntelHex, GarbageRecord) {
-  EXPECT_EQ(ErrorOf(Record(0, 0, {1}) + "this is no record\n" + kEof),
+  EXPECT_EQ(ErrorOf(HexRecord(0, 0, {1}) + "this is no record\n" + kHexEof),
             "f.hex:2: expected a record starting with `:`, got `this is no record`");
-  EXPECT_EQ(ErrorOf(Record(0, 0, {1}) + ":10000000ZZ\n" + kEof),
+  EXPECT_EQ(ErrorOf(HexRecord(0, 0, {1}) + ":10000000ZZ\n" + kHexEof),
             "f.hex:2: expected hexadecimal digits, got `Z` at column 10");
-  EXPECT_EQ(ErrorOf(Record(0, 0, {1}) + "\n" + kEof), "f.hex:2: expected a record starting with `:`, got an empty line");
-  EXPECT_EQ(ErrorOf(":0000000\n" + kEof), "f.hex:1: expected pairs of hexadecimal digits, got an odd count `:0000000`");
-  EXPECT_EQ(ErrorOf(Record(6, 0, {}) + kEof), "f.hex:1: expected a record type 00 to 05, got 0x06");
-  EXPECT_EQ(ErrorOf(Record(4, 0, {1}) + kEof),
+  EXPECT_EQ(ErrorOf(HexRecord(0, 0, {1}) + "\n" + kHexEof), "f.hex:2: expected a record starting with `:`, got an empty line");
+  EXPECT_EQ(ErrorOf(":0000000\n" + kHexEof), "f.hex:1: expected pairs of hexadecimal digits, got an odd count `:0000000`");
+  EXPECT_EQ(ErrorOf(HexRecord(6, 0, {}) + kHexEof), "f.hex:1: expected a record type 00 to 05, got 0x06");
+  EXPECT_EQ(ErrorOf(HexRecord(4, 0, {1}) + kHexEof),
             "f.hex:1: expected 2 data bytes in an extended linear address record, got 1");
 }
 
@@ -125,30 +111,30 @@ TEST(IntelHex, HalfAFile) {
 }
 
 TEST(IntelHex, MissingOrMisplacedEndOfFile) {
-  EXPECT_EQ(ErrorOf(Record(0, 0, {1, 2})),
+  EXPECT_EQ(ErrorOf(HexRecord(0, 0, {1, 2})),
             "f.hex:2: expected an end-of-file record (:00000001FF), got the end of the file: cut short?");
-  EXPECT_EQ(ErrorOf(Record(0, 0, {1, 2}) + kEof + Record(0, 0x10, {3})),
+  EXPECT_EQ(ErrorOf(HexRecord(0, 0, {1, 2}) + kHexEof + HexRecord(0, 0x10, {3})),
             "f.hex:3: expected nothing after the end-of-file record of line 2, got `:0100100003EC`");
-  EXPECT_EQ(ErrorOf(kEof), "f.hex:1: expected data records before the end-of-file record, got none");
+  EXPECT_EQ(ErrorOf(kHexEof), "f.hex:1: expected data records before the end-of-file record, got none");
   EXPECT_EQ(ErrorOf(""), "f.hex:1: expected an end-of-file record (:00000001FF), got the end of the file: cut short?");
 }
 
 TEST(IntelHex, OverlappingRecords) {
-  EXPECT_EQ(ErrorOf(Record(0, 0x0100, {1, 2, 3, 4}) + Record(0, 0x0200, {5}) + Record(0, 0x0102, {6, 7, 8}) + kEof),
+  EXPECT_EQ(ErrorOf(HexRecord(0, 0x0100, {1, 2, 3, 4}) + HexRecord(0, 0x0200, {5}) + HexRecord(0, 0x0102, {6, 7, 8}) + kHexEof),
             "f.hex:3: expected each flash byte written once, got 0x00102..0x00103 also written by line 1");
-  EXPECT_EQ(ErrorOf(Record(0, 0x0102, {6, 7, 8}) + Record(0, 0x0100, {1, 2, 3}) + kEof),
+  EXPECT_EQ(ErrorOf(HexRecord(0, 0x0102, {6, 7, 8}) + HexRecord(0, 0x0100, {1, 2, 3}) + kHexEof),
             "f.hex:2: expected each flash byte written once, got 0x00102..0x00102 also written by line 1");
-  EXPECT_EQ(ErrorOf(Record(0, 0x0000, {1}) + Record(4, 0, {0x00, 0x00}) + Record(0, 0x0000, {1}) + kEof),
+  EXPECT_EQ(ErrorOf(HexRecord(0, 0x0000, {1}) + HexRecord(4, 0, {0x00, 0x00}) + HexRecord(0, 0x0000, {1}) + kHexEof),
             "f.hex:3: expected each flash byte written once, got 0x00000..0x00000 also written by line 1");
 }
 
 TEST(IntelHex, OutsideFlashInHex) {
-  EXPECT_EQ(ErrorOf(Record(4, 0, {0x00, 0x04}) + Record(0, 0x0010, {1, 2}) + kEof),
+  EXPECT_EQ(ErrorOf(HexRecord(4, 0, {0x00, 0x04}) + HexRecord(0, 0x0010, {1, 2}) + kHexEof),
             "f.hex:2: expected data inside the 0x40000 bytes of atmega2560 flash, got 2 bytes at 0x40010..0x40011");
-  EXPECT_EQ(ErrorOf(Record(4, 0, {0x00, 0x03}) + Record(0, 0xFFFF, {1, 2}) + kEof),
+  EXPECT_EQ(ErrorOf(HexRecord(4, 0, {0x00, 0x03}) + HexRecord(0, 0xFFFF, {1, 2}) + kHexEof),
             "f.hex:2: expected a data record within its 64 KiB segment, got 2 bytes at offset 0xFFFF");
   // The EEPROM as avr-objcopy writes it (0x810000) is no flash either.
-  EXPECT_EQ(ErrorOf(Record(4, 0, {0x00, 0x81}) + Record(0, 0x0000, {1}) + kEof),
+  EXPECT_EQ(ErrorOf(HexRecord(4, 0, {0x00, 0x81}) + HexRecord(0, 0x0000, {1}) + kHexEof),
             "f.hex:2: expected data inside the 0x40000 bytes of atmega2560 flash, got 1 bytes at 0x810000..0x810000");
 }
 
@@ -193,7 +179,7 @@ TEST(IntelHex, HexRunsLikeItsElf) {
 // The Avr refuses a corrupt file whole: nothing is loaded, so nothing runs.
 TEST(IntelHex, AvrRefusesACorruptFileWithItsLine) {
   const auto path = std::filesystem::temp_directory_path() / "cosim_hex_loader_test.hex";
-  std::ofstream(path) << Record(0, 0, {0x0C, 0x94}) << ":02000200FFFFFF\n" << kEof;
+  std::ofstream(path) << HexRecord(0, 0, {0x0C, 0x94}) << ":02000200FFFFFF\n" << kHexEof;
   try {
     Avr avr(path);
     FAIL() << "a corrupt HEX loaded";
