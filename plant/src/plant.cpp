@@ -384,20 +384,28 @@ Plant::Stepped Plant::Rk4(const StateVector& y, const Evaluation& e0, double h_s
 }
 
 // The drivetrain turned from motoring to back-driven (or back) inside the
-// step: the force jumps there by the gearbox's efficiency squared, which the
-// four stages cannot place.
+// step while the cart's speed passed zero: the force jumps there by the
+// gearbox's efficiency squared, which the four stages cannot place. Where the
+// net torque passes zero instead (every PWM edge), the force passes zero too
+// and only its slope turns, which the stages integrate well; refining those
+// steps cost five times the plant's whole budget.
 bool Plant::DrivetrainTurns(const Evaluation& e1, const Evaluation& e2, const Evaluation& e3, const Evaluation& e4) {
   const double k = e1.force_per_current_n_per_a;
-  return e2.force_per_current_n_per_a != k || e3.force_per_current_n_per_a != k || e4.force_per_current_n_per_a != k;
+  const bool regime_changes =
+      e2.force_per_current_n_per_a != k || e3.force_per_current_n_per_a != k || e4.force_per_current_n_per_a != k;
+  if (!regime_changes) return false;
+  const auto speed_sign = [](const Evaluation& e) { return std::signbit(e.dydt[0]); };
+  const bool s = speed_sign(e1);
+  return speed_sign(e2) != s || speed_sign(e3) != s || speed_sign(e4) != s;
 }
 
 // The force's integrals again, by composite Simpson on the step's own states
 // at 2 kRefine points (the step integrated to each): the jump then costs at
-// most 1/(2 kRefine) of what it cost the stages. Rare (the cart's speed or
-// the motor's net torque passing zero), so its cost does not matter.
+// most 1/(2 kRefine) of what it cost the stages. Rare (the cart's speed
+// passing zero under torque), so its cost does not matter.
 void Plant::RefineForce(const StateVector& y, const Evaluation& e0, double h_s, const Drive& u, Contact contact,
                         Stepped& step) const {
-  constexpr int kRefine = 16;
+  constexpr int kRefine = 8;
   const double h = h_s / (2 * kRefine);
   double force_n_s = 0.0, abs_force_n_s = 0.0;
   for (int j = 0; j <= 2 * kRefine; ++j) {
