@@ -237,6 +237,9 @@ int RunScenario(const RunOptions& options) {
   }
   if (scenario.sweep) {
     set.trends = EvaluateTrends(*scenario.sweep, metrics_per_run);
+    std::vector<std::string> outcome_per_run;
+    for (const RunReport& run : set.runs) outcome_per_run.emplace_back(OutcomeName(run.outcome));
+    for (ExpectationResult& limit : EvaluateLimits(*scenario.sweep, outcome_per_run)) set.trends.push_back(std::move(limit));
     if (!set.trends.empty()) std::printf("\nsweep           %zu runs\n", plans.size());
     PrintExpectations(set.trends);
   }

@@ -11,8 +11,10 @@ set(_scenarios "${PROJECT_SOURCE_DIR}/scenarios")
 # for a firmware run; model runs take well under a second in full), and
 # "# ci-status: pending" while the firmware work it depends on is unfinished
 # (the test is then registered but disabled: ctest lists it as not run).
-# The examples (scenarios/examples, the README's reference) run the same way.
-file(GLOB _paper CONFIGURE_DEPENDS "${_scenarios}/paper/*.yaml" "${_scenarios}/examples/*.yaml")
+# The examples (scenarios/examples, the README's reference) and the rig's limits
+# (scenarios/limits, the README's "Rig limits") run the same way.
+file(GLOB _paper CONFIGURE_DEPENDS "${_scenarios}/paper/*.yaml" "${_scenarios}/examples/*.yaml"
+     "${_scenarios}/limits/*.yaml")
 foreach(file IN LISTS _paper)
   get_filename_component(set "${file}" DIRECTORY)
   get_filename_component(set "${set}" NAME)

@@ -395,7 +395,7 @@ sweep:
 TEST_F(LoaderTest, BadSweeps) {
   const std::string head = "name: m\ncontroller: model\nduration: 5 s\nmodel: {gains: {kp_angle: 1}}\n";
   EXPECT_EQ(ErrorOf(head + "sweep: {parameter: plant.colour, values: [1, 2]}\n"),
-            "s.yaml:5:20: expected a parameter name (" + KnownParameterNamesForTest() +
+            "s.yaml:5:20: expected a parameter name (" + KnownSweepParameterNames() +
                 ") for `sweep.parameter`, got `plant.colour`");
   EXPECT_EQ(ErrorOf(head + "sweep: {parameter: model.setpoint, values: [10 cm]}\n"),
             "s.yaml:5:44: expected at least 2 values for `sweep.values`, got 1");

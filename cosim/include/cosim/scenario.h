@@ -227,12 +227,25 @@ struct SweepTrend {
   int source_line = 0;
 };
 
+// A limit found by the sweep: `{outcome: completed, up_to: [a, b]}` holds when
+// the runs have that outcome from the first value on and the last value
+// before the first other outcome lies in [a, b] (the values increasing): "the
+// largest push it recovers from is between a and b".
+struct SweepLimit {
+  std::string name;     // shown in JUnit
+  std::string outcome;  // OutcomeName's text
+  double low = 0.0, high = 0.0;  // in the unit the swept parameter's stored name ends with
+  std::string unit;     // SI, for messages
+  int source_line = 0;
+};
+
 struct Sweep {
   // The stored name of what varies (scenario_parameters.h's ResolvedParameter::stored),
-  // e.g. "model.setpoint_m", "plant.cart_pendulum.pole_mass_kg".
+  // e.g. "model.setpoint_m", "plant.cart_pendulum.pole_mass_kg", "steps[3].disturb.force_n".
   std::string parameter;
   std::vector<double> values;  // in the unit the stored name ends with
   std::vector<SweepTrend> trends;
+  std::vector<SweepLimit> limits;
 };
 
 struct Scenario {

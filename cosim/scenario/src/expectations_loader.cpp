@@ -13,8 +13,17 @@ std::string Backticked(std::string_view s) { return "`" + std::string(s) + "`"; 
 const std::vector<std::string_view> kKinds = {
     "signal", "metric", "serial_seen", "serial_not_seen", "no_encoder_loss", "no_watchdog_reset", "outcome",
     "max_end_stop_hits"};
-const std::vector<std::string_view> kOutcomes = {
-    "completed", "fell", "crashed", "hung", "watchdog_reset", "wall_clock_limit"};
+const std::vector<std::string_view>& kOutcomes = OutcomeNames();
+
+}  // namespace
+
+const std::vector<std::string_view>& OutcomeNames() {
+  static const std::vector<std::string_view> names = {"completed", "fell",           "crashed",
+                                                      "hung",      "watchdog_reset", "wall_clock_limit"};
+  return names;
+}
+
+namespace {
 
 // during: [from, to] | from: / to: | at_end: true; times inside the run.
 void ReadWindow(const MapReader& map, const LoadFacts& facts, Expectation& e) {

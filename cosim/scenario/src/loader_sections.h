@@ -33,6 +33,8 @@ inline constexpr std::array<std::string_view, 6> kConditionKeys{"below",   "abov
 // The operator key present in `map` (exactly one, else an error); "" if none is
 // allowed to be absent and none is there.
 std::string ReadOperatorKey(const MapReader& map, bool required);
+// The outcomes an expectation may name.
+const std::vector<std::string_view>& OutcomeNames();
 // "below" -> "<" ...
 std::string OperatorSymbol(std::string_view key);
 

@@ -476,42 +476,99 @@ void CheckSymbols(const YamlContext& ctx, const MapReader& top, const Scenario& 
 }
 
 // sweep.expect: [{metric: max_cart_travel, trend: increasing, name: ...}]
-void ReadSweepTrends(const YamlContext& ctx, const YAML::Node& node, Sweep& sweep) {
+void ReadSweepTrend(const YamlContext& ctx, const MapReader& map, int source_line, Sweep& sweep) {
+  SweepTrend t;
+  t.source_line = source_line;
+  const YAML::Node m = map.Require("metric", "a metric, e.g. max_cart_travel");
+  t.metric = detail::ReadString(ctx, m, map.Field("metric"));
+  if (FindMetric(t.metric) == nullptr) {
+    std::string known;
+    for (const MetricSpec& spec : Metrics()) known += (known.empty() ? "" : ", ") + std::string(spec.name);
+    ctx.Expected(m, "a metric (" + known + ") for " + Backticked(map.Field("metric")));
+  }
+  t.increasing = detail::ReadChoice(ctx, map.Require("trend", "increasing or decreasing"), map.Field("trend"),
+                                    {"increasing", "decreasing"}) == "increasing";
+  t.name = map.Has("name") ? detail::ReadString(ctx, map.Get("name"), map.Field("name"))
+                           : t.metric + (t.increasing ? " increases" : " decreases") + " with the swept value";
+  sweep.trends.push_back(std::move(t));
+}
+
+// sweep.expect: [{outcome: completed, up_to: [40 mN, 60 mN], name: ...}]
+void ReadSweepLimit(const YamlContext& ctx, const MapReader& map, int source_line, const ResolvedParameter& swept,
+                    Sweep& sweep) {
+  SweepLimit l;
+  l.source_line = source_line;
+  l.outcome = detail::ReadChoice(ctx, map.Get("outcome"), map.Field("outcome"), detail::OutcomeNames());
+  const YAML::Node range = map.Require("up_to", "a range [low, high] of the swept parameter");
+  if (!range.IsSequence() || range.size() != 2) {
+    ctx.Expected(range, "a range [low, high] of the swept parameter for " + Backticked(map.Field("up_to")));
+  }
+  const auto bound = [&](std::size_t i) {
+    return detail::ReadParameterValue(ctx, range[i], map.Field("up_to") + "[" + std::to_string(i) + "]",
+                                      swept.dimension, -kInf, kInf, false, swept.integer, swept.store_scale);
+  };
+  l.low = bound(0);
+  l.high = bound(1);
+  if (!(l.low <= l.high)) ctx.Fail(range, "expected low <= high in " + Backticked(map.Field("up_to")) + ", got " + range[0].Scalar() + " > " + range[1].Scalar());
+  for (std::size_t i = 1; i < sweep.values.size(); ++i) {
+    if (!(sweep.values[i] > sweep.values[i - 1])) {
+      ctx.Fail(map.node(), "expected `sweep.values` in increasing order for a limit (" + Backticked("up_to") +
+                               "), got `sweep.values[" + std::to_string(i) + "]` not above the one before");
+    }
+  }
+  l.unit = SiUnit(swept.dimension);
+  l.name = map.Has("name") ? detail::ReadString(ctx, map.Get("name"), map.Field("name"))
+                           : "outcome " + l.outcome + " up to a value in [" + range[0].Scalar() + ", " +
+                                 range[1].Scalar() + "]";
+  sweep.limits.push_back(std::move(l));
+}
+
+void ReadSweepExpectations(const YamlContext& ctx, const YAML::Node& node, const ResolvedParameter& swept,
+                           Sweep& sweep) {
   detail::RequireList(ctx, node, "sweep.expect");
+  std::vector<std::string> names;
   for (std::size_t i = 0; i < node.size(); ++i) {
     const std::string path = "sweep.expect[" + std::to_string(i) + "]";
-    const MapReader map(ctx, node[i], path, {"name", "metric", "trend"});
-    SweepTrend t;
-    t.source_line = node[i].Mark().line + 1;
-    const YAML::Node m = map.Require("metric", "a metric, e.g. max_cart_travel");
-    t.metric = detail::ReadString(ctx, m, map.Field("metric"));
-    if (FindMetric(t.metric) == nullptr) {
-      std::string known;
-      for (const MetricSpec& spec : Metrics()) known += (known.empty() ? "" : ", ") + std::string(spec.name);
-      ctx.Expected(m, "a metric (" + known + ") for " + Backticked(map.Field("metric")));
+    const MapReader map(ctx, node[i], path, {"name", "metric", "trend", "outcome", "up_to"});
+    const int line = node[i].Mark().line + 1;
+    if (map.Has("outcome")) {
+      ReadSweepLimit(ctx, map, line, swept, sweep);
+      names.push_back(sweep.limits.back().name);
+    } else {
+      ReadSweepTrend(ctx, map, line, sweep);
+      names.push_back(sweep.trends.back().name);
     }
-    t.increasing = detail::ReadChoice(ctx, map.Require("trend", "increasing or decreasing"), map.Field("trend"),
-                                      {"increasing", "decreasing"}) == "increasing";
-    t.name = map.Has("name") ? detail::ReadString(ctx, map.Get("name"), map.Field("name"))
-                             : t.metric + (t.increasing ? " increases" : " decreases") + " with the swept value";
-    for (const SweepTrend& other : sweep.trends) {
-      if (other.name == t.name) {
-        ctx.Fail(map.Has("name") ? map.Get("name") : node[i],
-                 "expected a name no other sweep expectation has (JUnit shows each once), got a second " +
-                     Backticked(t.name));
-      }
+    if (std::count(names.begin(), names.end(), names.back()) > 1) {
+      ctx.Fail(map.Has("name") ? map.Get("name") : node[i],
+               "expected a name no other sweep expectation has (JUnit shows each once), got a second " +
+                   Backticked(names.back()));
     }
-    sweep.trends.push_back(std::move(t));
   }
 }
 
-void ReadSweep(const YamlContext& ctx, const YAML::Node& node, Sweep& sweep) {
+// A swept step parameter names a disturb step of the scenario.
+void CheckSweptStep(const YamlContext& ctx, const YAML::Node& param, const std::string& stored,
+                    const std::vector<TimedStep>& steps) {
+  const auto step = ParseStepParameter(stored);
+  if (!step) return;
+  if (step->step_index >= steps.size()) {
+    ctx.Fail(param, "expected a step index below " + std::to_string(steps.size()) + " (the scenario's steps) in " +
+                        Backticked("sweep.parameter") + ", got " + param.Scalar());
+  }
+  if (!std::holds_alternative<DisturbStep>(steps[step->step_index].action)) {
+    ctx.Fail(param, "expected `steps[" + std::to_string(step->step_index) + "]` to be a disturb step for " +
+                        Backticked("sweep.parameter") + ", got another action");
+  }
+}
+
+void ReadSweep(const YamlContext& ctx, const YAML::Node& node, const std::vector<TimedStep>& steps, Sweep& sweep) {
   const MapReader map(ctx, node, "sweep", {"parameter", "values", "expect"});
   const YAML::Node param = map.Require("parameter", "the dotted name of what to vary, e.g. model.setpoint");
   const std::string name = detail::ReadString(ctx, param, "sweep.parameter");
-  const auto resolved = ResolveParameter(name);
-  if (!resolved) ctx.Expected(param, "a parameter name (" + KnownParameterNames() + ") for `sweep.parameter`");
+  const auto resolved = ResolveSweepParameter(name);
+  if (!resolved) ctx.Expected(param, "a parameter name (" + KnownSweepParameterNames() + ") for `sweep.parameter`");
   sweep.parameter = resolved->stored;
+  CheckSweptStep(ctx, param, sweep.parameter, steps);
   const YAML::Node values = map.Require("values", "a list of values, e.g. [10 cm, 20 cm]");
   detail::RequireList(ctx, values, "sweep.values");
   if (values.size() < 2) ctx.Fail(values, "expected at least 2 values for `sweep.values`, got " + std::to_string(values.size()));
@@ -521,7 +578,7 @@ void ReadSweep(const YamlContext& ctx, const YAML::Node& node, Sweep& sweep) {
                                                       resolved->min_exclusive, resolved->integer,
                                                       resolved->store_scale));
   }
-  if (map.Has("expect")) ReadSweepTrends(ctx, map.Get("expect"), sweep);
+  if (map.Has("expect")) ReadSweepExpectations(ctx, map.Get("expect"), *resolved, sweep);
 }
 
 Scenario ReadScenario(const YAML::Node& root, const std::filesystem::path& file, const LoadOptions& options) {
@@ -616,7 +673,7 @@ Scenario ReadScenario(const YAML::Node& root, const std::filesystem::path& file,
   if (top.Has("expect")) detail::ReadExpectations(ctx, top.Get("expect"), facts, s.expectations);
   if (top.Has("sweep")) {
     s.sweep.emplace();
-    ReadSweep(ctx, top.Get("sweep"), *s.sweep);
+    ReadSweep(ctx, top.Get("sweep"), s.steps, *s.sweep);
     // The runs of a sweep run side by side: one file cannot keep them all.
     if (!s.eeprom.keep_file.empty()) {
       ctx.Fail(top.Get("eeprom")["keep"], "expected no `eeprom.keep` in a scenario with `sweep` (its runs would "

@@ -1,6 +1,7 @@
 #include "cosim/scenario_parameters.h"
 
 #include <array>
+#include <charconv>
 #include <cstdio>
 #include <limits>
 
@@ -200,6 +201,36 @@ std::optional<ResolvedParameter> ResolveParameter(std::string_view name) {
     }
   }
   return std::nullopt;
+}
+
+std::optional<StepParameter> ParseStepParameter(std::string_view name) {
+  constexpr std::string_view kPrefix = "steps[";
+  if (!name.starts_with(kPrefix)) return std::nullopt;
+  name.remove_prefix(kPrefix.size());
+  std::size_t index = 0;
+  const auto [end, ec] = std::from_chars(name.data(), name.data() + name.size(), index);
+  if (ec != std::errc{} || end == name.data()) return std::nullopt;
+  name.remove_prefix(std::size_t(end - name.data()));
+  constexpr std::string_view kDisturb = "].disturb.";
+  if (!name.starts_with(kDisturb)) return std::nullopt;
+  name.remove_prefix(kDisturb.size());
+  if (name == "force" || name == "force_n") return StepParameter{index, "force_n"};
+  if (name == "duration" || name == "duration_s") return StepParameter{index, "duration_s"};
+  return std::nullopt;
+}
+
+std::optional<ResolvedParameter> ResolveSweepParameter(std::string_view name) {
+  const bool yaml_step_name = name.ends_with(".force") || name.ends_with(".duration");
+  if (const auto step = ParseStepParameter(name); step && yaml_step_name) {
+    const std::string stored = "steps[" + std::to_string(step->step_index) + "].disturb." + step->field;
+    if (step->field == "force_n") return ResolvedParameter{stored, D::kForce, -kInf, kInf, false};
+    return ResolvedParameter{stored, D::kTime, 0.0, kInf, true};
+  }
+  return ResolveParameter(name);
+}
+
+std::string KnownSweepParameterNames() {
+  return KnownParameterNames() + ", steps[<index>].disturb.<force|duration>";
 }
 
 std::string KnownParameterNames() {

@@ -1,5 +1,8 @@
 #include "cosim/sweep.h"
 
+#include "cosim/scenario_parameters.h"
+
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <cstdio>
@@ -52,6 +55,10 @@ void ApplyParameter(Scenario& s, const std::string& name, double value) {
     s.initial.theta_rad = value;
   } else if (name == "initial.theta_rate_rad_per_s") {
     s.initial.theta_rate_rad_per_s = value;
+  } else if (const auto step = ParseStepParameter(name); step && step->step_index < s.steps.size()) {
+    auto* disturb = std::get_if<DisturbStep>(&s.steps[step->step_index].action);
+    if (disturb == nullptr) throw std::invalid_argument("sweep: step of '" + name + "' is no disturb step");
+    (step->field == "force_n" ? disturb->force_n : disturb->duration_s) = value;
   } else {
     throw std::invalid_argument("sweep: cannot set parameter '" + name + "'");
   }
@@ -120,6 +127,38 @@ std::vector<ExpectationResult> EvaluateTrends(const Sweep& sweep,
     r.message = trend.metric + " " + list + " " + r.unit + " for " + LastPart(sweep.parameter) + " = ";
     for (std::size_t i = 0; i < sweep.values.size(); ++i) r.message += (i == 0 ? "" : ", ") + Number(sweep.values[i]);
     r.message += std::string(", expected strictly ") + (trend.increasing ? "increasing" : "decreasing");
+    results.push_back(std::move(r));
+  }
+  return results;
+}
+
+std::vector<ExpectationResult> EvaluateLimits(const Sweep& sweep, const std::vector<std::string>& outcome_per_run) {
+  std::vector<ExpectationResult> results;
+  const std::size_t n = std::min(sweep.values.size(), outcome_per_run.size());
+  for (const SweepLimit& limit : sweep.limits) {
+    ExpectationResult r;
+    r.name = limit.name;
+    r.source_line = limit.source_line;
+    r.unit = limit.unit;
+    std::size_t first_other = 0;
+    while (first_other < n && outcome_per_run[first_other] == limit.outcome) ++first_other;
+    const std::string expected = ", expected the last in [" + Number(limit.low) + ", " + Number(limit.high) + "] " +
+                                 limit.unit + " for " + LastPart(sweep.parameter);
+    if (first_other == 0) {
+      r.passed = false;
+      r.message = "outcome " + outcome_per_run.front() + " already at the first value " + Number(sweep.values[0]) +
+                  " " + limit.unit + expected;
+    } else if (first_other == n) {
+      r.passed = false;
+      r.message = "outcome " + limit.outcome + " at every value up to " + Number(sweep.values[n - 1]) + " " +
+                  limit.unit + " (the limit lies beyond the sweep)" + expected;
+    } else {
+      const double last = sweep.values[first_other - 1];
+      r.passed = last >= limit.low && last <= limit.high;
+      r.message = "outcome " + limit.outcome + " up to " + Number(last) + " " + limit.unit + " (" +
+                  Number(sweep.values[first_other]) + " " + limit.unit + ": " + outcome_per_run[first_other] + ")" +
+                  expected;
+    }
     results.push_back(std::move(r));
   }
   return results;

@@ -77,6 +77,21 @@ std::optional<ResolvedParameter> ResolveParameter(std::string_view dotted_yaml_n
 // Every name ResolveParameter knows, for messages (gains listed as model.gains.<g>).
 std::string KnownParameterNames();
 
+// What only a sweep varies: a disturb step's size, by the step's index in
+// `steps` (from 0): steps[K].disturb.force | steps[K].disturb.duration, stored
+// as "steps[K].disturb.force_n" | "steps[K].disturb.duration_s".
+struct StepParameter {
+  std::size_t step_index;
+  std::string field;  // "force_n" or "duration_s"
+};
+// Parses a stored name (ParseStepParameter("steps[3].disturb.force_n")) or a
+// YAML one (with "force"/"duration"); nullopt for any other name.
+std::optional<StepParameter> ParseStepParameter(std::string_view name);
+// ResolveParameter, and the step parameters above.
+std::optional<ResolvedParameter> ResolveSweepParameter(std::string_view dotted_yaml_name);
+// KnownParameterNames and the step parameters, for a sweep's messages.
+std::string KnownSweepParameterNames();
+
 // "> 0 kg", "in [0, 1]" for messages, in SI.
 std::string DescribeRange(double min, double max, bool min_exclusive, Dimension d);
 bool InRange(double value, double min, double max, bool min_exclusive);

@@ -37,4 +37,8 @@ std::string SummaryMetricName(const std::string& metric);
 std::vector<ExpectationResult> EvaluateTrends(const Sweep& sweep,
                                               const std::vector<std::vector<MetricValue>>& metrics_per_run);
 
+// Each limit of the sweep checked over the runs' outcomes (OutcomeName's text;
+// outcome_per_run[i] belongs to sweep.values[i]).
+std::vector<ExpectationResult> EvaluateLimits(const Sweep& sweep, const std::vector<std::string>& outcome_per_run);
+
 }  // namespace cosim
