@@ -10,7 +10,7 @@ packages=(
   libelf-dev zlib1g-dev libeigen3-dev libboost-dev libboost-random-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   libyaml-cpp-dev libcli11-dev libfmt-dev
-  python3 python3-matplotlib gdb-avr
+  python3 python3-matplotlib ffmpeg gdb-avr
 )
 
 missing=()

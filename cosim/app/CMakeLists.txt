@@ -9,10 +9,11 @@ target_link_libraries(cosim PRIVATE cosim::bridge)
 target_compile_definitions(cosim PRIVATE COSIM_FIRMWARE_DIR="${CMAKE_BINARY_DIR}/firmware"
                                          COSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 # cmake --install: cosim on PATH with what it needs beside it (install_paths.h):
-# the plot script, the presets as rig files, the example scenarios, the package
+# the plot and animation scripts, the presets as rig files, the example scenarios, the package
 # files and, if it was built, the paper's firmware.
 install(TARGETS cosim RUNTIME DESTINATION bin)
-install(PROGRAMS "${PROJECT_SOURCE_DIR}/tools/plot/plot_run.py" DESTINATION share/pendulum-cosim)
+install(PROGRAMS "${PROJECT_SOURCE_DIR}/tools/plot/plot_run.py" "${PROJECT_SOURCE_DIR}/tools/plot/animate_run.py"
+        DESTINATION share/pendulum-cosim)
 install(DIRECTORY "${PROJECT_SOURCE_DIR}/scenarios/rigs/" DESTINATION share/pendulum-cosim/rigs
         FILES_MATCHING PATTERN "*.yaml")
 install(FILES "${CMAKE_BINARY_DIR}/firmware/pendulum/pendulum_firmware.elf"

@@ -1,7 +1,7 @@
 #pragma once
 // Where an installed cosim finds what it ships beside it (cmake --install):
 //   <prefix>/bin/cosim
-//   <prefix>/share/pendulum-cosim/plot_run.py
+//   <prefix>/share/pendulum-cosim/plot_run.py, animate_run.py
 //   <prefix>/share/pendulum-cosim/rigs/{table1,rig,fig12_heavy}.yaml (the presets as rig files)
 //   <prefix>/share/pendulum-cosim/firmware/pendulum/pendulum_firmware.elf (optional)
 //   <prefix>/share/pendulum-cosim/scenarios/examples/*.yaml

@@ -11,6 +11,7 @@
 #include <optional>
 #include <string>
 
+#include "animation_invoker.h"
 #include "command.h"
 #include "debug_session.h"
 #include "cosim/counter_check.h"
@@ -43,6 +44,8 @@ struct RunOptions {
   std::string junit_path;  // default: <out>/<stem>.junit.xml
   std::string json_path;   // default: <out>/<stem>.json
   bool plot = false;       // <out>/<stem>.png
+  bool animate = false;    // <out>/<stem>.mp4 (or .gif)
+  AnimationSettings animation;
   unsigned jobs = 0;       // parallel runs of a sweep; 0: one per core
   DebugOptions debug;      // --profile, --serial-tcp, --gdb (debug_session.h)
 };
@@ -270,6 +273,11 @@ int RunScenario(const RunOptions& options) {
       std::fprintf(stderr, "cosim: --plot: %s\n", plotted.message.c_str());
     }
   }
+  if ((options.animate || scenario.recording.animation) && StopSignal() == 0) {
+    const AnimationResult animated = MakeAnimation(out_dir, stem, scenario.name, plans, outcomes, options.animation);
+    if (!animated.written.empty()) std::printf("animation       %s\n", animated.written.string().c_str());
+    if (!animated.message.empty()) std::fprintf(stderr, "cosim: --animate: %s\n", animated.message.c_str());
+  }
   if (const int signal_number = StopSignal()) {
     std::printf("verdict         interrupted by signal %d (exit %d)\n", signal_number, 128 + signal_number);
     return 128 + signal_number;
@@ -279,6 +287,17 @@ int RunScenario(const RunOptions& options) {
               code == kExitOk ? "all expectations hold" : code == kExitExpectationFailed ? "an expectation failed" : "the run broke",
               code);
   return code;
+}
+
+// A number in (0, most]: a bad one is invalid input, named with its value.
+CLI::Validator PositiveAtMost(double most, const std::string& most_text) {
+  return CLI::Validator(
+      [most, most_text](std::string& value) -> std::string {
+        double number = 0.0;
+        if (CLI::detail::lexical_cast(value, number) && number > 0.0 && number <= most) return std::string();
+        return "expected a number > 0 and at most " + most_text + ", got `" + value + "`";
+      },
+      "NUMBER>0");
 }
 
 }  // namespace
@@ -320,6 +339,12 @@ void AddRunCommand(CLI::App& app, CommandResult& result) {
   run->add_option("--junit", options->junit_path, "JUnit XML report (default <out>/<name>.junit.xml)");
   run->add_option("--json", options->json_path, "JSON summary with the metrics (default <out>/<name>.json)");
   run->add_flag("--plot", options->plot, "draw <out>/<name>.png (python3-matplotlib; a sweep's runs overlaid)");
+  run->add_flag("--animate", options->animate,
+                "draw <out>/<name>.mp4 (ffmpeg; without it a GIF) of the cart and pendulum with the traces");
+  run->add_option("--animate-speed", options->animation.speed, "simulated seconds per second of video (default 1)")
+      ->check(PositiveAtMost(1000.0, "1000"));
+  run->add_option("--animate-fps", options->animation.fps, "frames per second of video (default 25)")
+      ->check(PositiveAtMost(120.0, "120"));
   run->add_option("--jobs", options->jobs, "parallel runs of a sweep (default: one per core)");
   AddDebugOptions(run, options->debug);
   run->callback([options, &result] { result.exit_code = RunScenario(*options); });

@@ -393,3 +393,40 @@ add_test(NAME cli.check_missing_firmware_exits_2
          COMMAND ${CMAKE_COMMAND} "-DCOMMAND=$<TARGET_FILE:cosim>\\;check\\;${_data}/bad_firmware_sweep.yaml"
                  -DENV=BAD_FIRMWARE=${_data}/no_such_firmware.elf -DEXPECT_RC=2
                  "-DEXPECT_OUTPUT=expected an existing firmware file" -P ${_command})
+
+# Issue 19: --animate. The MP4's frame count and duration are what the run's
+# 2 s, 25 fps and speed 2 give (round(2 * 25 / 2) + 1 = 26 frames, 1.04 s),
+# counted by ffprobe; the run's CSV, JSON and JUnit are byte-identical with
+# and without it (skipped, "SKIP: no ffprobe", where ffmpeg is not installed).
+set(_animate ${_data}/animate_model.yaml)
+add_test(NAME cli.animate_mp4_frames_and_duration
+         COMMAND ${CMAKE_COMMAND} -DCOSIM=$<TARGET_FILE:cosim> -DSCENARIO=${_animate} -DOUT=${_out}/animate
+                 -DSPEED=2 -DFPS=25 -DEXPECT_FRAMES=26 -DEXPECT_DURATION_MS=1040
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/check_animation.cmake)
+set_tests_properties(cli.animate_mp4_frames_and_duration PROPERTIES SKIP_REGULAR_EXPRESSION "SKIP: no ffprobe" TIMEOUT 300)
+# Without ffmpeg a GIF, with one line saying so; without matplotlib one line
+# and no movie; the run's verdict and exit code stand either way.
+add_test(NAME cli.animate_without_ffmpeg_writes_a_gif
+         COMMAND ${CMAKE_COMMAND} -DCOSIM=$<TARGET_FILE:cosim> -DSCENARIO=${_animate} -DOUT=${_out}/animate_gif
+                 -DEXPECT_RC=0 "-DARGS=--animate\\;--animate-speed\\;4" "-DENV=COSIM_FFMPEG=/nonexistent/ffmpeg"
+                 "-DEXPECT_OUTPUT=cosim: --animate: no ffmpeg (Debian: ffmpeg) for an MP4; wrote a GIF instead"
+                 -DEXPECT_FILE=${_out}/animate_gif/animate_model.gif -DEXPECT_NO_FILE=${_out}/animate_gif/animate_model.mp4
+                 -P ${_check})
+add_test(NAME cli.animate_without_matplotlib
+         COMMAND ${CMAKE_COMMAND} -DCOSIM=$<TARGET_FILE:cosim> -DSCENARIO=${_animate} -DOUT=${_out}/animate_no_python
+                 -DEXPECT_RC=0 "-DARGS=--animate" "-DENV=COSIM_PYTHON=/nonexistent/python3"
+                 "-DEXPECT_OUTPUT=cosim: --animate: animating needs python3 with matplotlib (Debian: python3-matplotlib); no animation written"
+                 -DEXPECT_NO_FILE=${_out}/animate_no_python/animate_model.mp4 -P ${_check})
+# A sweep: one movie, every run in it (their pendulums as ghosts), named in the sidecar.
+add_test(NAME cli.animate_sweep_overlays_every_run
+         COMMAND ${CMAKE_COMMAND} -DCOSIM=$<TARGET_FILE:cosim> -DSCENARIO=${_scenarios}/examples/sweep.yaml
+                 -DOUT=${_out}/animate_sweep -DEXPECT_RC=0
+                 "-DARGS=--duration\\;2\\;--animate\\;--animate-speed\\;4\\;--jobs\\;2" "-DENV=COSIM_FFMPEG=/nonexistent/ffmpeg"
+                 -DEXPECT_FILE=${_out}/animate_sweep/sweep.animation.json
+                 "-DEXPECT_IN_FILE=\"label\": \"3-pole_mass_kg=0.05\", \"csv\": \"sweep-3-pole_mass_kg=0.05.csv\""
+                 -P ${_check})
+add_test(NAME cli.animate_speed_zero_exits_2
+         COMMAND ${CMAKE_COMMAND} -DCOSIM=$<TARGET_FILE:cosim> -DSCENARIO=${_animate} -DOUT=${_out}/animate_bad_speed
+                 -DEXPECT_RC=2 "-DARGS=--animate\\;--animate-speed\\;0"
+                 "-DEXPECT_OUTPUT=--animate-speed: expected a number > 0 and at most 1000, got `0`"
+                 -DEXPECT_NO_FILE=${_out}/animate_bad_speed/animate_model.json -P ${_check})

@@ -169,6 +169,14 @@ TEST_F(LoaderTest, WrongType) {
             "s.yaml:4:18: expected true or false for `recording.vcd`, got `yes`");
 }
 
+// recording.animation: what `cosim run --animate` does, off unless asked for.
+TEST_F(LoaderTest, RecordingAnimation) {
+  EXPECT_FALSE(Load(kHead).recording.animation);
+  EXPECT_TRUE(Load(std::string(kHead) + "recording: {animation: true}\n").recording.animation);
+  EXPECT_EQ(ErrorOf(std::string(kHead) + "recording: {animation: 25 fps}\n"),
+            "s.yaml:4:24: expected true or false for `recording.animation`, got `25 fps`");
+}
+
 TEST_F(LoaderTest, MissingField) {
   EXPECT_EQ(ErrorOf("name: t\nfirmware: fw/hello.elf\n"),
             "s.yaml:1:1: expected `duration` (a time, e.g. `10 s`) in the scenario, got none");

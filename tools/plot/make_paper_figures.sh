@@ -1,7 +1,9 @@
 #!/usr/bin/env bash
 # Regenerates scenarios/paper/figures/*.png (documentation, committed): runs
 # every scenario of scenarios/paper/ with `cosim run --plot` in a scratch
-# directory, keeps the PNGs, and draws Fig. 13's PID-vs-LQR overlay.
+# directory, keeps the PNGs, and draws Fig. 13's PID-vs-LQR overlay; and the
+# README's animation of Fig. 8, fig08_release.gif (`--animate`'s sidecar
+# drawn again as a small GIF: 10 fps, 480 x 360).
 #   tools/plot/make_paper_figures.sh [path/to/cosim]   (default: build/cosim/app/cosim)
 set -euo pipefail
 repo=$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)
@@ -14,7 +16,9 @@ status=0
 for scenario in "$repo"/scenarios/paper/*.yaml; do
   name=$(basename "$scenario" .yaml)
   echo "== $name"
-  "$cosim" run "$scenario" --out "$scratch/$name" --plot --quiet | grep -E '^(PASS|FAIL|verdict)' || true
+  extra=()
+  [[ $name == fig08_release ]] && extra=(--animate)
+  "$cosim" run "$scenario" --out "$scratch/$name" --plot "${extra[@]}" --quiet | grep -E '^(PASS|FAIL|verdict)' || true
   if [[ -f $scratch/$name/$name.png ]]; then
     cp "$scratch/$name/$name.png" "$figures/$name.png"
   else
@@ -27,5 +31,7 @@ python=${COSIM_PYTHON:-python3}
 "$python" "$repo/tools/plot/plot_run.py" --out "$figures/fig13_pid_vs_lqr.png" \
   --title "Fig. 13: 1 N at the tip 6-7 s, 0.6 kg / 0.5 m pendulum" --label "PID (fig12_heavy)" --label "LQR (fig13_lqr)" \
   "$scratch/fig12_heavy/fig12_heavy.csv" "$scratch/fig13_lqr/fig13_lqr.csv"
+"$python" "$repo/tools/plot/animate_run.py" "$scratch/fig08_release/fig08_release.animation.json" \
+  --out "$figures/fig08_release.gif" --fps 10 --dpi 60 || status=1
 ls -l "$figures"
 exit $status

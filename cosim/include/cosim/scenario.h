@@ -165,6 +165,7 @@ struct RecordingOptions {
   bool vcd = false;
   bool serial_log = true;
   bool plot = false;  // also draw <out>/<stem>.png, as `cosim run --plot` does
+  bool animation = false;  // also draw <out>/<stem>.mp4, as `cosim run --animate` does
   // SRAM variables of the firmware recorded as columns (read by ELF symbol).
   std::vector<std::string> firmware_symbols;
   // The firmware's encoder counter, compared with the edges sent

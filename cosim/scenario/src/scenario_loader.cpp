@@ -396,7 +396,7 @@ void ReadEncoderCounter(const YamlContext& ctx, const YAML::Node& node, Recordin
 
 void ReadRecording(const YamlContext& ctx, const YAML::Node& node, RecordingOptions& rec) {
   const MapReader map(ctx, node, "recording",
-                      {"sample_period", "csv", "vcd", "serial_log", "plot", "firmware_symbols",
+                      {"sample_period", "csv", "vcd", "serial_log", "plot", "animation", "firmware_symbols",
                        "encoder_counter_symbol", "encoder_counter"});
   if (map.Has("sample_period")) {
     const YAML::Node period = map.Get("sample_period");
@@ -413,6 +413,7 @@ void ReadRecording(const YamlContext& ctx, const YAML::Node& node, RecordingOpti
   if (map.Has("vcd")) rec.vcd = detail::ReadBool(ctx, map.Get("vcd"), "recording.vcd");
   if (map.Has("serial_log")) rec.serial_log = detail::ReadBool(ctx, map.Get("serial_log"), "recording.serial_log");
   if (map.Has("plot")) rec.plot = detail::ReadBool(ctx, map.Get("plot"), "recording.plot");
+  if (map.Has("animation")) rec.animation = detail::ReadBool(ctx, map.Get("animation"), "recording.animation");
   if (map.Has("firmware_symbols")) {
     const YAML::Node list = map.Get("firmware_symbols");
     detail::RequireList(ctx, list, "recording.firmware_symbols");
