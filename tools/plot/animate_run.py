@@ -41,7 +41,8 @@ STOP_WIDTH_M = 0.012
 # actuator's force reaches 12 N or more; pushes are about 1 N).
 FORCE_M_PER_N = 0.012
 FORCE_MAX_M = 0.15
-PUSH_M_PER_N = 0.06
+PUSH_M_PER_N = 0.04
+PUSH_MIN_M = 0.05
 PUSH_MAX_M = 0.12
 HAND_AT = 0.7  # where the hand grips the pole, as a fraction of its length
 
@@ -283,17 +284,18 @@ def main(argv):
             pole_push = run["disturbance_pendulum_n"][i]
             if pole_push != 0.0:
                 at = tip if run["push_point"][i] == "tip" else com
-                push, label = pole_push, f"{pole_push:+.2g} N at {run['push_point'][i]}"
-            elif cart_push != 0.0:
-                at = (x, CART_HEIGHT_M / 2)
+                push, label = pole_push, f"{pole_push:+.2g} N at the {run['push_point'][i]}"
+            elif cart_push != 0.0:  # on the cart's face, the side it comes from
+                at = (x - math.copysign(CART_WIDTH_M / 2, cart_push), 0.0)
                 push, label = cart_push, f"{cart_push:+.2g} N on the cart"
             else:
                 at, push, label = (x, 0.0), 0.0, ""
-            # A push is drawn ending at its point, from the side it comes from.
-            reach = math.copysign(min(PUSH_MAX_M, abs(push) * PUSH_M_PER_N), push)
-            lift = 0.05 if pole_push == 0.0 and cart_push != 0.0 else 0.0
-            arrow(a["push"], (at[0] - reach, at[1] + lift), at)
-            a["push_text"].set_position((at[0] - reach / 2, at[1] + lift + 0.015))
+            # A push is drawn ending at its point, from the side it comes from,
+            # long enough to see however small.
+            reach = 0.0 if push == 0.0 else math.copysign(
+                min(PUSH_MAX_M, PUSH_MIN_M + abs(push) * PUSH_M_PER_N), push)
+            arrow(a["push"], (at[0] - reach, at[1]), at)
+            a["push_text"].set_position((at[0] - reach / 2, at[1] + 0.025))
             a["push_text"].set_text(label)
             a["angle"].set_data(t[:i + 1], run["theta_deg"][:i + 1])
             a["pos"].set_data(t[:i + 1], a["x_cm"][:i + 1])
