@@ -8,7 +8,7 @@ execute_process(COMMAND ${CMAKE_COMMAND} --install "${BUILD_DIR}" --prefix "${PR
 if(NOT rc EQUAL 0)
   message(FATAL_ERROR "cmake --install exited ${rc}")
 endif()
-foreach(f bin/cosim share/pendulum-cosim/plot_run.py share/pendulum-cosim/rigs/table1.yaml
+foreach(f bin/cosim share/pendulum-cosim/plot_run.py share/pendulum-cosim/animate_run.py share/pendulum-cosim/rigs/table1.yaml
           share/pendulum-cosim/rigs/rig.yaml share/pendulum-cosim/rigs/fig12_heavy.yaml)
   if(NOT EXISTS "${PREFIX}/${f}")
     message(FATAL_ERROR "not installed: ${f}")

@@ -109,7 +109,7 @@ def load(spec_path):
 
 
 def quantized_gif_writer(animation):
-    """matplotlib's PillowWriter keeps every frame as RGBA (2 MB at 800 x 600);
+    """matplotlib's PillowWriter keeps every frame as RGBA (2.5 MB at 800 x 800);
     this one keeps each as a 64-colour palette image (a quarter of that) and
     names the format, so the file can be written under a temporary name."""
     from io import BytesIO
@@ -149,7 +149,7 @@ def main(argv):
     parser.add_argument("--out", required=True, help=".mp4 (ffmpeg) or .gif (Pillow)")
     parser.add_argument("--fps", type=float, default=25.0)
     parser.add_argument("--speed", type=float, default=1.0, help="simulated seconds per second of video")
-    parser.add_argument("--dpi", type=float, default=100.0, help="the figure is 8 x 6 in: 100 gives 800 x 600")
+    parser.add_argument("--dpi", type=float, default=100.0, help="the figure is 8 x 8 in: 100 gives 800 x 800")
     args = parser.parse_args(argv)
     if not (args.fps > 0 and args.speed > 0 and args.dpi > 0):
         fail(f"expected --fps, --speed and --dpi > 0, got {args.fps}, {args.speed}, {args.dpi}")
@@ -184,8 +184,8 @@ def main(argv):
     end_s = max(r["time_s"][-1] for r in runs)
     frames = int(round(end_s * args.fps / args.speed)) + 1
     plt.rcParams.update({"font.size": 9, "axes.grid": True, "grid.alpha": 0.3})
-    fig = plt.figure(figsize=(8.0, 6.0))
-    grid = fig.add_gridspec(3, 1, height_ratios=[2.2, 1, 1], hspace=0.35)
+    fig = plt.figure(figsize=(8.0, 8.0))
+    grid = fig.add_gridspec(3, 1, height_ratios=[3, 1, 1], hspace=0.3)
     scene = fig.add_subplot(grid[0])
     ax_angle = fig.add_subplot(grid[1])
     ax_pos = fig.add_subplot(grid[2], sharex=ax_angle)
@@ -241,7 +241,7 @@ def main(argv):
     ax_pos.set_xlabel("time (s)")
     plt.setp(ax_angle.get_xticklabels(), visible=False)
     cursors = [ax.axvline(0.0, color="0.3", linewidth=0.8) for ax in (ax_angle, ax_pos)]
-    fig.subplots_adjust(left=0.09, right=0.98, top=0.95, bottom=0.08)
+    fig.subplots_adjust(left=0.09, right=0.98, top=0.96, bottom=0.06)
     # Equal scales: the shorter range widened to fill the panel.
     box = scene.get_position()
     panel = box.width * fig.get_figwidth() / (box.height * fig.get_figheight())
@@ -249,7 +249,8 @@ def main(argv):
         centre, half = (lo + hi) / 2, panel * (top - bottom) / 2
         lo, hi = centre - half, centre + half
     else:
-        bottom -= (hi - lo) / panel - (top - bottom)
+        extra = (hi - lo) / panel - (top - bottom)
+        bottom, top = bottom - extra / 2, top + extra / 2
     scene.set_xlim(lo, hi)
     scene.set_ylim(bottom, top)
     scene.set_aspect("equal", adjustable="box")

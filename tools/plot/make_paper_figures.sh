@@ -3,7 +3,7 @@
 # every scenario of scenarios/paper/ with `cosim run --plot` in a scratch
 # directory, keeps the PNGs, and draws Fig. 13's PID-vs-LQR overlay; and the
 # README's animation of Fig. 8, fig08_release.gif (`--animate`'s sidecar
-# drawn again as a small GIF: 10 fps, 480 x 360).
+# drawn again as a small GIF: 10 fps, 480 x 480, about 600 kB).
 #   tools/plot/make_paper_figures.sh [path/to/cosim]   (default: build/cosim/app/cosim)
 set -euo pipefail
 repo=$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)
