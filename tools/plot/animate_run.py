@@ -225,13 +225,12 @@ def main(argv):
                                                     color="crimson", linewidth=2.2, zorder=7))
         a["push_text"] = scene.text(0, 0, "", color="crimson", fontsize=8, ha="center", zorder=7)
         t = run["time_s"]
-        theta_plot = run["theta_deg"]
         a["angle"], = ax_angle.plot([], [], color=c, linewidth=1.0)
         a["pos"], = ax_pos.plot([], [], color=c, linewidth=1.0)
         a["x_cm"] = [x * 100.0 for x in run["cart_position_m"]]
         artists.append(a)
         # The traces' full extent fixes the axes, so they do not jump as they grow.
-        ax_angle.plot(t, theta_plot, color=c, linewidth=0.5, alpha=0.15)
+        ax_angle.plot(t, run["theta_deg"], color=c, linewidth=0.5, alpha=0.15)
         ax_pos.plot(t, a["x_cm"], color=c, linewidth=0.5, alpha=0.15)
     if any(r["label"] for r in runs):
         scene.legend(loc="upper right", fontsize=7)
