@@ -29,11 +29,8 @@ endif()
 add_compile_options($<$<COMPILE_LANGUAGE:CXX>:-Wall> $<$<COMPILE_LANGUAGE:CXX>:-Wextra>)
 
 add_subdirectory(firmware)
-foreach(dir plant cosim)
-  if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt")
-    add_subdirectory(${dir})
-  endif()
-endforeach()
+add_subdirectory(plant)
+add_subdirectory(cosim)
 
 if(COSIM_BUILD_TESTS)
   enable_testing()

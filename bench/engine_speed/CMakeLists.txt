@@ -1,17 +1,15 @@
 # Emulated MHz of the paper firmware in the full co-simulation vs the same
 # ELF in the same patched simavr with no parts attached, in one run:
 #   cmake --build <build> --target engine_speed
-if(TARGET pendulum_firmware AND TARGET cosim::core)
-  add_executable(engine_speed_bench engine_speed_bench.cpp)
-  target_link_libraries(engine_speed_bench PRIVATE cosim::core)
-  target_compile_definitions(engine_speed_bench PRIVATE
-    ENGINE_SPEED_ELF="${CMAKE_BINARY_DIR}/firmware/pendulum/pendulum_firmware.elf")
-  # --sample names functions with dladdr: export the executable's symbols
-  set_target_properties(engine_speed_bench PROPERTIES ENABLE_EXPORTS ON)
-  add_dependencies(engine_speed_bench pendulum_firmware)
-  add_custom_target(engine_speed
-    COMMAND engine_speed_bench
-    DEPENDS engine_speed_bench
-    USES_TERMINAL
-    COMMENT "paper firmware, 10 simulated seconds: full cosim vs bare simavr")
-endif()
+add_executable(engine_speed_bench engine_speed_bench.cpp)
+target_link_libraries(engine_speed_bench PRIVATE cosim::core)
+target_compile_definitions(engine_speed_bench PRIVATE
+  ENGINE_SPEED_ELF="${CMAKE_BINARY_DIR}/firmware/pendulum/pendulum_firmware.elf")
+# --sample names functions with dladdr: export the executable's symbols
+set_target_properties(engine_speed_bench PROPERTIES ENABLE_EXPORTS ON)
+add_dependencies(engine_speed_bench pendulum_firmware)
+add_custom_target(engine_speed
+  COMMAND engine_speed_bench
+  DEPENDS engine_speed_bench
+  USES_TERMINAL
+  COMMENT "paper firmware, 10 simulated seconds: full cosim vs bare simavr")

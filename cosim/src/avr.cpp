@@ -120,24 +120,18 @@ avr_cycle_count_t Avr::RunUntilTimer(avr_t*, avr_cycle_count_t, void*) noexcept 
   return 0;  // exists only so a sleeping CPU wakes at the requested cycle
 }
 
-void Avr::RequestStop() noexcept {
-  stop_requested_ = true;
-  EndBatch(avr_.get());
-}
-
 bool Avr::stopped() const noexcept {
   const int s = avr_->state;
   return s == cpu_Done || s == cpu_Crashed || s == cpu_Stopped;
 }
 
 int Avr::RunUntil(Cycles until) {
-  stop_requested_ = false;
   avr_t* avr = avr_.get();
   if (avr->cycle < until.count) {
     avr_cycle_timer_register(avr, until.count - avr->cycle, &Avr::RunUntilTimer, this);
   }
   int state = avr->state;
-  while (avr->cycle < until.count && !stop_requested_) {
+  while (avr->cycle < until.count) {
     state = RunBatch(avr, batch_instructions_ ? until.count - avr->cycle : 1);
     if (state == cpu_Done || state == cpu_Crashed || state == cpu_Stopped) break;
   }

@@ -53,8 +53,6 @@ class Avr {
   // in batches up to the next cycle timer (instruction_batch.h).
   // Returns simavr's cpu state (cpu_Running, cpu_Sleeping, cpu_Done, cpu_Crashed, ...).
   int RunUntil(Cycles until);
-  // Stops the current RunUntil at the next instruction boundary.
-  void RequestStop() noexcept;
   bool stopped() const noexcept;
 
   // IRQ of one port pin: port 'A'..'L', bit 0..7. Raising it drives the pin
@@ -87,7 +85,6 @@ class Avr {
   AvrPtr avr_;
   std::vector<AvrLogLine> log_;
   std::vector<std::uint8_t> firmware_eeprom_;
-  bool stop_requested_ = false;
   bool batch_instructions_ = true;
 };
 

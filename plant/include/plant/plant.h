@@ -1,5 +1,6 @@
 #pragma once
-// The plant the lockstep engine advances one quantum at a time.
+// The plant the lockstep engine advances, a plan of one or more quanta per call
+// (rewound when a firmware edge cuts the plan short).
 //
 //   plant::Plant p(plant::Table1());
 //   p.Advance(10e-6, plant::AverageBridge{0.5, true, false});
