@@ -6,10 +6,13 @@
 #
 #   add_avr_firmware(<target> SOURCES <files...> [INCLUDE_DIRS <dirs...>]
 #                    [LIBRARIES <Arduino library names...>] [OUTPUT_DIR <dir>]
-#                    [MCU <mcu> VARIANT <variant>] [NO_ARDUINO_CORE])
+#                    [MCU <mcu> VARIANT <variant>] [NO_ARDUINO_CORE]
+#                    [DEFINITIONS <NAME=VALUE...>])
 # MCU/VARIANT default to atmega2560/mega; another MCU exists only so tests can
 # make a wrong-MCU ELF. NO_ARDUINO_CORE links bare avr-libc firmware (its own
-# main(), no setup()/loop()) without building the core archive.
+# main(), no setup()/loop()) without building the core archive. DEFINITIONS
+# become -D flags of the sketch's own sources (a build variant: another gain
+# behind an #ifndef default), not of the shared core.
 # produces <target>.elf, <target>.hex and <target>.map in OUTPUT_DIR (default:
 # the current binary dir), prints flash/RAM use, and sets target properties ELF_FILE and HEX_FILE.
 #
@@ -56,6 +59,7 @@ function(_avr_board_flags mcu variant out_var)
   set(${out_var} -mmcu=${mcu} ${_board} -I${ARDUINO_AVR_ROOT}/variants/${variant} PARENT_SCOPE)
 endfunction()
 
+# Arguments after out_var are extra compiler flags (add_avr_firmware's DEFINITIONS as -D...).
 function(_avr_compile src obj_dir extra_includes out_var)
   get_filename_component(_name "${src}" NAME)
   file(RELATIVE_PATH _rel "${CMAKE_SOURCE_DIR}" "${src}")
@@ -75,7 +79,7 @@ function(_avr_compile src obj_dir extra_includes out_var)
     message(FATAL_ERROR "add_avr_firmware: unknown source type ${src}")
   endif()
   add_custom_command(OUTPUT "${_obj}"
-    COMMAND ${_cmd} -MMD -MF "${_obj}.d" -c "${src}" -o "${_obj}"
+    COMMAND ${_cmd} ${ARGN} -MMD -MF "${_obj}.d" -c "${src}" -o "${_obj}"
     DEPENDS "${src}" DEPFILE "${_obj}.d"
     COMMENT "AVR ${_rel}" VERBATIM)
   set(${out_var} "${_obj}" PARENT_SCOPE)
@@ -103,7 +107,7 @@ function(_avr_archive name dir_list out_var)
 endfunction()
 
 function(add_avr_firmware target)
-  cmake_parse_arguments(FW "NO_ARDUINO_CORE" "OUTPUT_DIR;MCU;VARIANT" "SOURCES;INCLUDE_DIRS;LIBRARIES" ${ARGN})
+  cmake_parse_arguments(FW "NO_ARDUINO_CORE" "OUTPUT_DIR;MCU;VARIANT" "SOURCES;INCLUDE_DIRS;LIBRARIES;DEFINITIONS" ${ARGN})
   if(NOT FW_MCU)
     set(FW_MCU ${AVR_MCU})
     set(FW_VARIANT mega)
@@ -144,11 +148,17 @@ function(add_avr_firmware target)
     list(APPEND _lib_targets avr_archive_${lib}_${FW_MCU})
   endforeach()
 
+  # DEFINITIONS NAME=VALUE ... apply to the sketch's own sources (not the shared
+  # Arduino core or libraries): a variant of a firmware, e.g. another gain.
+  set(_defs)
+  foreach(d IN LISTS FW_DEFINITIONS)
+    list(APPEND _defs "-D${d}")
+  endforeach()
   set(_obj_dir "${FW_OUTPUT_DIR}/${target}.dir")
   set(_objs)
   foreach(s IN LISTS FW_SOURCES)
     get_filename_component(_abs "${s}" ABSOLUTE BASE_DIR "${CMAKE_CURRENT_SOURCE_DIR}")
-    _avr_compile("${_abs}" "${_obj_dir}" "${_includes}" _o)
+    _avr_compile("${_abs}" "${_obj_dir}" "${_includes}" _o ${_defs})
     list(APPEND _objs "${_o}")
   endforeach()
 

@@ -6,6 +6,8 @@ target_link_libraries(cosim PRIVATE cosim::core CLI11::CLI11)
 target_link_libraries(cosim PRIVATE cosim::scenario)
 # --serial-tcp (debug_session.cpp).
 target_link_libraries(cosim PRIVATE cosim::bridge)
+# `cosim compare`, `cosim run --baseline` (baseline_compare.cpp).
+target_link_libraries(cosim PRIVATE cosim::compare)
 target_compile_definitions(cosim PRIVATE COSIM_FIRMWARE_DIR="${CMAKE_BINARY_DIR}/firmware"
                                          COSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 # cmake --install: cosim on PATH with what it needs beside it (install_paths.h):

@@ -50,4 +50,7 @@ void AddCheckCommand(CLI::App& app, CommandResult& result);
 // `cosim init DIR`: writes starter files (starter_files.h) into a firmware repository.
 void AddInitCommand(CLI::App& app, CommandResult& result);
 
+// `cosim compare RUN_A RUN_B [--scenario S.yaml]`: one run's outputs against a baseline's.
+void AddCompareCommand(CLI::App& app, CommandResult& result);
+
 }  // namespace cosim::app

@@ -1,5 +1,7 @@
 #include "plot_invoker.h"
 
+#include <cstdio>
+
 #include "python_tool.h"
 
 namespace cosim::app {
@@ -22,6 +24,11 @@ PlotResult MakePlot(const PlotRequest& request) {
   for (std::size_t i = 0; i < request.csvs.size(); ++i) {
     args.push_back("--label");
     args.push_back(i < request.labels.size() ? request.labels[i] : std::string());
+  }
+  if (request.mark_s) {
+    char mark[32];
+    std::snprintf(mark, sizeof mark, "%.9g", *request.mark_s);
+    args.insert(args.end(), {"--mark", mark, "--mark-label", request.mark_label});
   }
   for (const auto& csv : request.csvs) args.push_back(csv.string());
   const int code = RunChild(args, false);

@@ -3,6 +3,7 @@
 // (python3-matplotlib), started as a child process. Without python3 or
 // matplotlib the run still succeeds; the reason is reported, no PNG appears.
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -13,6 +14,8 @@ struct PlotRequest {
   std::vector<std::string> labels;          // legend entries (may be empty strings)
   std::filesystem::path png;
   std::string title;
+  std::optional<double> mark_s;  // a vertical line on every panel (cosim compare: the divergence)
+  std::string mark_label;
 };
 
 struct PlotResult {

@@ -4,6 +4,7 @@
 // reports (and with --plot a PNG) and prints a summary. Exit codes: command.h.
 #include <unistd.h>
 
+#include <algorithm>
 #include <cinttypes>
 #include <cstdio>
 #include <filesystem>
@@ -12,6 +13,7 @@
 #include <string>
 
 #include "animation_invoker.h"
+#include "baseline_compare.h"
 #include "command.h"
 #include "debug_session.h"
 #include "cosim/counter_check.h"
@@ -48,7 +50,15 @@ struct RunOptions {
   AnimationSettings animation;
   unsigned jobs = 0;       // parallel runs of a sweep; 0: one per core
   DebugOptions debug;      // --profile, --serial-tcp, --gdb (debug_session.h)
+  std::string firmware;           // replaces the scenario's `firmware:`
+  std::string baseline_dir;       // compare the run against this run's outputs (baseline_compare.h)
+  std::string baseline_firmware;  // run this build first into <out>/baseline, then compare
 };
+
+std::filesystem::path OutDir(const RunOptions& options) {
+  const std::string stem = std::filesystem::path(options.scenario).stem().string();
+  return options.out_dir.empty() ? std::filesystem::path("cosim-out") / stem : std::filesystem::path(options.out_dir);
+}
 
 void PrintProgress(const Progress& p, bool tty) {
   const double factor = p.wall_s > 0.0 ? p.simulated_s / p.wall_s : 0.0;
@@ -118,7 +128,8 @@ void PrintSummary(const Scenario& s, const RunResult& r) {
 int RunScenario(const RunOptions& options) {
   Scenario scenario;
   try {
-    const LoadOptions load = DefaultLoadOptions();
+    LoadOptions load = DefaultLoadOptions();
+    load.firmware_override = options.firmware;
     scenario = LoadScenario(options.scenario, load);
     if (options.seed) scenario.seed = *options.seed;
     if (options.duration_s) scenario.duration_s = *options.duration_s;
@@ -128,8 +139,16 @@ int RunScenario(const RunOptions& options) {
   }
 
   const std::string stem = std::filesystem::path(options.scenario).stem().string();
-  const std::filesystem::path out_dir =
-      options.out_dir.empty() ? std::filesystem::path("cosim-out") / stem : std::filesystem::path(options.out_dir);
+  const std::filesystem::path out_dir = OutDir(options);
+  if (scenario.controller == Scenario::Controller::kModel && !(options.firmware + options.baseline_firmware).empty()) {
+    std::fprintf(stderr, "cosim: --firmware and --baseline-firmware need a firmware scenario; %s runs the model controller\n",
+                 options.scenario.c_str());
+    return kExitInvalidInput;
+  }
+  if (scenario.sweep && !options.baseline_dir.empty()) {
+    std::fprintf(stderr, "cosim: --baseline compares one run, not a sweep (%s)\n", options.scenario.c_str());
+    return kExitInvalidInput;
+  }
   std::vector<PlannedRun> plans;
   try {
     plans = PlanRuns(scenario, stem);
@@ -289,7 +308,34 @@ int RunScenario(const RunOptions& options) {
   std::printf("verdict         %s (exit %d)\n",
               code == kExitOk ? "all expectations hold" : code == kExitExpectationFailed ? "an expectation failed" : "the run broke",
               code);
-  return code;
+  if (options.baseline_dir.empty()) return code;
+  std::printf("\n");
+  CompareRequest compare{options.baseline_dir, out_dir, scenario.compare};
+  compare.plot = options.plot || scenario.recording.plot;
+  const int compared = CompareAndReport(compare);
+  return compared == kExitInvalidInput ? compared : std::max(code, compared);
+}
+
+// --baseline-firmware: the same scenario and seed with the baseline build
+// into <out>/baseline, then the run itself compared against it.
+int RunAgainstBaselineFirmware(const RunOptions& options) {
+  RunOptions baseline = options;
+  baseline.firmware = options.baseline_firmware;
+  baseline.baseline_firmware.clear();
+  baseline.baseline_dir.clear();
+  baseline.out_dir = (OutDir(options) / "baseline").string();
+  baseline.junit_path.clear();
+  baseline.json_path.clear();
+  baseline.plot = false;
+  baseline.animate = false;
+  std::printf("baseline        %s in %s\n", baseline.firmware.c_str(), baseline.out_dir.c_str());
+  const int baseline_code = RunScenario(baseline);
+  if (baseline_code == kExitInvalidInput || baseline_code > 128) return baseline_code;
+  std::printf("\n");
+  RunOptions run = options;
+  run.baseline_firmware.clear();
+  run.baseline_dir = baseline.out_dir;
+  return RunScenario(run);
 }
 
 // A number in (0, most]: a bad one is invalid input, named with its value.
@@ -350,7 +396,19 @@ void AddRunCommand(CLI::App& app, CommandResult& result) {
       ->check(PositiveAtMost(120.0, "120"));
   run->add_option("--jobs", options->jobs, "parallel runs of a sweep (default: one per core)");
   AddDebugOptions(run, options->debug);
-  run->callback([options, &result] { result.exit_code = RunScenario(*options); });
+  run->add_option("--firmware", options->firmware, "run this ELF or HEX instead of the scenario's firmware")
+      ->check(Utf8Path());
+  auto* baseline = run->add_option("--baseline", options->baseline_dir,
+                                   "compare the run against a stored run's output directory (cosim compare; exit 1 "
+                                   "beyond a `compare:` tolerance)")
+                       ->check(Utf8Path());
+  run->add_option("--baseline-firmware", options->baseline_firmware,
+                  "first run this build (same scenario and seed) into <out>/baseline, then compare against it")
+      ->check(Utf8Path())
+      ->excludes(baseline);
+  run->callback([options, &result] {
+    result.exit_code = options->baseline_firmware.empty() ? RunScenario(*options) : RunAgainstBaselineFirmware(*options);
+  });
 }
 
 }  // namespace cosim::app

@@ -3,6 +3,8 @@
 #include <gelf.h>
 #include <libelf.h>
 
+#include <algorithm>
+#include <cstdint>
 #include <cstring>
 #include <fstream>
 #include <iterator>
@@ -88,6 +90,7 @@ ElfImage ReadElfImage(const std::filesystem::path& path, const ElfLimits& limits
   ElfImage image;
   std::vector<std::uint8_t> text, data;
   bool have_text = false;
+  std::uint64_t ram_bytes = 0;
   Elf_Scn* scn = nullptr;
   while ((scn = elf_nextscn(elf.get(), scn)) != nullptr) {
     GElf_Shdr shdr;
@@ -95,6 +98,7 @@ ElfImage ReadElfImage(const std::filesystem::path& path, const ElfLimits& limits
     const char* name = elf_strptr(elf.get(), names_index, shdr.sh_name);
     if (name == nullptr) continue;
     const std::string section = name;
+    if (section == ".data" || section == ".bss" || section == ".noinit") ram_bytes += shdr.sh_size;
     if (section == ".text") {
       text = SectionBytes(path, scn, shdr, name);
       image.flash_base = std::uint32_t(shdr.sh_addr);
@@ -117,6 +121,8 @@ ElfImage ReadElfImage(const std::filesystem::path& path, const ElfLimits& limits
   CheckFits(path, "code and data", text.size() + data.size(), std::uint64_t(limits.flash_bytes) - image.flash_base);
   CheckFits(path, "EEPROM contents", image.eeprom.size(), limits.eeprom_bytes);
   CheckFits(path, "fuses", image.fuses.size(), limits.fuse_bytes);
+  // Only reported (the run report's firmware size): a section header's size is not checked against the MCU here.
+  image.ram_bytes = std::uint32_t(std::min<std::uint64_t>(ram_bytes, UINT32_MAX));
   image.code_end_byte = image.flash_base + std::uint32_t(text.size());
   image.flash = std::move(text);
   image.flash.insert(image.flash.end(), data.begin(), data.end());

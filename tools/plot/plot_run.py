@@ -7,7 +7,10 @@ controller's `setpoint_m` column), and the force on the cart (N). Several
 CSVs (a sweep's runs, or PID beside LQR) are overlaid, one colour each. A run
 whose pendulum fell is drawn to 1 s after the fall, which is marked.
 
-    plot_run.py --out fig.png [--title T] [--label L]... run1.csv [run2.csv ...]
+    plot_run.py --out fig.png [--title T] [--label L]... [--mark S --mark-label M] run1.csv [run2.csv ...]
+
+`--mark S` draws a vertical line at S seconds on every panel, labelled M
+(`cosim compare`: where run B first parts from run A beyond a tolerance).
 
 The PNG carries no time stamp or version (savefig metadata), so the same CSVs
 give the same bytes. It is written to a temporary name and renamed.
@@ -62,6 +65,8 @@ def main(argv):
     parser.add_argument("--out", required=True, help="PNG to write")
     parser.add_argument("--title", default="")
     parser.add_argument("--label", action="append", default=[], help="legend entry per CSV, in order")
+    parser.add_argument("--mark", type=float, default=None, help="time (s) to mark on every panel")
+    parser.add_argument("--mark-label", default="")
     parser.add_argument("csv", nargs="+")
     args = parser.parse_args(argv)
 
@@ -125,6 +130,10 @@ def main(argv):
     if free_peak_deg is not None and free_peak_deg < 90.0:
         limit = max(2.0, 1.3 * free_peak_deg)
         ax_angle.set_ylim(-limit, limit)
+    if args.mark is not None:
+        for ax in (ax_angle, ax_pos, ax_force):
+            ax.axvline(args.mark, color="red", linewidth=1.0, linestyle="--",
+                       label=(args.mark_label or None) if ax is ax_angle else None)
     ax_angle.set_ylabel("angle (deg)")
     ax_pos.set_ylabel("cart position (cm)")
     ax_force.set_ylabel("force (N), period mean")

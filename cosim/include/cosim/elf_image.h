@@ -21,6 +21,9 @@ struct ElfImage {
   std::vector<std::uint8_t> fuses;        // .fuse (empty: none)
   std::optional<std::uint8_t> lockbits;   // .lock
   std::string mmcu;                       // the .mmcu section's MCU name ("" without one)
+  // .data + .bss + .noinit: the SRAM the program takes before its stack and
+  // heap (what avr-size and the Arduino IDE count as RAM).
+  std::uint32_t ram_bytes = 0;
 };
 
 struct ElfLimits {

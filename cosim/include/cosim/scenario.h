@@ -11,6 +11,8 @@
 #include <variant>
 #include <vector>
 
+#include "cosim/compare_config.h"
+
 namespace cosim {
 
 // The longest run a scenario (`duration`) or the command line (`--duration`)
@@ -274,6 +276,7 @@ struct Scenario {
   std::map<std::string, std::filesystem::path> override_files;
   InitialState initial;
   EepromConfig eeprom;
+  CompareConfig compare;  // `compare:`: tolerances against a baseline run
 
   double duration_s = 10.0;
   std::uint32_t quantum_cycles = 160;

@@ -24,6 +24,8 @@ void ReadSteps(const YamlContext& ctx, const YAML::Node& node, const LoadFacts& 
                std::vector<TimedStep>& steps);
 void ReadExpectations(const YamlContext& ctx, const YAML::Node& node, const LoadFacts& facts,
                       std::vector<Expectation>& expectations);
+// `compare:` (compare_config.h); after `recording:`, whose firmware symbols name columns.
+void ReadCompare(const YamlContext& ctx, const YAML::Node& node, const Scenario& s, CompareConfig& compare);
 // `signal: theta` + one of below/above/at_most/at_least/abs_below/abs_above.
 // The reader `map` must allow those keys.
 Condition ReadCondition(const MapReader& map);

@@ -6,64 +6,14 @@
 
 #include "cosim/atomic_file.h"
 #include "cosim/build_version.h"
+#include "cosim/elf_image.h"
+#include "cosim/firmware_image.h"
+#include "cosim/intel_hex.h"
+#include "cosim/report_text.h"
 #include "cosim/run_notes.h"
-#include "cosim/utf8.h"
 
 namespace cosim {
 namespace {
-
-std::string XmlEscape(const std::string& raw) {
-  const std::string s = ReplaceInvalidUtf8(raw);  // names are checked; firmware output may be anything
-  std::string out;
-  for (char c : s) {
-    switch (c) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      case '\'': out += "&apos;"; break;
-      default:
-        // XML 1.0 forbids most control characters even escaped.
-        if (static_cast<unsigned char>(c) < 0x20 && c != '\n' && c != '\t') {
-          out += '?';
-        } else {
-          out += c;
-        }
-    }
-  }
-  return out;
-}
-
-std::string JsonString(const std::string& raw) {
-  const std::string s = ReplaceInvalidUtf8(raw);
-  std::string out = "\"";
-  for (char c : s) {
-    switch (c) {
-      case '"': out += "\\\""; break;
-      case '\\': out += "\\\\"; break;
-      case '\n': out += "\\n"; break;
-      case '\r': out += "\\r"; break;
-      case '\t': out += "\\t"; break;
-      default:
-        if (static_cast<unsigned char>(c) < 0x20) {
-          char buffer[8];
-          std::snprintf(buffer, sizeof buffer, "\\u%04x", c);
-          out += buffer;
-        } else {
-          out += c;
-        }
-    }
-  }
-  return out + "\"";
-}
-
-// JSON has no infinity: "never" (not settled, not fallen) is null.
-std::string JsonNumber(double v) {
-  if (!std::isfinite(v)) return "null";
-  char buffer[32];
-  std::snprintf(buffer, sizeof buffer, "%.10g", v);
-  return buffer;
-}
 
 std::string SuiteName(const RunReport& r) { return r.label.empty() ? r.scenario_name : r.scenario_name + "[" + r.label + "]"; }
 
@@ -107,6 +57,28 @@ std::string TestcasesXml(const std::string& suite, const std::filesystem::path& 
   return x;
 }
 
+// The sizes of the file the run loaded; a file that cannot be read now
+// (replaced since) leaves them out rather than failing the report.
+void ReadFirmwareSize(const std::filesystem::path& firmware, RunReport& r) {
+  constexpr std::uint32_t kFlashBytes = 256 * 1024, kEepromBytes = 4096, kFuseBytes = 3;
+  try {
+    if (CheckFirmwareFile(firmware, "atmega2560") == FirmwareFormat::kIntelHex) {
+      std::uint64_t flash = 0;
+      for (const HexSegment& segment : ReadIntelHex(firmware, kFlashBytes, "atmega2560", kEepromBytes).segments) {
+        flash += segment.bytes.size();
+      }
+      r.flash_bytes = flash;
+    } else {
+      const ElfImage image = ReadElfImage(firmware, {kFlashBytes, kEepromBytes, kFuseBytes});
+      r.flash_bytes = image.flash.size();
+      r.ram_bytes = image.ram_bytes;
+    }
+  } catch (const std::exception&) {
+    r.flash_bytes.reset();
+    r.ram_bytes.reset();
+  }
+}
+
 // A run that broke (exit 3) or was stopped by a signal is reported as an
 // <error>; an outcome the scenario expects is not.
 bool Broke(const RunReport& r) { return r.exit_code == 3 || r.outcome == Outcome::kInterrupted; }
@@ -141,6 +113,7 @@ RunReport MakeRunReport(const Scenario& scenario, const RunResult& run, std::str
   for (const Expectation& e : scenario.expectations) r.end_stops_checked |= e.kind == Expectation::Kind::kEndStopHits;
   r.csv_path = run.csv_path;
   r.exit_code = ExitCodeFor(scenario, run, r.results);
+  if (scenario.controller == Scenario::Controller::kFirmware) ReadFirmwareSize(scenario.firmware, r);
   return r;
 }
 
@@ -241,6 +214,10 @@ std::string JsonSummary(const RunSet& set) {
     j += "      \"simulated_s\": " + JsonNumber(r.simulated_s) + ",\n";
     j += "      \"csv\": " + JsonString(r.csv_path.string()) + ",\n";
     j += "      \"end_stop_hits\": " + EndStopHitsJson(r.end_stops) + ",\n";
+    if (r.flash_bytes) {
+      j += "      \"firmware\": {\"flash_bytes\": " + std::to_string(*r.flash_bytes) + ", \"ram_bytes\": " +
+           (r.ram_bytes ? std::to_string(*r.ram_bytes) : std::string("null")) + "},\n";
+    }
     j += "      \"metrics\": {";
     for (std::size_t k = 0; k < r.metrics.size(); ++k) {
       j += (k == 0 ? "\n" : ",\n");

@@ -70,6 +70,21 @@ std::filesystem::path ReadFirmware(const YamlContext& ctx, const YAML::Node& nod
   std::filesystem::path path = ExpandVariables(ctx, node, written, options);
   if (path.is_relative()) path = source_file.parent_path() / path;
   path = path.lexically_normal();
+  if (!options.firmware_override.empty()) {
+    // The command line's file: its problems are its own, not the scenario line's.
+    const std::filesystem::path given = options.firmware_override.lexically_normal();
+    std::error_code ec;
+    if (options.check_firmware_file && !std::filesystem::is_regular_file(given, ec)) {
+      throw InputError("--firmware: expected an existing firmware file (ELF or HEX), got `" + given.string() + "`");
+    }
+    try {
+      if (options.check_firmware_file) CheckFirmwareFile(given, "atmega2560");
+    } catch (const std::exception& e) {
+      throw InputError("--firmware: expected an ATmega2560 ELF or Intel HEX file, got `" + given.string() + "` (" +
+                       e.what() + ")");
+    }
+    return given;
+  }
   if (!options.check_firmware_file) return path;
   std::error_code ec;
   if (!std::filesystem::is_regular_file(path, ec)) {
@@ -591,7 +606,7 @@ Scenario ReadScenario(const YAML::Node& root, const std::filesystem::path& file,
   const MapReader top(ctx, root, "",
                       {"name", "description", "controller", "firmware", "model", "wiring", "plant", "sensors",
                        "initial", "eeprom", "duration", "quantum", "seed", "wall_clock_limit", "hang_timeout",
-                       "recording", "steps", "expect", "sweep"});
+                       "recording", "steps", "expect", "sweep", "compare"});
   Scenario s;
   s.source_file = file;
   s.name = detail::ReadString(ctx, top.Require("name", "a short name for reports"), "name");
@@ -659,6 +674,7 @@ Scenario ReadScenario(const YAML::Node& root, const std::filesystem::path& file,
         detail::ReadQuantity(ctx, top.Get("hang_timeout"), "hang_timeout", Dimension::kTime, 0.0, kInf, true);
   }
   if (top.Has("recording")) ReadRecording(ctx, top.Get("recording"), s.recording);
+  if (top.Has("compare")) detail::ReadCompare(ctx, top.Get("compare"), s, s.compare);
   if (top.Has("steps")) {
     detail::ReadSteps(ctx, top.Get("steps"), facts, s.steps);
     CheckPinStepsUnwired(ctx, top.Get("steps"), s);

@@ -71,7 +71,12 @@ static const float kTravelMax_cm = 50.0f;  // ...nor further away than this
 // ---- Angle PID (inner loop): input pulses, output PWM demand -255..255 ----------
 // Table III, experimental column ("exact values"), as entered into PID_v1's SetTunings:
 // kp in PWM/pulse, ki in PWM/(pulse s), kd in PWM s/pulse.
-static const float kAngleKp = 30.0f;
+// PENDULUM_ANGLE_KP: a build may set another with -D (a gain variant for
+// `cosim compare`; firmware/pendulum/CMakeLists.txt builds one).
+#ifndef PENDULUM_ANGLE_KP
+#define PENDULUM_ANGLE_KP 30.0f
+#endif
+static const float kAngleKp = PENDULUM_ANGLE_KP;
 static const float kAngleKi = 28.6f;
 static const float kAngleKd = 0.1f;
 static const PidDirection kAngleDirection = PidDirection::kDirect;  // angle > 0 -> drive towards -x

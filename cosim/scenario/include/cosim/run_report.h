@@ -3,7 +3,9 @@
 // expectation, one testsuite per run, plus one "[sweep]" testsuite for a
 // sweep's trends; a run that broke (exit 3: crashed, hung, watchdog reset
 // not expected) adds an <error> testcase named "run") and a JSON summary with outcome, metrics and results.
+#include <cstdint>
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -33,6 +35,11 @@ struct RunReport {
   bool end_stops_checked = false;
   std::filesystem::path csv_path;
   int exit_code = 0;
+  // A firmware run's flash (code and .data's initial values, as avr-size
+  // counts it) and, for an ELF, RAM (.data + .bss + .noinit): what `cosim
+  // compare` reports between two builds.
+  std::optional<std::uint64_t> flash_bytes;
+  std::optional<std::uint64_t> ram_bytes;
 };
 
 // Gathers the report of a finished run.

@@ -46,6 +46,9 @@ struct LoadOptions {
   std::map<std::string, std::string> variables;
   // Off only for tools that validate structure without a build (never for runs).
   bool check_firmware_file = true;
+  // Replaces the scenario's `firmware:` (`cosim run --firmware`), relative to
+  // the current directory and checked as the scenario's would be.
+  std::filesystem::path firmware_override;
 };
 
 Scenario LoadScenario(const std::filesystem::path& file, const LoadOptions& options = {});
