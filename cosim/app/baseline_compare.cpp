@@ -25,11 +25,14 @@ int CompareAndReport(const CompareRequest& request) {
       plot.title = comparison.b.stem + " (B) against " + comparison.a.stem + " (A)";
       plot.csvs = {comparison.a.csv, comparison.b.csv};
       plot.labels = {"A " + comparison.a.dir.string(), "B " + comparison.b.dir.string()};
-      if (comparison.divergence_s) {
-        plot.mark_s = comparison.divergence_s;
+      // Where the physics parted, else whatever parted first (the serial log).
+      const bool signals = comparison.signal_divergence_s.has_value();
+      if (signals || comparison.divergence_s) {
+        plot.mark_s = signals ? comparison.signal_divergence_s : comparison.divergence_s;
         char at[32];
-        std::snprintf(at, sizeof at, "%.3f", *comparison.divergence_s);
-        plot.mark_label = "parts at " + std::string(at) + " s (" + comparison.divergence_in + ")";
+        std::snprintf(at, sizeof at, "%.3f", *plot.mark_s);
+        plot.mark_label = "parts at " + std::string(at) + " s (" +
+                          (signals ? comparison.signal_divergence_in : comparison.divergence_in) + ")";
       }
       const PlotResult plotted = comparison.a.csv.empty() || comparison.b.csv.empty()
                                      ? PlotResult{false, "a run has no CSV recording; no figure written"}

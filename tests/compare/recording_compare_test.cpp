@@ -102,6 +102,8 @@ TEST(CompareDefaults, UnitsFromTheColumnNames) {
   EXPECT_EQ(ColumnUnit("echo_width_us"), "us");
   EXPECT_EQ(ColumnUnit("force_mean_n"), "N");
   EXPECT_EQ(ColumnUnit("fw_angle_deg"), "");  // a firmware variable is its raw value
+  EXPECT_EQ(ColumnUnit("control_effort_n_s"), "N s");
+  EXPECT_EQ(ColumnUnit("overshoot_percent"), "%");  // a firmware variable is its raw value
   EXPECT_EQ(DefaultTolerance("theta_deg"), 0.5);
   EXPECT_FALSE(DefaultTolerance("bridge_v").has_value());
   EXPECT_EQ(DefaultTolerance("fw_anything"), 0.0);

@@ -37,6 +37,7 @@ TEST_F(TwoRunsTest, TheDivergenceIsTheEarliestPartingAndEachQuantityIsATestcase)
   ASSERT_TRUE(c.divergence_s);
   EXPECT_DOUBLE_EQ(*c.divergence_s, 0.002);  // theta at 2 ms, before the serial line at 2.5 ms
   EXPECT_EQ(c.divergence_in, "theta_deg");
+  EXPECT_EQ(c.signal_divergence_s, c.divergence_s);
   const std::string junit = ComparisonJUnit(c);
   EXPECT_NE(junit.find("tests=\"5\" failures=\"2\""), std::string::npos) << junit;
   EXPECT_NE(junit.find("<testcase classname=\"compare[s vs s].signal\" name=\"theta_deg\">\n      <failure"),
@@ -49,6 +50,21 @@ TEST_F(TwoRunsTest, TheDivergenceIsTheEarliestPartingAndEachQuantityIsATestcase)
   WriteComparisonReports(c, dir_ / "out" / "s.compare.json", dir_ / "out" / "s.compare.junit.xml");
   EXPECT_TRUE(std::filesystem::exists(dir_ / "out" / "s.compare.junit.xml"));
   EXPECT_FALSE(std::filesystem::exists(dir_ / "out" / "s.compare.json.partial"));
+}
+
+TEST_F(TwoRunsTest, ABannerThatDiffersFirstDoesNotHideWhenTheSignalsPart) {
+  WriteRun("a", "1", "ok");
+  WriteRun("b", "3", "ok");
+  Write("b/s.serial.log", "100 0.000006250 fw> ready kp=27\n40000 0.002500000 fw> ok\n");
+  const RunComparison c = CompareRuns(dir_ / "a", dir_ / "b", {});
+  EXPECT_DOUBLE_EQ(*c.divergence_s, 0.00000625);
+  EXPECT_EQ(c.divergence_in, "serial log");
+  ASSERT_TRUE(c.signal_divergence_s);
+  EXPECT_DOUBLE_EQ(*c.signal_divergence_s, 0.002);
+  EXPECT_NE(ComparisonText(c).find("divergence      at t = 0.000 s (serial log); the recorded signals at t = 0.002 s "
+                                   "(theta_deg)"),
+            std::string::npos)
+      << ComparisonText(c);
 }
 
 TEST_F(RunComparisonTest, AMissingOrAmbiguousDirectoryIsAnInputError) {

@@ -124,7 +124,9 @@ def main(argv):
         t = run["time_s"]
         release = max(i for i, h in enumerate(held) if h) + 1
         if release < len(t):
-            ax_angle.axvspan(t[0], t[release], color="0.85", linewidth=0, label="held by hand")
+            shaded = any(p.get_label() == "held by hand" for p in ax_angle.patches)
+            ax_angle.axvspan(t[0], t[release], color="0.85", linewidth=0,
+                             label=None if shaded else "held by hand")
             peak = max(abs(a) for a in cut_after_fall(run)[0]["theta_deg"][release:] or [0.0])
             free_peak_deg = max(free_peak_deg or 0.0, peak)
     if free_peak_deg is not None and free_peak_deg < 90.0:

@@ -11,8 +11,10 @@ bool EndsWith(std::string_view s, std::string_view end) {
 }
 
 // Longest endings first: `_deg_per_s` before `_s`.
-constexpr std::array<std::pair<std::string_view, std::string_view>, 9> kEndingUnits{{
+constexpr std::array<std::pair<std::string_view, std::string_view>, 11> kEndingUnits{{
     {"_deg_per_s", "deg/s"},
+    {"_n_s", "N s"},          // a metric: control_effort_n_s
+    {"_percent", "%"},        // a metric: overshoot_percent
     {"_m_per_s", "m/s"},
     {"_deg", "deg"},
     {"_us", "us"},

@@ -40,6 +40,11 @@ RunComparison CompareRuns(const std::filesystem::path& a_dir, const std::filesys
       c.divergence_s = q.parted_at_s;
       c.divergence_in = q.name;
     }
+    const bool recording = q.kind == "signal" || q.kind == "samples";
+    if (recording && (!c.signal_divergence_s || *q.parted_at_s < *c.signal_divergence_s)) {
+      c.signal_divergence_s = q.parted_at_s;
+      c.signal_divergence_in = q.name;
+    }
   }
   return c;
 }

@@ -40,7 +40,11 @@ std::string ComparisonText(const RunComparison& c) {
   }
   for (const std::string& note : c.notes) t += "note            " + note + "\n";
   if (c.divergence_s) {
-    t += "divergence      at t = " + detail::Seconds(*c.divergence_s) + " (" + c.divergence_in + ")\n";
+    t += "divergence      at t = " + detail::Seconds(*c.divergence_s) + " (" + c.divergence_in + ")";
+    if (c.signal_divergence_s && *c.signal_divergence_s != *c.divergence_s) {
+      t += "; the recorded signals at t = " + detail::Seconds(*c.signal_divergence_s) + " (" + c.signal_divergence_in + ")";
+    }
+    t += "\n";
   }
   std::size_t exceeded = 0, differing = 0;
   for (const ComparedQuantity& q : c.quantities) {
@@ -57,6 +61,10 @@ std::string ComparisonJson(const RunComparison& c) {
                   ",\n  \"exceeded\": " + (c.exceeded() ? "true" : "false") +
                   ",\n  \"divergence_s\": " + (c.divergence_s ? JsonNumber(*c.divergence_s) : "null") +
                   ",\n  \"divergence_in\": " + (c.divergence_s ? JsonString(c.divergence_in) : "null") +
+                  ",\n  \"signal_divergence_s\": " +
+                  (c.signal_divergence_s ? JsonNumber(*c.signal_divergence_s) : "null") +
+                  ",\n  \"signal_divergence_in\": " +
+                  (c.signal_divergence_s ? JsonString(c.signal_divergence_in) : "null") +
                   ",\n  \"quantities\": [";
   for (std::size_t i = 0; i < c.quantities.size(); ++i) {
     const ComparedQuantity& q = c.quantities[i];
@@ -87,6 +95,11 @@ std::string ComparisonJUnit(const RunComparison& c) {
     char t[32];
     std::snprintf(t, sizeof t, "%.6f", *c.divergence_s);
     x += "      <property name=\"divergence_s\" value=\"" + std::string(t) + "\"/>\n";
+  }
+  if (c.signal_divergence_s) {
+    char t[32];
+    std::snprintf(t, sizeof t, "%.6f", *c.signal_divergence_s);
+    x += "      <property name=\"signal_divergence_s\" value=\"" + std::string(t) + "\"/>\n";
   }
   x += "    </properties>\n";
   for (const ComparedQuantity& q : c.quantities) {

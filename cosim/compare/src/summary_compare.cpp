@@ -94,8 +94,10 @@ std::vector<ComparedQuantity> CompareSummaries(const RunSummary& a, const RunSum
       q.numbers = {{"measured_a", e.measured}, {"measured_b", other.measured}};
       q.differs = e.passed != other.passed || e.measured != other.measured;
       q.exceeded = e.passed != other.passed;
-      q.summary = std::string(e.passed ? "passed" : "failed") + " -> " + (other.passed ? "passed" : "failed") +
-                  " (measured " + Value(e.measured) + " -> " + Value(other.measured) + ")";
+      const std::string verdict = e.passed ? "passed" : "failed";
+      q.summary = !q.differs ? "identical (" + verdict + ", measured " + Value(e.measured) + ")"
+                             : verdict + " -> " + (other.passed ? "passed" : "failed") + " (measured " +
+                                   Value(e.measured) + " -> " + Value(other.measured) + ")";
       b_expectations.erase(it);
     }
     out.push_back(std::move(q));

@@ -9,7 +9,8 @@
 namespace cosim {
 
 // The unit a column is recorded in, from its name's ending (`_deg`,
-// `_deg_per_s`, `_m`, `_m_per_s`, `_n`, `_v`, `_a`, `_us`, `_s`); firmware
+// `_deg_per_s`, `_m`, `_m_per_s`, `_n`, `_v`, `_a`, `_us`, `_s`; a metric's
+// `_n_s`, `_percent`); firmware
 // variables (`fw_*`) and the rest are plain numbers ("").
 std::string_view ColumnUnit(std::string_view column);
 

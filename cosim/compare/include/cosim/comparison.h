@@ -39,6 +39,10 @@ struct RunComparison {
   // The first time any checked signal (or the serial text) parted beyond its tolerance.
   std::optional<double> divergence_s;
   std::string divergence_in;  // the quantity that parted first
+  // The same over the recording alone (signals, samples, columns): when the
+  // runs' physics parted, whatever the serial log said before.
+  std::optional<double> signal_divergence_s;
+  std::string signal_divergence_in;
   bool exceeded() const;
 };
 
