@@ -46,12 +46,13 @@ add_test(NAME compare.run_against_baseline_dir
                  -P ${_check})
 set_tests_properties(compare.run_against_baseline_dir PROPERTIES FIXTURES_REQUIRED compare_paper_run TIMEOUT 300)
 
-# Two identical builds (kp given again through -D), both run by one command: no difference at all.
+# Two identical builds (kp given again through -D), both run by one command
+# with --profile: no difference at all, ISR timing included.
 add_test(NAME compare.identical_builds_no_difference
          COMMAND ${CMAKE_COMMAND}
-                 "-DCOMMAND=${_cosim};run;${_scenario};--out;${_out}/same;--quiet;--firmware;${_fw}/pendulum_firmware_same_kp.elf;--baseline-firmware;${_fw}/pendulum_firmware.elf"
+                 "-DCOMMAND=${_cosim};run;${_scenario};--out;${_out}/same;--quiet;--profile;--firmware;${_fw}/pendulum_firmware_same_kp.elf;--baseline-firmware;${_fw}/pendulum_firmware.elf"
                  -DEXPECT_RC=0 "-DEXPECT_OUTPUT= 0 differ, 0 beyond tolerance"
-                 "-DEXPECT_ALSO=size            flash: identical;comparison      within every tolerance (exit 0)"
+                 "-DEXPECT_ALSO=size            flash: identical;profile         loop jitter: identical;comparison      within every tolerance (exit 0)"
                  "-DEXPECT_FILE=${_out}/same/baseline/gain_compare.json;${_out}/same/gain_compare.compare.junit.xml"
                  -P ${_check})
 set_tests_properties(compare.identical_builds_no_difference PROPERTIES TIMEOUT 600)

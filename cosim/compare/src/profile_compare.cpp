@@ -3,6 +3,7 @@
 // so a figure is exceeded only when it moves by both the relative and the
 // absolute tolerance (a 1-cycle change of a 20-cycle ISR is 5 %).
 #include <algorithm>
+#include <cstdio>
 #include <cmath>
 #include <map>
 
@@ -18,16 +19,23 @@ struct Tolerance {
   double absolute_us;
 };
 
+// Six digits: a loop period of 5022.4 us against 5021.9 us must not read as the same number.
+std::string Us(double v) {
+  char buffer[48];
+  std::snprintf(buffer, sizeof buffer, "%.6g us", v);
+  return buffer;
+}
+
 ComparedQuantity Figure(const std::string& name, double a_us, double b_us, const Tolerance& t) {
   ComparedQuantity q{"profile", name};
   q.numbers = {{"a_us", a_us}, {"b_us", b_us}};
   q.differs = a_us != b_us;
   const double delta = std::abs(b_us - a_us);
   q.exceeded = delta > t.absolute_us && delta > t.relative * std::max(std::abs(a_us), std::abs(b_us));
-  q.summary = q.differs ? detail::WithUnit(a_us, "us") + " -> " + detail::WithUnit(b_us, "us") +
+  q.summary = q.differs ? Us(a_us) + " -> " + Us(b_us) +
                               (q.exceeded ? " (beyond " : " (within ") + detail::WithUnit(100.0 * t.relative, "%") +
                               " and " + detail::WithUnit(t.absolute_us, "us") + ")"
-                        : "identical (" + detail::WithUnit(a_us, "us") + ")";
+                        : "identical (" + Us(a_us) + ")";
   return q;
 }
 
