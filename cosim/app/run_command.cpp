@@ -53,6 +53,7 @@ struct RunOptions {
   std::string firmware;           // replaces the scenario's `firmware:`
   std::string baseline_dir;       // compare the run against this run's outputs (baseline_compare.h)
   std::string baseline_firmware;  // run this build first into <out>/baseline, then compare
+  bool compared = false;          // one of --baseline-firmware's two runs
 };
 
 std::filesystem::path OutDir(const RunOptions& options) {
@@ -145,8 +146,8 @@ int RunScenario(const RunOptions& options) {
                  options.scenario.c_str());
     return kExitInvalidInput;
   }
-  if (scenario.sweep && !options.baseline_dir.empty()) {
-    std::fprintf(stderr, "cosim: --baseline compares one run, not a sweep (%s)\n", options.scenario.c_str());
+  if (scenario.sweep && (options.compared || !options.baseline_dir.empty())) {
+    std::fprintf(stderr, "cosim: --baseline and --baseline-firmware compare one run, not a sweep (%s)\n", options.scenario.c_str());
     return kExitInvalidInput;
   }
   std::vector<PlannedRun> plans;
@@ -328,6 +329,7 @@ int RunAgainstBaselineFirmware(const RunOptions& options) {
   baseline.json_path.clear();
   baseline.plot = false;
   baseline.animate = false;
+  baseline.compared = true;
   std::printf("baseline        %s in %s\n", baseline.firmware.c_str(), baseline.out_dir.c_str());
   const int baseline_code = RunScenario(baseline);
   if (baseline_code == kExitInvalidInput || baseline_code > 128) return baseline_code;
@@ -335,6 +337,7 @@ int RunAgainstBaselineFirmware(const RunOptions& options) {
   RunOptions run = options;
   run.baseline_firmware.clear();
   run.baseline_dir = baseline.out_dir;
+  run.compared = true;
   return RunScenario(run);
 }
 

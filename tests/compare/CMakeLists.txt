@@ -74,3 +74,8 @@ add_test(NAME compare.bad_firmware_override_exits_2
                  "-DCOMMAND=${_cosim};run;${_scenario};--out;${_out}/bad_fw;--firmware;${_out}/no_such.elf" -DEXPECT_RC=2
                  "-DEXPECT_OUTPUT=--firmware: expected an existing firmware file (ELF or HEX), got `${_out}/no_such.elf`"
                  -P ${_check})
+add_test(NAME compare.sweep_baseline_exits_2
+         COMMAND ${CMAKE_COMMAND}
+                 "-DCOMMAND=${_cosim};run;${PROJECT_SOURCE_DIR}/scenarios/examples/sweep.yaml;--out;${_out}/sweep;--baseline;${_out}/paper"
+                 -DEXPECT_RC=2 "-DEXPECT_OUTPUT=cosim: --baseline and --baseline-firmware compare one run, not a sweep"
+                 -P ${_check})
