@@ -1,5 +1,6 @@
 // The two CSV recordings, streamed row by row side by side: memory does not
 // grow with the runs' length.
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <fstream>
