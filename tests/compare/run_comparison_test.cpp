@@ -67,6 +67,17 @@ TEST_F(TwoRunsTest, ABannerThatDiffersFirstDoesNotHideWhenTheSignalsPart) {
       << ComparisonText(c);
 }
 
+TEST_F(TwoRunsTest, ASizeOnlyOneSummaryHasIsANoteNotAQuantity) {
+  WriteRun("a", "1", "ok");
+  WriteRun("b", "1", "ok");
+  Write("b/s.json", Summary("completed", "\"peak_angle_deg\": 2", "", "s.csv", "{\"flash_bytes\": 9000, \"ram_bytes\": 700}"));
+  const RunComparison c = CompareRuns(dir_ / "a", dir_ / "b", {});
+  EXPECT_FALSE(c.exceeded());
+  EXPECT_EQ(Find(c.quantities, "flash"), nullptr);
+  ASSERT_EQ(c.notes.size(), 1u);
+  EXPECT_EQ(c.notes[0], "no firmware size in A's summary (a model run, or written by an older cosim): flash/RAM not compared");
+}
+
 TEST_F(RunComparisonTest, AMissingOrAmbiguousDirectoryIsAnInputError) {
   try {
     LocateRunOutputs(dir_ / "nowhere");

@@ -27,7 +27,12 @@ RunComparison CompareRuns(const std::filesystem::path& a_dir, const std::filesys
   } else if (!c.a.serial_log.empty() || !c.b.serial_log.empty()) {
     c.notes.push_back(std::string("no serial log in ") + (c.a.serial_log.empty() ? "A" : "B") + ": serial not compared");
   }
-  add(CompareSummaries(ReadRunSummary(c.a.summary), ReadRunSummary(c.b.summary), config));
+  const RunSummary a_summary = ReadRunSummary(c.a.summary), b_summary = ReadRunSummary(c.b.summary);
+  add(CompareSummaries(a_summary, b_summary, config));
+  if (a_summary.firmware_size.has_value() != b_summary.firmware_size.has_value()) {
+    c.notes.push_back(std::string("no firmware size in ") + (a_summary.firmware_size ? "B" : "A") +
+                      "'s summary (a model run, or written by an older cosim): flash/RAM not compared");
+  }
   if (!c.a.profile.empty() && !c.b.profile.empty()) {
     add(CompareProfiles(ReadRunProfile(c.a.profile), ReadRunProfile(c.b.profile), config));
   } else if (!c.a.profile.empty() || !c.b.profile.empty()) {
