@@ -6,6 +6,9 @@ add_executable(compare_tests ${_tests})
 target_link_libraries(compare_tests PRIVATE cosim::compare cosim::scenario cosim_test_support GTest::gtest_main)
 add_dependencies(compare_tests avr_fixtures)  # compare_section_test loads fixture ELFs
 gtest_discover_tests(compare_tests DISCOVERY_TIMEOUT 60)
+# firmware_size_test checks the ELF reader's sizes against avr-size's.
+find_program(AVR_SIZE avr-size REQUIRED)
+target_compile_definitions(compare_tests PRIVATE COSIM_TEST_AVR_SIZE="${AVR_SIZE}")
 
 if(NOT TARGET pendulum_firmware_kp27)
   return()
