@@ -35,7 +35,7 @@ add_test(NAME compare.gain_change_diverges
          COMMAND ${CMAKE_COMMAND}
                  "-DCOMMAND=${_cosim};compare;${_out}/paper;${_out}/kp27;--scenario;${_scenario};--plot"
                  -DEXPECT_RC=1 "-DEXPECT_OUTPUT=divergence      at t = "
-                 "-DEXPECT_ALSO=signal          theta_deg: max ;metric          peak_angle_deg: ;EXCEEDED;comparison      beyond tolerance (exit 1)"
+                 "-DEXPECT_ALSO=the recorded signals at t = ;signal          theta_deg: max ;metric          control_effort_n_s: ;beyond 1 %)  EXCEEDED;comparison      beyond tolerance (exit 1)"
                  "-DEXPECT_FILE=${_out}/kp27/gain_compare.compare.json;${_out}/kp27/gain_compare.compare.junit.xml;${_out}/kp27/gain_compare.compare.png"
                  -P ${_check})
 set_tests_properties(compare.gain_change_diverges PROPERTIES FIXTURES_REQUIRED "compare_paper_run;compare_kp27_run")
