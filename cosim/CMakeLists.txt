@@ -8,7 +8,7 @@ if(TARGET cosim::plant)
   target_link_libraries(cosim_core PUBLIC cosim::plant)
 endif()
 
-foreach(dir scenario bridge app)
+foreach(dir scenario bridge live app)
   if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt")
     add_subdirectory(${dir})
   endif()

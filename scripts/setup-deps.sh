@@ -11,6 +11,7 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev
   libyaml-cpp-dev libcli11-dev libfmt-dev
   python3 python3-matplotlib gdb-avr
+  chromium chromium-driver   # the live view's browser test (tests/live)
 )
 
 missing=()

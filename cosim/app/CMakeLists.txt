@@ -4,8 +4,8 @@ add_executable(cosim ${_app_sources})
 target_link_libraries(cosim PRIVATE cosim::core CLI11::CLI11)
 # `cosim run` loads scenarios; ${COSIM_FIRMWARE_DIR} in them defaults to this build's firmware.
 target_link_libraries(cosim PRIVATE cosim::scenario)
-# --serial-tcp (debug_session.cpp).
-target_link_libraries(cosim PRIVATE cosim::bridge)
+# --serial-tcp (debug_session.cpp), --live (live_session.cpp).
+target_link_libraries(cosim PRIVATE cosim::bridge cosim::live)
 target_compile_definitions(cosim PRIVATE COSIM_FIRMWARE_DIR="${CMAKE_BINARY_DIR}/firmware"
                                          COSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 # cmake --install: cosim on PATH with what it needs beside it (install_paths.h):

@@ -44,6 +44,9 @@ void AddRunCommand(CLI::App& app, CommandResult& result);
 // parameters, their sources, derived figures and linear model at upright.
 void AddDescribeCommand(CLI::App& app, CommandResult& result);
 
+// `cosim view OUTDIR [--port [HOST:]PORT]`: the live view's page over a finished run.
+void AddViewCommand(CLI::App& app, CommandResult& result);
+
 // `cosim check FILE...`: validates scenarios without running them.
 void AddCheckCommand(CLI::App& app, CommandResult& result);
 

@@ -10,6 +10,7 @@
 #include "cosim/isr_report.h"
 #include "cosim/serial_log.h"
 #include "profile_hook.h"
+#include "serial_input_merge.h"
 
 extern "C" {
 #include <simavr/sim_gdb.h>
@@ -149,26 +150,6 @@ DebugSession::DebugSession(Engine& engine, const DebugOptions& options, const En
 }
 
 DebugSession::~DebugSession() = default;
-
-namespace {
-
-// Bytes fed to UART0 beside the engine's own serial port, into the run's
-// serial log at the cycle each frame began.
-// The engine's port has every byte (the run need not have kept them).
-void MergeSerialInput(RunResult& result, const SerialPort& port, const std::vector<bridge::SerialInputRecord>& input,
-                      std::uint32_t f_cpu_hz) {
-  if (input.empty()) return;
-  std::vector<SerialByte> to_firmware = port.to_firmware();
-  for (const bridge::SerialInputRecord& r : input) {
-    if (r.received) to_firmware.push_back({r.start_bit, r.value});
-  }
-  std::stable_sort(to_firmware.begin(), to_firmware.end(),
-                   [](const SerialByte& a, const SerialByte& b) { return a.cycle < b.cycle; });
-  if (!result.serial_log_path.empty()) WriteSerialLog(result.serial_log_path, port.from_firmware(), to_firmware, f_cpu_hz);
-  result.serial_to_firmware = std::move(to_firmware);
-}
-
-}  // namespace
 
 void DebugSession::Report(RunResult& result) {
   const std::uint32_t f_cpu_hz = engine_.avr().f_cpu_hz();

@@ -13,6 +13,7 @@ int main(int argc, char** argv) {
   cosim::app::CommandResult result;
   cosim::app::AddExecCommand(app, result);
   cosim::app::AddRunCommand(app, result);
+  cosim::app::AddViewCommand(app, result);
   cosim::app::AddDescribeCommand(app, result);
   cosim::app::AddCheckCommand(app, result);
   cosim::app::AddInitCommand(app, result);

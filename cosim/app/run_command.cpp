@@ -7,12 +7,14 @@
 #include <cinttypes>
 #include <cstdio>
 #include <filesystem>
+#include <limits>
 #include <memory>
 #include <optional>
 #include <string>
 
 #include "command.h"
 #include "debug_session.h"
+#include "live_session.h"
 #include "cosim/counter_check.h"
 #include "cosim/engine.h"
 #include "cosim/mil_runner.h"
@@ -45,7 +47,12 @@ struct RunOptions {
   bool plot = false;       // <out>/<stem>.png
   unsigned jobs = 0;       // parallel runs of a sweep; 0: one per core
   DebugOptions debug;      // --profile, --serial-tcp, --gdb (debug_session.h)
+  bool live = false;       // --live [[HOST:]PORT] (live_session.h)
+  std::string live_endpoint;
+  std::string push_replay;  // an earlier live run's <stem>.pushes.log
 };
+
+constexpr const char* kDefaultLivePort = "8765";
 
 void PrintProgress(const Progress& p, bool tty) {
   const double factor = p.wall_s > 0.0 ? p.simulated_s / p.wall_s : 0.0;
@@ -145,6 +152,17 @@ int RunScenario(const RunOptions& options) {
     return kExitInvalidInput;
   }
 
+  if ((options.live || !options.push_replay.empty()) &&
+      (!single || scenario.controller == Scenario::Controller::kModel)) {
+    std::fprintf(stderr, "cosim: --live and --push-replay run one firmware scenario, not %s\n",
+                 single ? "the model controller" : ("a sweep of " + std::to_string(plans.size())).c_str());
+    return kExitInvalidInput;
+  }
+  if (options.live && (!options.debug.serial_tcp.empty() || !options.debug.serial_replay.empty())) {
+    std::fprintf(stderr, "cosim: --live's console and --serial-tcp/--serial-replay both feed UART0: use one\n");
+    return kExitInvalidInput;
+  }
+
   try {
     RemoveStaleOutputs(out_dir, stem, scenario.sweep.has_value());
   } catch (const std::exception& e) {
@@ -198,12 +216,34 @@ int RunScenario(const RunOptions& options) {
       // replayed input merged in): the port must keep them. No run keeps
       // its samples: the verdict reads them as they are made.
       run_options.keep_samples = false;
-      run_options.keep_serial = options.debug.any();
+      run_options.keep_serial = options.debug.any() || options.live;
       run_options.sink = verdict.get();
-      Engine engine(plan.scenario, run_options);
+      Scenario scenario_to_run = plan.scenario;
+      std::unique_ptr<LiveView> live;
+      if (options.live) {
+        // The view paces the run itself (its speed control), and a person
+        // watching or pausing is not a run that hangs.
+        live = std::make_unique<LiveView>(plan.scenario, options.live_endpoint.empty() ? kDefaultLivePort : options.live_endpoint,
+                                          options.realtime ? 1.0 : 0.0, verdict.get(), &StopSignal);
+        run_options.sink = live.get();
+        run_options.realtime = false;
+        scenario_to_run.wall_clock_limit_s = std::numeric_limits<double>::infinity();
+      }
+      Engine engine(scenario_to_run, run_options);
+      if (live) live->Attach(engine);
+      std::unique_ptr<PushReplay> push_replay;
+      if (!options.push_replay.empty()) {
+        push_replay = std::make_unique<PushReplay>(options.push_replay);
+        engine.AddHook(push_replay.get());
+      }
       DebugSession debug(engine, options.debug, run_options);
       result = engine.Run();
       debug.Report(result);
+      const std::filesystem::path out_base = run_options.out_dir.empty() ? std::filesystem::path()
+                                                                         : run_options.out_dir / run_options.file_stem;
+      if (live) live->Report(engine, result, out_base);
+      if (push_replay) std::printf("push replay     %zu pushes given again from %s\n", push_replay->size(),
+                                   options.push_replay.c_str());
     }
     result.live_sink = std::move(verdict);
     return result;
@@ -322,7 +362,18 @@ void AddRunCommand(CLI::App& app, CommandResult& result) {
   run->add_flag("--plot", options->plot, "draw <out>/<name>.png (python3-matplotlib; a sweep's runs overlaid)");
   run->add_option("--jobs", options->jobs, "parallel runs of a sweep (default: one per core)");
   AddDebugOptions(run, options->debug);
-  run->callback([options, &result] { result.exit_code = RunScenario(*options); });
+  CLI::Option* live = run->add_option("--live", options->live_endpoint,
+                                      std::string("draw the run in a browser at http://[HOST:]PORT/ (default 127.0.0.1:") +
+                                          kDefaultLivePort + "): rig, charts, the UART console, push buttons, "
+                                          "pause and speed (--realtime starts it at 1x)")
+                          ->expected(0, 1);
+  run->add_option("--push-replay", options->push_replay,
+                  "give the run the pushes of an earlier --live run's <name>.pushes.log at their recorded cycles")
+      ->check(CLI::ExistingFile);
+  run->callback([options, live, &result] {
+    options->live = live->count() > 0;
+    result.exit_code = RunScenario(*options);
+  });
 }
 
 }  // namespace cosim::app

@@ -437,6 +437,10 @@ void Engine::Wake(Cycles now) {
   have_snapshot_ = false;
   snapshot_.cycle = now;
   if (now >= sequencer_->next_due()) sequencer_->Poll(now, *this, result_.step_notes);
+  while (!injected_.empty() && injected_.front().first <= now) {
+    Disturb(injected_.front().second, now);
+    injected_.erase(injected_.begin());
+  }
   if (now >= next_effect_end_) UpdateTimedEffects(now);
   if (holding_) UpdateHand(now);
 
@@ -489,6 +493,7 @@ void Engine::Plan(Cycles now) {
     }
   }
   horizon = std::min(horizon, CeilToQuantum(sequencer_->next_due()));
+  if (!injected_.empty()) horizon = std::min(horizon, injected_.front().first);
   horizon = std::min(horizon, CeilToQuantum(next_effect_end_));
   horizon = std::min(horizon, CeilToQuantum(end_));
   // Half the plant's trace for sub-steps, the rest for splits at end-stop impacts.
@@ -508,6 +513,7 @@ void Engine::Plan(Cycles now) {
   }
   step_start_ = now;
   plan_end_ = horizon;
+  farthest_plan_end_ = std::max(farthest_plan_end_, horizon);
   QueueEncoderEdges(now);
 
   // A pin that changed after `now` but before this wake ran (OnBridgeChange).
@@ -825,6 +831,21 @@ void Engine::Disturb(const DisturbStep& step, Cycles now) {
   effects_.push_back(e);
   next_effect_end_ = std::min(next_effect_end_, e.until);
   ApplyDisturbance();
+}
+
+void Engine::InjectDisturbance(const DisturbStep& step, Cycles at) {
+  if (at < EarliestInjectable() || at.count % quantum_.count != 0) {
+    throw std::invalid_argument("a disturbance at cycle " + std::to_string(at.count) +
+                                " comes too late: the run has planned up to cycle " +
+                                std::to_string(EarliestInjectable().count));
+  }
+  const auto later = std::upper_bound(injected_.begin(), injected_.end(), at,
+                                      [](Cycles c, const auto& entry) { return c < entry.first; });
+  injected_.insert(later, {at, step});
+}
+
+Cycles Engine::EarliestInjectable() const noexcept {
+  return CeilToQuantum(std::max(farthest_plan_end_, step_start_ + quantum_));
 }
 
 void Engine::ApplyDisturbance() {

@@ -41,6 +41,7 @@
 #include <numbers>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "cosim/avr.h"
@@ -145,6 +146,14 @@ class Engine final : private StepTarget, private SonarEchoSource {
   Engine& operator=(const Engine&) = delete;
 
   void AddHook(EngineHook* hook) { hooks_.push_back(hook); }
+  // A disturbance from outside the scenario (a live view's button, or its
+  // replay), applied at the wake at `at` as a `disturb` step would be. `at`
+  // must be a quantum boundary no plan has reached yet (EarliestInjectable()
+  // or later): the plans before it, and so the run, are then the same
+  // whether it was known from the start (a replay) or came mid-run.
+  // Throws std::invalid_argument for an `at` a plan has already passed.
+  void InjectDisturbance(const DisturbStep& step, Cycles at);
+  Cycles EarliestInjectable() const noexcept;
   // Runs once, to the end or to an outcome. Rethrows an engine error (never a
   // firmware fault) after simavr has returned.
   RunResult Run();
@@ -237,6 +246,8 @@ class Engine final : private StepTarget, private SonarEchoSource {
   std::unique_ptr<FaultMonitor> monitor_;
   std::unique_ptr<StepSequencer> sequencer_;
   std::vector<EngineHook*> hooks_;
+  std::vector<std::pair<Cycles, DisturbStep>> injected_;  // InjectDisturbance(), by cycle
+  Cycles farthest_plan_end_{0};
 
   std::vector<FirmwareVariable> firmware_vars_;
   int encoder_counter_index_ = -1;  // in firmware_vars_

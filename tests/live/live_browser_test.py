@@ -1,0 +1,206 @@
+#!/usr/bin/env python3
+"""`cosim run --live` seen in headless Chromium, driven over the W3C
+WebDriver protocol (chromedriver, urllib only): frames arrive and the drawn
+angle follows the run's CSV; `st` typed in the console gets the firmware's
+status reply; "push tip" puts the push into the CSV at the simulated time
+the page was told; a screenshot is saved; and the logs the run wrote replay
+it byte for byte (--serial-replay, --push-replay).
+   live_browser_test.py COSIM FIRMWARE_ELF WORK_DIR
+Exits 77 (skipped) when chromium or chromedriver is not installed."""
+import base64
+import json
+import os
+import shutil
+import socket
+import subprocess
+import sys
+import tempfile
+import time
+import urllib.error
+import urllib.request
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import live_common as lc
+
+SKIP = 77
+cosim, firmware, work = sys.argv[1:4]
+chromium = shutil.which("chromium") or shutil.which("chromium-browser")
+driver = shutil.which("chromedriver")
+if not chromium or not driver:
+    print("SKIP: needs Debian's chromium and chromium-driver (scripts/setup-deps.sh installs them)")
+    sys.exit(SKIP)
+
+shutil.rmtree(work, ignore_errors=True)
+os.makedirs(work)
+scenario = os.path.join(work, "live_view.yaml")
+lc.write_scenario(scenario, firmware, duration="7 s")
+out = os.path.join(work, "out")
+
+
+def free_port():
+    with socket.socket() as s:
+        s.bind(("127.0.0.1", 0))
+        return s.getsockname()[1]
+
+
+class WebDriver:
+    def __init__(self, port):
+        self.base = f"http://127.0.0.1:{port}"
+        self.session = None
+
+    def call(self, method, path, body=None, timeout=30):
+        data = json.dumps(body).encode() if body is not None else None
+        req = urllib.request.Request(self.base + path, data=data, method=method,
+                                     headers={"Content-Type": "application/json"})
+        try:
+            with urllib.request.urlopen(req, timeout=timeout) as r:
+                return json.loads(r.read() or b"{}").get("value")
+        except urllib.error.HTTPError as e:
+            raise RuntimeError(f"{method} {path}: {e.code} {e.read()[:500]!r}")
+
+    def s(self, method, path, body=None):
+        return self.call(method, f"/session/{self.session}{path}", body)
+
+    def script(self, source, *args):
+        return self.s("POST", "/execute/sync", {"script": source, "args": list(args)})
+
+    def element(self, css):
+        found = self.s("POST", "/element", {"using": "css selector", "value": css})
+        return next(iter(found.values()))
+
+
+def wait_for(what, check, timeout=15, every=0.05):
+    deadline = time.time() + timeout
+    while time.time() < deadline:
+        value = check()
+        if value:
+            return value
+        time.sleep(every)
+    raise SystemExit(f"timed out waiting for {what}")
+
+
+driver_port = free_port()
+profile = tempfile.mkdtemp(prefix="cosim-live-chromium-", dir=work)
+chromedriver = subprocess.Popen([driver, f"--port={driver_port}"], stdout=subprocess.DEVNULL,
+                                stderr=open(os.path.join(work, "chromedriver.log"), "w"))
+proc = None
+wd = WebDriver(driver_port)
+try:
+    deadline = time.time() + 15
+    while True:
+        try:
+            wd.call("GET", "/status", timeout=2)
+            break
+        except Exception:
+            if time.time() > deadline:
+                raise SystemExit("chromedriver did not start")
+            time.sleep(0.1)
+    caps = {"capabilities": {"alwaysMatch": {"browserName": "chrome", "goog:chromeOptions": {
+        "binary": chromium,
+        "args": ["--headless", "--no-sandbox", "--disable-gpu", "--disable-quic", "--no-first-run",
+                 "--disable-background-networking", "--disable-component-update", "--disable-sync",
+                 f"--user-data-dir={profile}", "--window-size=1280,900"]}}}}
+    wd.session = wd.call("POST", "/session", caps, timeout=60)["sessionId"]
+
+    proc, port, err_path = lc.start_cosim(cosim, scenario, out, ["--live", "127.0.0.1:0", "--realtime"])
+    wd.s("POST", "/url", {"url": f"http://127.0.0.1:{port}/"})
+    wait_for("frames", lambda: (wd.script("return window.cosim.frames") or 0) > 10)
+    hello = wd.script("return window.cosim.hello")
+    print("hello:", hello)
+
+    # The drawn angle, now and then, with its sample's time.
+    drawn = []
+    for _ in range(20):
+        d = wd.script("return window.cosim.drawn")
+        if d:
+            drawn.append(d)
+        time.sleep(0.05)
+
+    # `st` typed into the console, Enter: the firmware's status line comes back.
+    console_before = len(wd.script("return window.cosim.console"))
+    box = wd.element("#consoleInput")
+    wd.s("POST", f"/element/{box}/value", {"text": "st\ue007"})
+    reply = wait_for("the status reply", lambda: [l for l in wd.script("return window.cosim.console")
+                                                  [console_before:].splitlines() if l.startswith("S ")])
+    print("status reply:", reply[0])
+
+    # "push tip" after the release, once the firmware balances.
+    wait_for("t > 3 s", lambda: (wd.script("return window.cosim.drawn") or {}).get("t", 0) > 3.0)
+    labels = [b["label"] for b in hello["buttons"]]
+    tip = labels.index("push tip")
+    pressed_at = wd.script("return window.cosim.drawn.t")
+    wd.s("POST", f"/element/{wd.element('#push' + str(tip))}/click", {})
+    ack = wait_for("the push's acknowledgement", lambda: wd.script("return window.cosim.pushes")
+                   )[0]
+    print(f"pressed at drawn t = {pressed_at:.4f} s, push applied at t = {ack['t']:.6f} s")
+    time.sleep(0.3)
+    shot = base64.b64decode(wd.s("GET", "/screenshot"))
+    with open(os.path.join(work, "live_view.png"), "wb") as f:
+        f.write(shot)
+    print("screenshot:", os.path.join(work, "live_view.png"), len(shot), "bytes")
+
+    rc = proc.wait(timeout=60)
+    summary = proc.stdout.read()
+    print(summary)
+    if rc not in (0, 1):
+        raise SystemExit(f"cosim exited {rc}: {open(err_path).read()}")
+    ended = wait_for("the end message", lambda: wd.script("return window.cosim.ended"))
+    print("ended:", ended)
+finally:
+    if wd.session:
+        try:
+            wd.s("DELETE", "")
+        except Exception:
+            pass
+    chromedriver.terminate()
+    chromedriver.wait(timeout=10)
+    if proc and proc.poll() is None:
+        proc.kill()
+
+csv = lc.read_csv(os.path.join(out, "live_view.csv"))
+t, theta = csv["time_s"], csv["theta_deg"]
+period = t[1] - t[0]
+frame_s = 1 / 60
+
+
+def at(series, when):
+    i = min(range(len(t)), key=lambda k: abs(t[k] - when))
+    return i, series[i]
+
+
+if len(drawn) < 10:
+    raise SystemExit(f"only {len(drawn)} drawn frames seen")
+for d in drawn:
+    i, value = at(theta, d["t"])
+    # Within one frame: no further off than the angle moves in 1/60 s of simulated time.
+    n = int(frame_s / period) + 1
+    window = theta[max(0, i - n):i + n + 1]
+    tolerance = max(abs(v - value) for v in window) + 1e-3
+    if abs(d["theta"] - value) > tolerance:
+        raise SystemExit(f"drawn angle {d['theta']} at t = {d['t']} but the CSV says {value} (tolerance {tolerance})")
+print(f"{len(drawn)} drawn angles match the CSV (t {drawn[0]['t']:.3f} .. {drawn[-1]['t']:.3f} s)")
+
+# The push: in the CSV from the time the page was told, 0.3 N at the tip for 100 ms.
+pushed = [k for k, f in enumerate(csv["disturbance_pendulum_n"]) if f != 0.0]
+if not pushed:
+    raise SystemExit("no push in the CSV")
+first, last = t[pushed[0]], t[pushed[-1]]
+if not (ack["t"] <= first <= ack["t"] + period + 1e-9):
+    raise SystemExit(f"the push starts at {first} s in the CSV, the page was told {ack['t']} s")
+if abs((last - first) - (0.1 - period)) > period + 1e-9:
+    raise SystemExit(f"the push lasts {last - first} s in the CSV")
+if not (0.0 <= ack["t"] - pressed_at <= 1.0):
+    raise SystemExit(f"pushed at {ack['t']} s, {ack['t'] - pressed_at} s after the drawn time at the press")
+print(f"push in the CSV from t = {first:.4f} s to {last:.4f} s, force {csv['disturbance_pendulum_n'][pushed[0]]} N")
+
+# The logs replay the run exactly, flat out and with no browser.
+logs = ["--serial-replay", os.path.join(out, "live_view.serial_tcp.log"),
+        "--push-replay", os.path.join(out, "live_view.pushes.log")]
+replay = lc.run_cosim(cosim, scenario, os.path.join(work, "replay"), logs)
+if replay.returncode != rc:
+    raise SystemExit(f"replay exited {replay.returncode}: {replay.stdout} {replay.stderr}")
+for name in ("live_view.csv", "live_view.serial.log"):
+    if open(os.path.join(out, name), "rb").read() != open(os.path.join(work, "replay", name), "rb").read():
+        raise SystemExit(f"the replay's {name} differs from the live run's")
+print("replay: CSV and serial log byte-identical")
+print("PASS")

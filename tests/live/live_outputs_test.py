@@ -1,0 +1,78 @@
+#!/usr/bin/env python3
+"""--live leaves a run's outputs alone: with no browser, and with 50 page
+loads and views coming and going, a view that never reads and a connection
+that never sends its request, every output file is byte-identical to the same
+run without --live. The run is loopback only.
+   live_outputs_test.py COSIM FIRMWARE_ELF WORK_DIR"""
+import os
+import shutil
+import socket
+import sys
+import time
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import live_common as lc
+
+cosim, firmware, work = sys.argv[1:4]
+shutil.rmtree(work, ignore_errors=True)
+os.makedirs(work)
+scenario = os.path.join(work, "live_view.yaml")
+lc.write_scenario(scenario, firmware, duration="3 s")
+
+# Every run writes into the same directory (the reports name their CSV by
+# path), then moves aside.
+run_dir = os.path.join(work, "run")
+
+
+def keep(name):
+    os.rename(run_dir, os.path.join(work, name))
+
+
+plain = lc.run_cosim(cosim, scenario, run_dir)
+keep("plain")
+print(plain.stdout)
+if plain.returncode not in (0, 1):
+    raise SystemExit(f"plain run exited {plain.returncode}: {plain.stderr}")
+
+# No browser: the same outputs.
+idle = lc.run_cosim(cosim, scenario, run_dir, ["--live", "127.0.0.1:0"])
+keep("idle")
+if idle.returncode != plain.returncode:
+    raise SystemExit(f"--live run exited {idle.returncode}, the plain one {plain.returncode}: {idle.stderr}")
+if "live: http://127.0.0.1:" not in idle.stderr:
+    raise SystemExit(f"no address printed: {idle.stderr}")
+lc.compare_outputs(os.path.join(work, "plain"), os.path.join(work, "idle"), "--live, no client")
+
+# Clients come and go while a paced run goes on.
+proc, port, err_path = lc.start_cosim(cosim, scenario, run_dir,
+                                      ["--live", "127.0.0.1:0", "--realtime"])
+stuck = lc.ws_connect(port, recv_buffer=4096)   # a view that never reads
+silent = socket.create_connection(("127.0.0.1", port))  # never sends its request
+pages = views = 0
+for i in range(50):
+    if i % 2 == 0:
+        page = lc.http_get(port)
+        if b"200 OK" not in page.split(b"\r\n", 1)[0] or b"<canvas" not in page:
+            raise SystemExit(f"page load {i}: {page[:200]!r}")
+        pages += 1
+    else:
+        s = lc.ws_connect(port)
+        s.recv(1)  # the hello has begun
+        s.close()
+        views += 1
+started = time.time()
+rc = proc.wait(timeout=60)
+out = proc.stdout.read()
+print(out)
+stuck.close()
+silent.close()
+if rc != plain.returncode:
+    raise SystemExit(f"busy --live run exited {rc}: {open(err_path).read()}")
+line = [l for l in out.splitlines() if l.startswith("live ")]
+if not line or f"{views + 1} views" not in line[0]:
+    raise SystemExit(f"expected {views + 1} views in the summary, got {line}")
+os.remove(err_path)
+keep("busy")
+lc.compare_outputs(os.path.join(work, "plain"), os.path.join(work, "busy"),
+                   f"--live with {pages} page loads, {views} views, a never-reading view and a silent connection")
+print("PASS")
