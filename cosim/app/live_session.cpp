@@ -50,8 +50,9 @@ constexpr SampleColumn kFrameColumns[] = {kColTime_s,   kColCartPosition_m,     
 }  // namespace
 
 std::vector<LiveButton> LiveButtons(const Scenario& scenario) {
+  // What a hand does to the rig: a shove at the cart, a flick at the tip.
   std::vector<LiveButton> buttons = {{"push cart", {1.0, 0.1, ForcePoint::kCart}},
-                                     {"push tip", {0.3, 0.1, ForcePoint::kPendulumTip}}};
+                                     {"push tip", {0.1, 0.1, ForcePoint::kPendulumTip}}};
   for (const TimedStep& step : scenario.steps) {
     const auto* d = std::get_if<DisturbStep>(&step.action);
     if (d == nullptr) continue;
@@ -77,12 +78,13 @@ live::LiveServerOptions ServerOptions(const std::string& spec) {
 
 }  // namespace
 
-LiveView::LiveView(const Scenario& scenario, const std::string& spec, double speed, RecordingSink* inner,
-                   std::function<int()> stop_requested)
+LiveView::LiveView(const Scenario& scenario, const std::string& spec, double speed, bool paused,
+                   RecordingSink* inner, std::function<int()> stop_requested)
     : scenario_(scenario),
       inner_(inner),
       stop_requested_(std::move(stop_requested)),
       buttons_(LiveButtons(scenario)),
+      paused_(paused),
       speed_(speed) {
   try {
     server_ = std::make_unique<live::LiveServer>(ServerOptions(spec), std::string(live::LivePage()));
@@ -90,10 +92,10 @@ LiveView::LiveView(const Scenario& scenario, const std::string& spec, double spe
     throw std::invalid_argument(e.what());  // e.g. the port is in use: the user's to fix
   }
   const bridge::Endpoint endpoint = bridge::ParseEndpoint(spec);
-  std::fprintf(stderr, "live: http://%s:%u/\n", endpoint.host.find(':') != std::string::npos
+  std::fprintf(stderr, "live: http://%s:%u/%s\n", endpoint.host.find(':') != std::string::npos
                                                      ? ("[" + endpoint.host + "]").c_str()
                                                      : endpoint.host.c_str(),
-               unsigned(server_->port()));
+               unsigned(server_->port()), paused ? " (paused: press resume there to start)" : "");
   frame_.assign(std::size(kFrameColumns), 0.0);
 }
 
@@ -108,7 +110,8 @@ void LiveView::Attach(Engine& engine) {
                       ",\"track_min_m\":" + Number(params.track.min_cart_pos_m) +
                       ",\"track_max_m\":" + Number(params.track.max_cart_pos_m) +
                       ",\"pole_length_m\":" + Number(params.cart_pendulum.pole_length_m) +
-                      ",\"speed\":" + Number(speed_) + ",\"buttons\":[";
+                      ",\"speed\":" + Number(speed_) + ",\"paused\":" + (paused_ ? "true" : "false") +
+                      ",\"buttons\":[";
   for (std::size_t i = 0; i < buttons_.size(); ++i) {
     const LiveButton& b = buttons_[i];
     hello += std::string(i ? "," : "") + "{\"label\":" + live::JsonString(b.label) +
@@ -238,7 +241,7 @@ void LiveView::OnFinish(Engine&, RunResult& result) {
 void LiveView::Report(Engine& engine, RunResult& result, const std::filesystem::path& out_base) {
   const live::LiveServerStats s = server_->stats();
   std::printf("live            %" PRIu64 " page loads, %" PRIu64 " views, %" PRIu64 " frames sent (%" PRIu64
-              " skipped for slow views), %zu bytes typed, %zu pushes\n",
+              " replaced by newer ones before sent), %zu bytes typed, %zu pushes\n",
               s.http_requests - s.clients_accepted, s.clients_accepted, s.frames_sent, s.frames_skipped,
               feeder_ ? feeder_->log().size() : std::size_t{0}, pushes_.size());
   if (!feeder_) return;

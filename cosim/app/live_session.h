@@ -38,9 +38,10 @@ std::vector<LiveButton> LiveButtons(const Scenario& scenario);
 class LiveView final : public EngineHook, public RecordingSink {
  public:
   // Binds at once (prints the address on stderr). `spec` is "[HOST:]PORT";
-  // `speed` the starting pace (simulated s per wall s; 0: as fast as it goes).
+  // `speed` the starting pace (simulated s per wall s; 0: as fast as it goes);
+  // `paused`: the run waits at its first yield until a page says resume.
   // Throws std::invalid_argument with a one-line message (bad spec, port in use).
-  LiveView(const Scenario& scenario, const std::string& spec, double speed, RecordingSink* inner,
+  LiveView(const Scenario& scenario, const std::string& spec, double speed, bool paused, RecordingSink* inner,
            std::function<int()> stop_requested);
   ~LiveView() override;
 

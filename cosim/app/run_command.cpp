@@ -48,6 +48,7 @@ struct RunOptions {
   unsigned jobs = 0;       // parallel runs of a sweep; 0: one per core
   DebugOptions debug;      // --profile, --serial-tcp, --gdb (debug_session.h)
   bool live = false;       // --live [[HOST:]PORT] (live_session.h)
+  bool live_paused = false;  // --live-paused: wait for a page's resume
   std::string live_endpoint;
   std::string push_replay;  // an earlier live run's <stem>.pushes.log
 };
@@ -158,6 +159,10 @@ int RunScenario(const RunOptions& options) {
                  single ? "the model controller" : ("a sweep of " + std::to_string(plans.size())).c_str());
     return kExitInvalidInput;
   }
+  if (options.live_paused && !options.live) {
+    std::fprintf(stderr, "cosim: --live-paused needs --live\n");
+    return kExitInvalidInput;
+  }
   if (options.live && (!options.debug.serial_tcp.empty() || !options.debug.serial_replay.empty())) {
     std::fprintf(stderr, "cosim: --live's console and --serial-tcp/--serial-replay both feed UART0: use one\n");
     return kExitInvalidInput;
@@ -224,7 +229,8 @@ int RunScenario(const RunOptions& options) {
         // The view paces the run itself (its speed control), and a person
         // watching or pausing is not a run that hangs.
         live = std::make_unique<LiveView>(plan.scenario, options.live_endpoint.empty() ? kDefaultLivePort : options.live_endpoint,
-                                          options.realtime ? 1.0 : 0.0, verdict.get(), &StopSignal);
+                                          options.realtime ? 1.0 : 0.0, options.live_paused, verdict.get(),
+                                          &StopSignal);
         run_options.sink = live.get();
         run_options.realtime = false;
         scenario_to_run.wall_clock_limit_s = std::numeric_limits<double>::infinity();
@@ -367,6 +373,7 @@ void AddRunCommand(CLI::App& app, CommandResult& result) {
                                           kDefaultLivePort + "): rig, charts, the UART console, push buttons, "
                                           "pause and speed (--realtime starts it at 1x)")
                           ->expected(0, 1);
+  run->add_flag("--live-paused", options->live_paused, "with --live: start paused, until the page's resume");
   run->add_option("--push-replay", options->push_replay,
                   "give the run the pushes of an earlier --live run's <name>.pushes.log at their recorded cycles")
       ->check(CLI::ExistingFile);

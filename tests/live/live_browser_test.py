@@ -69,14 +69,14 @@ class WebDriver:
         return next(iter(found.values()))
 
 
-def wait_for(what, check, timeout=15, every=0.05):
+def wait_for(what, check, timeout=15, every=0.05, context=None):
     deadline = time.time() + timeout
     while time.time() < deadline:
         value = check()
         if value:
             return value
         time.sleep(every)
-    raise SystemExit(f"timed out waiting for {what}")
+    raise SystemExit(f"timed out waiting for {what}" + (f": {context()}" if context else ""))
 
 
 driver_port = free_port()
@@ -102,11 +102,19 @@ try:
                  f"--user-data-dir={profile}", "--window-size=1280,900"]}}}}
     wd.session = wd.call("POST", "/session", caps, timeout=60)["sessionId"]
 
-    proc, port, err_path = lc.start_cosim(cosim, scenario, out, ["--live", "127.0.0.1:0", "--realtime"])
+    # Paused until the page's resume: a browser takes seconds to start here.
+    proc, port, err_path = lc.start_cosim(cosim, scenario, out,
+                                          ["--live", "127.0.0.1:0", "--realtime", "--live-paused"])
     wd.s("POST", "/url", {"url": f"http://127.0.0.1:{port}/"})
-    wait_for("frames", lambda: (wd.script("return window.cosim.frames") or 0) > 10)
-    hello = wd.script("return window.cosim.hello")
+    hello = wait_for("the hello", lambda: wd.script("return window.cosim.hello"))
     print("hello:", hello)
+    if not hello["paused"] or wd.script("return window.cosim.frames"):
+        raise SystemExit("--live-paused: the run did not wait for the page")
+    resume = wd.element("#pause")
+    if wd.s("GET", f"/element/{resume}/text") != "resume":
+        raise SystemExit("the pause button does not offer resume")
+    wd.s("POST", f"/element/{resume}/click", {})
+    wait_for("frames", lambda: (wd.script("return window.cosim.frames") or 0) > 10)
 
     # The drawn angle, now and then, with its sample's time.
     drawn = []
@@ -121,19 +129,34 @@ try:
     box = wd.element("#consoleInput")
     wd.s("POST", f"/element/{box}/value", {"text": "st\ue007"})
     reply = wait_for("the status reply", lambda: [l for l in wd.script("return window.cosim.console")
-                                                  [console_before:].splitlines() if l.startswith("S ")])
+                                                  [console_before:].splitlines() if l.startswith("S ")],
+                     context=lambda: "console ends " + repr(wd.script("return window.cosim.console")[-300:]))
     print("status reply:", reply[0])
+
+    # Pause holds simulated time still; resume goes on.
+    pause = wd.element("#pause")
+    wd.s("POST", f"/element/{pause}/click", {})
+    wait_for("the paused state", lambda: (wd.script("return window.cosim.state") or {}).get("paused"))
+    time.sleep(0.3)
+    held_at = wd.script("return window.cosim.drawn.t")
+    time.sleep(0.7)
+    if wd.script("return window.cosim.drawn.t") != held_at:
+        raise SystemExit("simulated time went on while paused")
+    wd.s("POST", f"/element/{pause}/click", {})
+    wait_for("time going on", lambda: wd.script("return window.cosim.drawn.t") > held_at)
+    print(f"paused at t = {held_at:.3f} s for 0.7 s of wall time, resumed")
 
     # "push tip" after the release, once the firmware balances.
     wait_for("t > 3 s", lambda: (wd.script("return window.cosim.drawn") or {}).get("t", 0) > 3.0)
     labels = [b["label"] for b in hello["buttons"]]
     tip = labels.index("push tip")
-    pressed_at = wd.script("return window.cosim.drawn.t")
     wd.s("POST", f"/element/{wd.element('#push' + str(tip))}/click", {})
-    ack = wait_for("the push's acknowledgement", lambda: wd.script("return window.cosim.pushes")
-                   )[0]
+    ack = wait_for("the push's acknowledgement", lambda: wd.script("return window.cosim.pushes"))[0]
+    pressed_at = wd.script("return window.cosim.clicks")[0]["t"]
     print(f"pressed at drawn t = {pressed_at:.4f} s, push applied at t = {ack['t']:.6f} s")
-    time.sleep(0.3)
+    for _ in range(10):  # the drawn angle again, now balancing after the push
+        drawn.append(wd.script("return window.cosim.drawn"))
+        time.sleep(0.03)
     shot = base64.b64decode(wd.s("GET", "/screenshot"))
     with open(os.path.join(work, "live_view.png"), "wb") as f:
         f.write(shot)
@@ -180,7 +203,7 @@ for d in drawn:
         raise SystemExit(f"drawn angle {d['theta']} at t = {d['t']} but the CSV says {value} (tolerance {tolerance})")
 print(f"{len(drawn)} drawn angles match the CSV (t {drawn[0]['t']:.3f} .. {drawn[-1]['t']:.3f} s)")
 
-# The push: in the CSV from the time the page was told, 0.3 N at the tip for 100 ms.
+# The push: in the CSV from the time the page was told, 0.1 N at the tip for 100 ms.
 pushed = [k for k, f in enumerate(csv["disturbance_pendulum_n"]) if f != 0.0]
 if not pushed:
     raise SystemExit("no push in the CSV")
@@ -189,7 +212,9 @@ if not (ack["t"] <= first <= ack["t"] + period + 1e-9):
     raise SystemExit(f"the push starts at {first} s in the CSV, the page was told {ack['t']} s")
 if abs((last - first) - (0.1 - period)) > period + 1e-9:
     raise SystemExit(f"the push lasts {last - first} s in the CSV")
-if not (0.0 <= ack["t"] - pressed_at <= 1.0):
+# The push lands at the server's next yield after the click: within a few
+# frames of the time on the screen (more only if the page lags far behind).
+if not (0.0 <= ack["t"] - pressed_at <= 0.2):
     raise SystemExit(f"pushed at {ack['t']} s, {ack['t'] - pressed_at} s after the drawn time at the press")
 print(f"push in the CSV from t = {first:.4f} s to {last:.4f} s, force {csv['disturbance_pendulum_n'][pushed[0]]} N")
 

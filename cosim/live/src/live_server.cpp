@@ -56,7 +56,7 @@ constexpr std::size_t kMaxEventBytes = 64 * 1024;
 struct LiveServer::Impl {
   // One WebSocket client.
   struct Session {
-    explicit Session(tcp::socket socket) : ws(std::move(socket)) {}
+    explicit Session(beast::tcp_stream&& stream) : ws(std::move(stream)) {}
     websocket::stream<beast::tcp_stream> ws;
     beast::flat_buffer read_buffer;
     std::string write_buffer;  // the message in flight
@@ -65,6 +65,7 @@ struct LiveServer::Impl {
     std::string console;       // not yet sent
     std::string frame;         // the newest frame not yet sent
     Clock::time_point last_frame{};
+    Clock::time_point last_console{};
     bool open = false;         // handshake done
     bool writing = false;
     bool closed = false;
@@ -152,11 +153,12 @@ struct LiveServer::Impl {
         Respond(r, http::status::service_unavailable, "text/plain", "too many live views\n");
         return;
       }
+      // The request's deadline must not outlive it: the WebSocket has its own.
       r->stream.expires_never();
-      auto session = std::make_shared<Session>(r->stream.release_socket());
+      auto session = std::make_shared<Session>(std::move(r->stream));
       sessions.push_back(session);
       ++stats.clients_accepted;
-      session->ws.set_option(websocket::stream_base::timeout::suggested(beast::role_type::server));
+      session->ws.set_option(websocket::stream_base::timeout{std::chrono::seconds(30), websocket::stream_base::none(), false});
       session->ws.read_message_max(options.max_message_bytes);
       session->ws.async_accept(r->request, [this, session](const boost::system::error_code& e) {
         if (e) {
@@ -202,7 +204,7 @@ struct LiveServer::Impl {
     if (s->closed) return;
     s->ws.async_read(s->read_buffer, [this, s](const boost::system::error_code& ec, std::size_t) {
       if (ec) {
-        Drop(s);
+                Drop(s);
         return;
       }
       ++stats.messages_received;
@@ -229,7 +231,8 @@ struct LiveServer::Impl {
       s->write_buffer = std::move(s->events.front());
       s->event_bytes -= s->write_buffer.size();
       s->events.pop_front();
-    } else if (!s->console.empty()) {
+    } else if (!s->console.empty() && now - s->last_console >= options.console_interval) {
+      s->last_console = now;
       s->write_buffer = "{\"type\":\"console\",\"text\":" + JsonString(s->console) + "}";
       s->console.clear();
     } else if (!s->frame.empty() && now - s->last_frame >= options.frame_interval) {
@@ -289,6 +292,7 @@ struct LiveServer::Impl {
       bool pending = false;
       for (const SessionPtr& s : std::vector<SessionPtr>(sessions)) {
         s->frame.clear();  // the newest frame went out already or is stale
+        s->last_console = {};
         StartWrite(s);
         pending = pending || (s->open && (s->writing || !s->events.empty() || !s->console.empty()));
       }

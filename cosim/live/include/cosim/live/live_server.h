@@ -28,6 +28,7 @@ struct LiveServerOptions {
   std::string option_name = "--live";  // names the server in errors
   std::size_t max_clients = 16;
   std::chrono::milliseconds frame_interval{1000 / 60};  // at most 60 frames a second per client
+  std::chrono::milliseconds console_interval{50};       // console text batched: at most 20 messages a second
   std::size_t console_queue_bytes = 64 * 1024;          // per client, firmware -> page
   std::size_t max_message_bytes = 4096;                 // a page's message (typed line)
   std::chrono::milliseconds request_timeout{5000};
