@@ -115,3 +115,45 @@ def read_csv(path):
         rows = list(csv.reader(f))
     header = rows[0]
     return {name: [float(r[i]) for r in rows[1:]] for i, name in enumerate(header)}
+
+
+def ws_send(sock, text):
+    """One masked text frame (a client must mask)."""
+    data = text.encode()
+    mask = os.urandom(4)
+    if len(data) < 126:
+        header = bytes([0x81, 0x80 | len(data)])
+    else:
+        header = bytes([0x81, 0x80 | 126]) + len(data).to_bytes(2, "big")
+    sock.sendall(header + mask + bytes(b ^ mask[i % 4] for i, b in enumerate(data)))
+
+
+def ws_messages(sock, until, timeout=10):
+    """Reads server frames (unmasked text) until until(list of texts) or timeout."""
+    sock.settimeout(0.2)
+    buf, texts = b"", []
+    deadline = time.time() + timeout
+    while time.time() < deadline and not until(texts):
+        try:
+            chunk = sock.recv(65536)
+            if not chunk:
+                break
+            buf += chunk
+        except socket.timeout:
+            pass
+        while len(buf) >= 2:
+            n, off = buf[1] & 0x7F, 2
+            if n == 126:
+                if len(buf) < 4:
+                    break
+                n, off = int.from_bytes(buf[2:4], "big"), 4
+            elif n == 127:
+                if len(buf) < 10:
+                    break
+                n, off = int.from_bytes(buf[2:10], "big"), 10
+            if len(buf) < off + n:
+                break
+            if buf[0] & 0x0F == 1:
+                texts.append(buf[off:off + n].decode())
+            buf = buf[off + n:]
+    return texts

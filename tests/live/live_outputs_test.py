@@ -4,6 +4,7 @@ loads and views coming and going, a view that never reads and a connection
 that never sends its request, every output file is byte-identical to the same
 run without --live. The run is loopback only.
    live_outputs_test.py COSIM FIRMWARE_ELF WORK_DIR"""
+import json
 import os
 import shutil
 import socket
@@ -75,4 +76,36 @@ os.remove(err_path)
 keep("busy")
 lc.compare_outputs(os.path.join(work, "plain"), os.path.join(work, "busy"),
                    f"--live with {pages} page loads, {views} views, a never-reading view and a silent connection")
+# A view that types a line and pushes: the run's logs replay it exactly.
+proc, port, err_path = lc.start_cosim(cosim, scenario, run_dir, ["--live", "127.0.0.1:0", "--realtime"])
+view = lc.ws_connect(port)
+# After the release at 2 s: the push meets a balancing pendulum.
+lc.ws_messages(view, lambda texts: any(json.loads(t).get("type") == "frame" and json.loads(t)["t"] >= 2.3
+                                       for t in texts), timeout=20)
+lc.ws_send(view, "serial st\n")
+lc.ws_send(view, "push 0")
+texts = lc.ws_messages(view, lambda texts: any('"type":"end"' in t for t in texts), timeout=30)
+rc = proc.wait(timeout=60)
+print(proc.stdout.read())
+view.close()
+if rc != plain.returncode:
+    raise SystemExit(f"pushed --live run exited {rc}: {open(err_path).read()}")
+acks = [t for t in texts if '"type":"push"' in t]
+if len(acks) != 1 or "S state=" not in "".join(texts):
+    raise SystemExit(f"expected one push acknowledged and the status reply, got {acks}")
+os.remove(err_path)
+keep("pushed")
+pushed = os.path.join(work, "pushed")
+replay = lc.run_cosim(cosim, scenario, run_dir,
+                      ["--serial-replay", os.path.join(pushed, "live_view.serial_tcp.log"),
+                       "--push-replay", os.path.join(pushed, "live_view.pushes.log")])
+if replay.returncode != rc or "push replay     1 pushes given again" not in replay.stdout:
+    raise SystemExit(f"replay exited {replay.returncode}: {replay.stdout} {replay.stderr}")
+keep("replay")
+for name in ("live_view.csv", "live_view.serial.log", "live_view.json", "live_view.junit.xml"):
+    if lc.output_files(pushed)[name] != lc.output_files(os.path.join(work, "replay"))[name]:
+        raise SystemExit(f"the replay's {name} differs from the pushed run's")
+if lc.output_files(pushed)["live_view.csv"] == lc.output_files(os.path.join(work, "plain"))["live_view.csv"]:
+    raise SystemExit("the push changed nothing in the CSV")
+print("a pushed and typed-into --live run: its replay is byte-identical (CSV, serial log, JSON, JUnit)")
 print("PASS")
