@@ -834,7 +834,11 @@ void Engine::Disturb(const DisturbStep& step, Cycles now) {
 }
 
 void Engine::InjectDisturbance(const DisturbStep& step, Cycles at) {
-  if (at < EarliestInjectable() || at.count % quantum_.count != 0) {
+  if (at.count % quantum_.count != 0) {
+    throw std::invalid_argument("a disturbance at cycle " + std::to_string(at.count) +
+                                " is not at a quantum boundary (every " + std::to_string(quantum_.count) + " cycles)");
+  }
+  if (at < EarliestInjectable()) {
     throw std::invalid_argument("a disturbance at cycle " + std::to_string(at.count) +
                                 " comes too late: the run has planned up to cycle " +
                                 std::to_string(EarliestInjectable().count));

@@ -10,6 +10,7 @@ Exits 77 (skipped) when chromium or chromedriver is not installed."""
 import base64
 import json
 import os
+import re
 import shutil
 import socket
 import subprocess
@@ -33,7 +34,7 @@ if not chromium or not driver:
 shutil.rmtree(work, ignore_errors=True)
 os.makedirs(work)
 scenario = os.path.join(work, "live_view.yaml")
-lc.write_scenario(scenario, firmware, duration="7 s")
+lc.write_scenario(scenario, firmware, duration="10 s")
 out = os.path.join(work, "out")
 
 
@@ -136,7 +137,8 @@ try:
     # Pause holds simulated time still; resume goes on.
     pause = wd.element("#pause")
     wd.s("POST", f"/element/{pause}/click", {})
-    wait_for("the paused state", lambda: (wd.script("return window.cosim.state") or {}).get("paused"))
+    wait_for("the paused state", lambda: (wd.script("return window.cosim.state") or {}).get("paused"),
+             context=lambda: wd.script("return [window.cosim.state, window.cosim.drawn, window.cosim.ended]"))
     time.sleep(0.3)
     held_at = wd.script("return window.cosim.drawn.t")
     time.sleep(0.7)
@@ -169,6 +171,26 @@ try:
         raise SystemExit(f"cosim exited {rc}: {open(err_path).read()}")
     ended = wait_for("the end message", lambda: wd.script("return window.cosim.ended"))
     print("ended:", ended)
+
+    # `cosim view OUTDIR`: the same page over the finished run; scrubbed to
+    # the middle (paused), it draws the CSV's angle there.
+    view_err = open(os.path.join(work, "view.stderr"), "w+")
+    view = subprocess.Popen([cosim, "view", out, "--port", "127.0.0.1:0", "--once"],
+                            stdout=subprocess.PIPE, stderr=view_err, text=True)
+    view_port = int(wait_for("the view's address", lambda: (view_err.seek(0), re.search(
+        r"at http://127\.0\.0\.1:(\d+)/", view_err.read()))[1]).group(1))
+    wd.s("POST", "/url", {"url": f"http://127.0.0.1:{view_port}/"})
+    wait_for("the recorded run", lambda: wd.script(
+        "return window.cosim.hello && window.cosim.hello.mode === 'view' && window.cosim.frames > 100"))
+    wd.s("POST", f"/element/{wd.element('#pause')}/click", {})
+    wd.script("const s = document.getElementById('scrub'); s.value = '500';"
+              "s.dispatchEvent(new Event('input')); return 1")
+    time.sleep(0.3)
+    scrubbed = wd.script("return window.cosim.drawn")
+    print("view scrubbed to:", scrubbed)
+    wd.s("POST", "/url", {"url": "about:blank"})
+    if view.wait(timeout=20) != 0:
+        raise SystemExit(f"cosim view exited {view.returncode}: {open(view_err.name).read()}")
 finally:
     if wd.session:
         try:
@@ -201,6 +223,10 @@ for d in drawn:
     tolerance = max(abs(v - value) for v in window) + 1e-3
     if abs(d["theta"] - value) > tolerance:
         raise SystemExit(f"drawn angle {d['theta']} at t = {d['t']} but the CSV says {value} (tolerance {tolerance})")
+i, value = at(theta, scrubbed["t"])
+if abs(scrubbed["t"] - t[-1] / 2) > 0.05 or abs(scrubbed["theta"] - value) > 1e-3:
+    raise SystemExit(f"cosim view scrubbed to the middle drew {scrubbed}, the CSV has {value} deg at t = {t[i]}")
+print(f"cosim view: scrubbed to t = {scrubbed['t']} s, drew the CSV's {value} deg")
 print(f"{len(drawn)} drawn angles match the CSV (t {drawn[0]['t']:.3f} .. {drawn[-1]['t']:.3f} s)")
 
 # The push: in the CSV from the time the page was told, 0.1 N at the tip for 100 ms.
