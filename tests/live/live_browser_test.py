@@ -34,7 +34,7 @@ if not chromium or not driver:
 shutil.rmtree(work, ignore_errors=True)
 os.makedirs(work)
 scenario = os.path.join(work, "live_view.yaml")
-lc.write_scenario(scenario, firmware, duration="10 s")
+lc.write_scenario(scenario, firmware, duration="15 s")
 out = os.path.join(work, "out")
 
 
@@ -125,15 +125,8 @@ try:
             drawn.append(d)
         time.sleep(0.05)
 
-    # `st` typed into the console, Enter: the firmware's status line comes back.
-    console_before = len(wd.script("return window.cosim.console"))
-    box = wd.element("#consoleInput")
-    wd.s("POST", f"/element/{box}/value", {"text": "st\ue007"})
-    reply = wait_for("the status reply", lambda: [l for l in wd.script("return window.cosim.console")
-                                                  [console_before:].splitlines() if l.startswith("S ")],
-                     context=lambda: "console ends " + repr(wd.script("return window.cosim.console")[-300:]))
-    print("status reply:", reply[0])
-
+    # After the release at 2 s, balancing.
+    wait_for("t > 2.5 s", lambda: (wd.script("return window.cosim.drawn") or {}).get("t", 0) > 2.5)
     # Pause holds simulated time still; resume goes on.
     pause = wd.element("#pause")
     wd.s("POST", f"/element/{pause}/click", {})
@@ -144,9 +137,24 @@ try:
     time.sleep(0.7)
     if wd.script("return window.cosim.drawn.t") != held_at:
         raise SystemExit("simulated time went on while paused")
+    # The screenshot while paused: the page as it stands.
+    shot = base64.b64decode(wd.s("GET", "/screenshot"))
+    with open(os.path.join(work, "live_view.png"), "wb") as f:
+        f.write(shot)
+    print("screenshot:", os.path.join(work, "live_view.png"), len(shot), "bytes")
     wd.s("POST", f"/element/{pause}/click", {})
     wait_for("time going on", lambda: wd.script("return window.cosim.drawn.t") > held_at)
     print(f"paused at t = {held_at:.3f} s for 0.7 s of wall time, resumed")
+
+    # `st` typed into the console, Enter: the firmware's status line comes back.
+    console_before = len(wd.script("return window.cosim.console"))
+    box = wd.element("#consoleInput")
+    wd.s("POST", f"/element/{box}/value", {"text": "st\ue007"})
+    reply = wait_for("the status reply", lambda: [l for l in wd.script("return window.cosim.console")
+                                                  [console_before:].splitlines() if l.startswith("S ")],
+                     context=lambda: "console ends " + repr(wd.script("return window.cosim.console")[-300:]))
+    print("status reply:", reply[0])
+
 
     # "push tip" after the release, once the firmware balances.
     wait_for("t > 3 s", lambda: (wd.script("return window.cosim.drawn") or {}).get("t", 0) > 3.0)
@@ -159,10 +167,6 @@ try:
     for _ in range(10):  # the drawn angle again, now balancing after the push
         drawn.append(wd.script("return window.cosim.drawn"))
         time.sleep(0.03)
-    shot = base64.b64decode(wd.s("GET", "/screenshot"))
-    with open(os.path.join(work, "live_view.png"), "wb") as f:
-        f.write(shot)
-    print("screenshot:", os.path.join(work, "live_view.png"), len(shot), "bytes")
 
     rc = proc.wait(timeout=60)
     summary = proc.stdout.read()
