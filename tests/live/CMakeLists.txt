@@ -11,3 +11,8 @@ add_test(NAME live.browser
          COMMAND Python3::Interpreter "${CMAKE_CURRENT_SOURCE_DIR}/live_browser_test.py"
                  $<TARGET_FILE:cosim> "${_firmware}" "${CMAKE_CURRENT_BINARY_DIR}/browser")
 set_tests_properties(live.browser PROPERTIES TIMEOUT 240 SKIP_RETURN_CODE 77 LABELS live)
+
+file(GLOB _tests CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp")
+add_executable(live_tests ${_tests})
+target_link_libraries(live_tests PRIVATE cosim::live GTest::gtest_main)
+gtest_discover_tests(live_tests DISCOVERY_TIMEOUT 60)
