@@ -19,6 +19,7 @@ namespace {
 Scenario OpenLoopDrive() {
   Scenario s = test::FirmwareScenario(test::FixtureElf("pwm_readback"), 0.4);
   s.wiring.motor_ena = PinRef{'B', 7, 13};
+  s.recording.sample_period_s = 10e-6;  // one sample per quantum: the push's start is seen to the cycle
   return s;
 }
 
@@ -45,7 +46,8 @@ TEST(InjectedDisturbance, MidRunEqualsKnownFromTheStart) {
     CallbackHook hook;
     hook.on_yield = [&](Engine& e, Cycles now) {
       if (pushed_at.count == 0 && now.count >= 16'000'000 / 5) {  // 0.2 s
-        pushed_at = e.EarliestInjectable();
+        // Later than the earliest: the plans between must end there.
+        pushed_at = e.EarliestInjectable() + Cycles{37 * e.quantum().count};
         e.InjectDisturbance(kPush, pushed_at);
       }
     };
@@ -67,6 +69,7 @@ TEST(InjectedDisturbance, MidRunEqualsKnownFromTheStart) {
 
   ASSERT_EQ(live.samples.size(), replay.samples.size());
   std::size_t pushed_samples = 0;
+  double first_pushed_s = -1.0;
   for (std::size_t i = 0; i < live.samples.size(); ++i) {
     for (std::size_t c = 0; c < kSampleColumnCount; ++c) {
       const auto column = SampleColumn(c);
@@ -77,10 +80,15 @@ TEST(InjectedDisturbance, MidRunEqualsKnownFromTheStart) {
     pushed_samples += pushing;
     if (pushing) {
       EXPECT_EQ(live.samples[i][kColDisturbanceCart_n], kPush.force_n);
-      EXPECT_GE(live.samples[i][kColTime_s], double(pushed_at.count) / 16e6);
+      if (first_pushed_s < 0.0) first_pushed_s = live.samples[i][kColTime_s];
     }
   }
-  EXPECT_NEAR(double(pushed_samples), 50.0, 1.0) << "50 ms at 1 ms samples";
+  // From the cycle it was given (the sample there reads the state before the
+  // wake applies it, the next one after), for 50 ms.
+  const double pushed_at_s = double(pushed_at.count) / 16e6;
+  EXPECT_GT(first_pushed_s, pushed_at_s - 1e-9);
+  EXPECT_LT(first_pushed_s, pushed_at_s + 10e-6 + 1e-9);
+  EXPECT_NEAR(double(pushed_samples), 5000.0, 1.0) << "50 ms at 10 us samples";
   // And the push did something.
   EXPECT_NE(live.samples.back()[kColCartPosition_m], untouched.samples.back()[kColCartPosition_m]);
 }
