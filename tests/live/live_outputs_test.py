@@ -6,6 +6,7 @@ run without --live. The run is loopback only.
    live_outputs_test.py COSIM FIRMWARE_ELF WORK_DIR"""
 import json
 import os
+import re
 import shutil
 import socket
 import sys
@@ -76,6 +77,22 @@ os.remove(err_path)
 keep("busy")
 lc.compare_outputs(os.path.join(work, "plain"), os.path.join(work, "busy"),
                    f"--live with {pages} page loads, {views} views, a never-reading view and a silent connection")
+# The speed control paces the run, and changes nothing in it.
+proc, port, err_path = lc.start_cosim(cosim, scenario, run_dir, ["--live", "127.0.0.1:0", "--realtime"])
+view = lc.ws_connect(port)
+lc.ws_send(view, "speed 2")
+texts = lc.ws_messages(view, lambda texts: any('"type":"end"' in t for t in texts), timeout=30)
+rc = proc.wait(timeout=60)
+out = proc.stdout.read()
+view.close()
+factor = float(re.search(r"^wall +[0-9.]+ s \(([0-9.]+)x real time\)", out, re.M).group(1))
+states = [json.loads(t) for t in texts if '"type":"state"' in t]
+if rc != plain.returncode or not states or states[-1]["speed"] != 2 or not 1.5 <= factor <= 2.2:
+    raise SystemExit(f"speed 2: exit {rc}, states {states}, {factor}x real time: {open(err_path).read()}")
+os.remove(err_path)
+keep("speed")
+lc.compare_outputs(os.path.join(work, "plain"), os.path.join(work, "speed"), f"--live at speed 2 ({factor}x real time)")
+
 # A view that types a line and pushes: the run's logs replay it exactly.
 proc, port, err_path = lc.start_cosim(cosim, scenario, run_dir, ["--live", "127.0.0.1:0", "--realtime"])
 view = lc.ws_connect(port)
