@@ -5,7 +5,6 @@
 #include <cmath>
 #include <cstdio>
 #include <stdexcept>
-#include <thread>
 
 #include "cosim/bridge/serial_replay.h"
 #include "cosim/live/live_page.h"
@@ -24,6 +23,7 @@ constexpr auto kPauseWait = std::chrono::milliseconds(20);
 // Frames are built at most this often (the server sends each client at most
 // 60 a second; this keeps building them off the simulation's back).
 constexpr auto kFrameBuildInterval = std::chrono::milliseconds(8);
+constexpr auto kPollInterval = std::chrono::milliseconds(2);
 
 std::string Number(double v, const char* format = "%.9g") {
   if (!std::isfinite(v)) return "null";
@@ -181,6 +181,11 @@ void LiveView::Handle(Engine& engine, const std::string& message) {
 }
 
 void LiveView::OnYield(Engine& engine, Cycles now) {
+  // Flat out the engine yields thousands of times a wall second; a page
+  // cannot tell 2 ms from less.
+  const auto polled = Clock::now();
+  if (speed_ <= 0.0 && !paused_ && polled - last_poll_ < kPollInterval) return;
+  last_poll_ = polled;
   server_->Poll();
   for (const std::string& m : server_->TakeMessages()) Handle(engine, m);
   while (paused_ && !(stop_requested_ && stop_requested_())) {

@@ -78,6 +78,7 @@ class LiveView final : public EngineHook, public RecordingSink {
   std::vector<double> frame_;  // the newest sample's columns the page draws
   bool have_frame_ = false;
   std::chrono::steady_clock::time_point last_frame_built_{};
+  std::chrono::steady_clock::time_point last_poll_{};
   bool paused_ = false;
   double speed_ = 0.0;
   std::uint32_t f_cpu_hz_ = 16'000'000;

@@ -80,18 +80,19 @@ lc.compare_outputs(os.path.join(work, "plain"), os.path.join(work, "busy"),
 # The speed control paces the run, and changes nothing in it.
 proc, port, err_path = lc.start_cosim(cosim, scenario, run_dir, ["--live", "127.0.0.1:0", "--realtime"])
 view = lc.ws_connect(port)
-lc.ws_send(view, "speed 2")
+# Slower than real time: a loaded machine cannot keep a run from being that slow.
+lc.ws_send(view, "speed 0.5")
 texts = lc.ws_messages(view, lambda texts: any('"type":"end"' in t for t in texts), timeout=30)
 rc = proc.wait(timeout=60)
 out = proc.stdout.read()
 view.close()
 factor = float(re.search(r"^wall +[0-9.]+ s \(([0-9.]+)x real time\)", out, re.M).group(1))
 states = [json.loads(t) for t in texts if '"type":"state"' in t]
-if rc != plain.returncode or not states or states[-1]["speed"] != 2 or not 1.5 <= factor <= 2.2:
-    raise SystemExit(f"speed 2: exit {rc}, states {states}, {factor}x real time: {open(err_path).read()}")
+if rc != plain.returncode or not states or states[-1]["speed"] != 0.5 or not 0.4 <= factor <= 0.55:
+    raise SystemExit(f"speed 0.5: exit {rc}, states {states}, {factor}x real time: {open(err_path).read()}")
 os.remove(err_path)
 keep("speed")
-lc.compare_outputs(os.path.join(work, "plain"), os.path.join(work, "speed"), f"--live at speed 2 ({factor}x real time)")
+lc.compare_outputs(os.path.join(work, "plain"), os.path.join(work, "speed"), f"--live at speed 0.5 ({factor}x real time)")
 
 # A view that types a line and pushes: the run's logs replay it exactly.
 proc, port, err_path = lc.start_cosim(cosim, scenario, run_dir, ["--live", "127.0.0.1:0", "--realtime"])
