@@ -82,7 +82,7 @@ std::string RunMessage(const std::filesystem::path& csv, const std::filesystem::
     const double t = values[std::size_t(column[0])];
     x_lo = std::min(x_lo, values[std::size_t(column[1])]);
     x_hi = std::max(x_hi, values[std::size_t(column[1])]);
-    if (t - last_t < 1.0 / kViewFrameRate_hz) continue;
+    if (t - last_t < 1.0 / kViewFrameRate_hz - 1e-9) continue;  // 1e-9: the CSV's times are rounded
     last_t = t;
     json += frames++ ? ",{" : "{";
     for (std::size_t i = 0; i < column.size(); ++i) {

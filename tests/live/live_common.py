@@ -129,9 +129,10 @@ def ws_send(sock, text):
 
 
 def ws_messages(sock, until, timeout=10):
-    """Reads server frames (unmasked text) until until(list of texts) or timeout."""
+    """Reads server messages (unmasked text frames, fragmented or not) until
+    until(list of texts) or timeout."""
     sock.settimeout(0.2)
-    buf, texts = b"", []
+    buf, texts, partial = b"", [], None
     deadline = time.time() + timeout
     while time.time() < deadline and not until(texts):
         try:
@@ -153,7 +154,13 @@ def ws_messages(sock, until, timeout=10):
                 n, off = int.from_bytes(buf[2:10], "big"), 10
             if len(buf) < off + n:
                 break
-            if buf[0] & 0x0F == 1:
-                texts.append(buf[off:off + n].decode())
+            opcode, fin, payload = buf[0] & 0x0F, buf[0] & 0x80, buf[off:off + n]
+            if opcode == 1:
+                partial = payload
+            elif opcode == 0 and partial is not None:
+                partial += payload
+            if opcode in (0, 1) and fin and partial is not None:
+                texts.append(partial.decode())
+                partial = None
             buf = buf[off + n:]
     return texts

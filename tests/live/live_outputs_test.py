@@ -9,6 +9,7 @@ import os
 import re
 import shutil
 import socket
+import subprocess
 import sys
 import time
 
@@ -126,4 +127,34 @@ for name in ("live_view.csv", "live_view.serial.log", "live_view.json", "live_vi
 if lc.output_files(pushed)["live_view.csv"] == lc.output_files(os.path.join(work, "plain"))["live_view.csv"]:
     raise SystemExit("the push changed nothing in the CSV")
 print("a pushed and typed-into --live run: its replay is byte-identical (CSV, serial log, JSON, JUnit)")
+# `cosim view` over the plain run: the page, then the hello and the whole
+# recording (200 frames a second of the CSV's 1 ms samples) on the socket.
+view_err = open(os.path.join(work, "view.stderr"), "w+")
+viewer = subprocess.Popen([cosim, "view", os.path.join(work, "plain"), "--port", "127.0.0.1:0", "--once"],
+                          stderr=view_err, stdout=subprocess.DEVNULL)
+deadline = time.time() + 20
+while not re.search(r"at http://127\.0\.0\.1:(\d+)/", open(view_err.name).read()):
+    if time.time() > deadline or viewer.poll() is not None:
+        raise SystemExit(f"cosim view printed no address: {open(view_err.name).read()}")
+    time.sleep(0.05)
+view_port = int(re.search(r"at http://127\.0\.0\.1:(\d+)/", open(view_err.name).read()).group(1))
+if b"<canvas" not in lc.http_get(view_port):
+    raise SystemExit("cosim view: no page")
+view = lc.ws_connect(view_port)
+texts = lc.ws_messages(view, lambda texts: any('"type":"run"' in t for t in texts), timeout=20)
+view.close()
+hello = json.loads(texts[0])
+run = json.loads([t for t in texts if '"type":"run"' in t][0])
+csv = lc.read_csv(os.path.join(work, "plain", "live_view.csv"))
+if hello["mode"] != "view" or abs(len(run["frames"]) - 3.0 * 200) > 2:
+    raise SystemExit(f"cosim view: hello {hello}, {len(run['frames'])} frames")
+for f in run["frames"][::50]:
+    i = round(f["t"] / (csv["time_s"][1] - csv["time_s"][0]))
+    if abs(csv["time_s"][i] - f["t"]) > 1e-9 or abs(csv["theta_deg"][i] - f["theta"]) > 1e-5 * max(1, abs(f["theta"])):
+        raise SystemExit(f"cosim view: frame {f} is not the CSV's row {i}")
+if not any(l["text"].startswith("# pendulum") for l in run["serial"]):
+    raise SystemExit("cosim view: the serial log's banner is missing")
+if viewer.wait(timeout=20) != 0:
+    raise SystemExit(f"cosim view --once exited {viewer.returncode}")
+print(f"cosim view: {len(run['frames'])} frames from the CSV, {len(run['serial'])} serial lines")
 print("PASS")
