@@ -109,6 +109,11 @@ try:
     wd.s("POST", "/url", {"url": f"http://127.0.0.1:{port}/"})
     hello = wait_for("the hello", lambda: wd.script("return window.cosim.hello"))
     print("hello:", hello)
+    # Self-contained: the page loaded nothing else (no script, style sheet, font or image).
+    fetched = [u for u in wd.script("return performance.getEntriesByType('resource').map(e => e.name)")
+               if not u.startswith("data:")]
+    if fetched:
+        raise SystemExit(f"the page fetched more than itself: {fetched}")
     if not hello["paused"] or wd.script("return window.cosim.frames"):
         raise SystemExit("--live-paused: the run did not wait for the page")
     resume = wd.element("#pause")
