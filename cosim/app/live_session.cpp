@@ -188,6 +188,7 @@ void LiveView::OnYield(Engine& engine, Cycles now) {
   last_poll_ = polled;
   server_->Poll();
   for (const std::string& m : server_->TakeMessages()) Handle(engine, m);
+  if (paused_ && have_frame_) server_->PublishFrame(FrameJson());  // where time stands, not a frame ago
   while (paused_ && !(stop_requested_ && stop_requested_())) {
     server_->RunFor(kPauseWait);
     for (const std::string& m : server_->TakeMessages()) Handle(engine, m);

@@ -122,17 +122,10 @@ try:
     wd.s("POST", f"/element/{resume}/click", {})
     wait_for("frames", lambda: (wd.script("return window.cosim.frames") or 0) > 10)
 
-    # The drawn angle, now and then, with its sample's time.
-    drawn = []
-    for _ in range(20):
-        d = wd.script("return window.cosim.drawn")
-        if d:
-            drawn.append(d)
-        time.sleep(0.05)
-
-    # After the release at 2 s, balancing.
+    # After the release at 2 s, balancing: pause. What follows is slow on a
+    # loaded machine (each WebDriver call can take a second), so the run
+    # waits for it: pause holds simulated time still.
     wait_for("t > 2.5 s", lambda: (wd.script("return window.cosim.drawn") or {}).get("t", 0) > 2.5)
-    # Pause holds simulated time still; resume goes on.
     pause = wd.element("#pause")
     wd.s("POST", f"/element/{pause}/click", {})
     wait_for("the paused state", lambda: (wd.script("return window.cosim.state") or {}).get("paused"),
@@ -142,36 +135,37 @@ try:
     time.sleep(0.7)
     if wd.script("return window.cosim.drawn.t") != held_at:
         raise SystemExit("simulated time went on while paused")
+    print(f"paused at t = {held_at:.3f} s, still there 0.7 s of wall time later")
     # The screenshot while paused: the page as it stands.
     shot = base64.b64decode(wd.s("GET", "/screenshot"))
     with open(os.path.join(work, "live_view.png"), "wb") as f:
         f.write(shot)
     print("screenshot:", os.path.join(work, "live_view.png"), len(shot), "bytes")
-    wd.s("POST", f"/element/{pause}/click", {})
-    wait_for("time going on", lambda: wd.script("return window.cosim.drawn.t") > held_at)
-    print(f"paused at t = {held_at:.3f} s for 0.7 s of wall time, resumed")
 
-    # `st` typed into the console, Enter: the firmware's status line comes back.
-    console_before = len(wd.script("return window.cosim.console"))
-    box = wd.element("#consoleInput")
-    wd.s("POST", f"/element/{box}/value", {"text": "st\ue007"})
-    reply = wait_for("the status reply", lambda: [l for l in wd.script("return window.cosim.console")
-                                                  [console_before:].splitlines() if l.startswith("S ")],
-                     context=lambda: "console ends " + repr(wd.script("return window.cosim.console")[-300:]))
-    print("status reply:", reply[0])
-
-
-    # "push tip" after the release, once the firmware balances.
-    wait_for("t > 3 s", lambda: (wd.script("return window.cosim.drawn") or {}).get("t", 0) > 3.0)
+    # "push tip", pressed while paused: the push is due at the next quantum
+    # the plant has not been planned to, right where time stands.
     labels = [b["label"] for b in hello["buttons"]]
     tip = labels.index("push tip")
     wd.s("POST", f"/element/{wd.element('#push' + str(tip))}/click", {})
     ack = wait_for("the push's acknowledgement", lambda: wd.script("return window.cosim.pushes"))[0]
     pressed_at = wd.script("return window.cosim.clicks")[0]["t"]
     print(f"pressed at drawn t = {pressed_at:.4f} s, push applied at t = {ack['t']:.6f} s")
-    for _ in range(10):  # the drawn angle again, now balancing after the push
+
+    # `st` typed into the console, Enter (it reaches the UART when time goes on).
+    console_before = len(wd.script("return window.cosim.console"))
+    box = wd.element("#consoleInput")
+    wd.s("POST", f"/element/{box}/value", {"text": "st\ue007"})
+    wd.s("POST", f"/element/{pause}/click", {})
+    wait_for("time going on", lambda: wd.script("return window.cosim.drawn.t") > held_at)
+    # The drawn angle, now and then, with its sample's time.
+    drawn = []
+    for _ in range(20):
         drawn.append(wd.script("return window.cosim.drawn"))
-        time.sleep(0.03)
+        time.sleep(0.05)
+    reply = wait_for("the status reply", lambda: [l for l in wd.script("return window.cosim.console")
+                                                  [console_before:].splitlines() if l.startswith("S ")],
+                     context=lambda: "console ends " + repr(wd.script("return window.cosim.console")[-300:]))
+    print("status reply:", reply[0])
 
     rc = proc.wait(timeout=60)
     summary = proc.stdout.read()
@@ -247,9 +241,9 @@ if not (ack["t"] <= first <= ack["t"] + period + 1e-9):
     raise SystemExit(f"the push starts at {first} s in the CSV, the page was told {ack['t']} s")
 if abs((last - first) - (0.1 - period)) > period + 1e-9:
     raise SystemExit(f"the push lasts {last - first} s in the CSV")
-# The push lands at the server's next yield after the click: within a few
-# frames of the time on the screen (more only if the page lags far behind).
-if not (0.0 <= ack["t"] - pressed_at <= 0.2):
+# Pressed while paused: the page shows the newest sample (at most 1 ms old),
+# the push lands within a plan's length (at most 100 quanta, 1 ms) after it.
+if not (0.0 <= ack["t"] - pressed_at <= 2e-3 + 1e-5):
     raise SystemExit(f"pushed at {ack['t']} s, {ack['t'] - pressed_at} s after the drawn time at the press")
 print(f"push in the CSV from t = {first:.4f} s to {last:.4f} s, force {csv['disturbance_pendulum_n'][pushed[0]]} N")
 
