@@ -8,6 +8,7 @@
 #include <cinttypes>
 #include <cstdio>
 #include <filesystem>
+#include <limits>
 #include <memory>
 #include <optional>
 #include <string>
@@ -16,6 +17,7 @@
 #include "baseline_compare.h"
 #include "command.h"
 #include "debug_session.h"
+#include "live_session.h"
 #include "cosim/counter_check.h"
 #include "cosim/engine.h"
 #include "cosim/mil_runner.h"
@@ -54,7 +56,13 @@ struct RunOptions {
   std::string baseline_dir;       // compare the run against this run's outputs (baseline_compare.h)
   std::string baseline_firmware;  // run this build first into <out>/baseline, then compare
   bool compared = false;          // one of --baseline-firmware's two runs
+  bool live = false;       // --live [[HOST:]PORT] (live_session.h)
+  bool live_paused = false;  // --live-paused: wait for a page's resume
+  std::string live_endpoint;
+  std::string push_replay;  // an earlier live run's <stem>.pushes.log
 };
+
+constexpr const char* kDefaultLivePort = "8765";
 
 std::filesystem::path OutDir(const RunOptions& options) {
   const std::string stem = std::filesystem::path(options.scenario).stem().string();
@@ -168,6 +176,21 @@ int RunScenario(const RunOptions& options) {
     return kExitInvalidInput;
   }
 
+  if ((options.live || !options.push_replay.empty()) &&
+      (!single || scenario.controller == Scenario::Controller::kModel)) {
+    std::fprintf(stderr, "cosim: --live and --push-replay run one firmware scenario, not %s\n",
+                 single ? "the model controller" : ("a sweep of " + std::to_string(plans.size())).c_str());
+    return kExitInvalidInput;
+  }
+  if (options.live_paused && !options.live) {
+    std::fprintf(stderr, "cosim: --live-paused needs --live\n");
+    return kExitInvalidInput;
+  }
+  if (options.live && (!options.debug.serial_tcp.empty() || !options.debug.serial_replay.empty())) {
+    std::fprintf(stderr, "cosim: --live's console and --serial-tcp/--serial-replay both feed UART0: use one\n");
+    return kExitInvalidInput;
+  }
+
   try {
     RemoveStaleOutputs(out_dir, stem, scenario.sweep.has_value());
   } catch (const std::exception& e) {
@@ -221,12 +244,35 @@ int RunScenario(const RunOptions& options) {
       // replayed input merged in): the port must keep them. No run keeps
       // its samples: the verdict reads them as they are made.
       run_options.keep_samples = false;
-      run_options.keep_serial = options.debug.any();
+      run_options.keep_serial = options.debug.any() || options.live;
       run_options.sink = verdict.get();
-      Engine engine(plan.scenario, run_options);
+      Scenario scenario_to_run = plan.scenario;
+      std::unique_ptr<LiveView> live;
+      if (options.live) {
+        // The view paces the run itself (its speed control), and a person
+        // watching or pausing is not a run that hangs.
+        live = std::make_unique<LiveView>(plan.scenario, options.live_endpoint.empty() ? kDefaultLivePort : options.live_endpoint,
+                                          options.realtime ? 1.0 : 0.0, options.live_paused, verdict.get(),
+                                          &StopSignal);
+        run_options.sink = live.get();
+        run_options.realtime = false;
+        scenario_to_run.wall_clock_limit_s = std::numeric_limits<double>::infinity();
+      }
+      Engine engine(scenario_to_run, run_options);
+      if (live) live->Attach(engine);
+      std::unique_ptr<PushReplay> push_replay;
+      if (!options.push_replay.empty()) {
+        push_replay = std::make_unique<PushReplay>(options.push_replay);
+        engine.AddHook(push_replay.get());
+      }
       DebugSession debug(engine, options.debug, run_options);
       result = engine.Run();
       debug.Report(result);
+      const std::filesystem::path out_base = run_options.out_dir.empty() ? std::filesystem::path()
+                                                                         : run_options.out_dir / run_options.file_stem;
+      if (live) live->Report(engine, result, out_base);
+      if (push_replay) std::printf("push replay     %zu pushes given again from %s\n", push_replay->size(),
+                                   options.push_replay.c_str());
     }
     result.live_sink = std::move(verdict);
     return result;
@@ -329,6 +375,8 @@ int RunAgainstBaselineFirmware(const RunOptions& options) {
   baseline.json_path.clear();
   baseline.plot = false;
   baseline.animate = false;
+  baseline.live = false;  // the view shows the build under test
+  baseline.push_replay.clear();
   baseline.compared = true;
   std::printf("baseline        %s in %s\n", baseline.firmware.c_str(), baseline.out_dir.c_str());
   const int baseline_code = RunScenario(baseline);
@@ -409,7 +457,17 @@ void AddRunCommand(CLI::App& app, CommandResult& result) {
                   "first run this build (same scenario and seed) into <out>/baseline, then compare against it")
       ->check(Utf8Path())
       ->excludes(baseline);
-  run->callback([options, &result] {
+  CLI::Option* live = run->add_option("--live", options->live_endpoint,
+                                      std::string("draw the run in a browser at http://[HOST:]PORT/ (default 127.0.0.1:") +
+                                          kDefaultLivePort + "): rig, charts, the UART console, push buttons, "
+                                          "pause and speed (--realtime starts it at 1x)")
+                          ->expected(0, 1);
+  run->add_flag("--live-paused", options->live_paused, "with --live: start paused, until the page's resume");
+  run->add_option("--push-replay", options->push_replay,
+                  "give the run the pushes of an earlier --live run's <name>.pushes.log at their recorded cycles")
+      ->check(CLI::ExistingFile);
+  run->callback([options, live, &result] {
+    options->live = live->count() > 0;
     result.exit_code = options->baseline_firmware.empty() ? RunScenario(*options) : RunAgainstBaselineFirmware(*options);
   });
 }
