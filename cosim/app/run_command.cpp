@@ -375,8 +375,7 @@ int RunAgainstBaselineFirmware(const RunOptions& options) {
   baseline.json_path.clear();
   baseline.plot = false;
   baseline.animate = false;
-  baseline.live = false;  // the view shows the build under test
-  baseline.push_replay.clear();
+  baseline.live = false;  // the view shows the build under test; a --push-replay applies to both
   baseline.compared = true;
   std::printf("baseline        %s in %s\n", baseline.firmware.c_str(), baseline.out_dir.c_str());
   const int baseline_code = RunScenario(baseline);
