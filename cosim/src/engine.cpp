@@ -40,27 +40,13 @@ double WrapAngle(double theta_rad) {
 // The slowest arrival at an end stop that counts as a hit [m/s].
 constexpr double kEndStopHitSpeed_m_per_s = 0.01;
 
-// How often wait conditions on recorded signals are checked: fixed, so that
-// the sample period cannot move the wakes.
-constexpr double kConditionPoll_s = 1e-3;
-
 std::uint64_t SecondsToCycles(double seconds, std::uint32_t f_cpu_hz) {
   return std::uint64_t(std::llround(seconds * double(f_cpu_hz)));
 }
 
-// Per-consumer random streams (plant::Rng's stream ids).
-constexpr std::uint64_t kEncoderStream = 1;
-constexpr std::uint64_t kSonarStream = 2;
-
 // How often the engine leaves simavr's loop (wall clock, pacing, progress,
 // hooks): every 100 quanta, 1 ms at the default quantum.
 constexpr std::uint64_t kYieldQuanta = 100;
-
-const char* StepLine(int line) { return line > 0 ? " (scenario line " : ""; }
-
-std::string AtLine(int line) {
-  return line > 0 ? std::string(StepLine(line)) + std::to_string(line) + ")" : std::string();
-}
 
 // Where a static variable ends: no stack may grow below it.
 std::uint16_t StaticDataEnd(const ElfSymbols& symbols, std::uint32_t ramend) {
@@ -175,35 +161,7 @@ Engine::Engine(const Scenario& scenario, EngineOptions options)
   }
   for (const FirmwareVariable& v : firmware_vars_) result_.firmware_columns.push_back("fw_" + v.name);
 
-  // Steps: everything a step names must exist before the run starts.
-  for (const TimedStep& step : scenario_.steps) {
-    serial_waits_ = serial_waits_ || std::holds_alternative<WaitSerialStep>(step.action);
-    if (const auto* set = std::get_if<SetStep>(&step.action)) {
-      std::string name = set->parameter;
-      try {
-        if (name.rfind("plant.", 0) == 0) {
-          plant::PlantParams copy = plant_params_;
-          SetPlantParameter(copy, name.substr(6), set->value);
-        } else {
-          SensorParams copy = sensor_params_;
-          SetSensorParameter(copy, name.rfind("sensors.", 0) == 0 ? name.substr(8) : name, set->value);
-        }
-      } catch (const std::invalid_argument& e) {
-        throw std::invalid_argument(std::string("set '") + name + "'" + AtLine(step.source_line) + ": " + e.what());
-      }
-    }
-    if (const auto* wait = std::get_if<WaitUntilStep>(&step.action); wait != nullptr && !wait->condition.pin) {
-      const std::string& signal = wait->condition.signal;
-      const bool known = FindSampleColumn(signal).has_value() ||
-                         std::find(result_.firmware_columns.begin(), result_.firmware_columns.end(), signal) !=
-                             result_.firmware_columns.end();
-      if (!known) {
-        throw std::invalid_argument("wait_until" + AtLine(step.source_line) + ": no recorded signal '" + signal + "'");
-      }
-    }
-  }
-  sequencer_ = std::make_unique<StepSequencer>(scenario_.steps, double(f_cpu_hz_),
-                                               Cycles{SecondsToCycles(kConditionPoll_s, f_cpu_hz_)});
+  PrepareSteps();
 }
 
 Engine::~Engine() {
@@ -437,8 +395,8 @@ void Engine::Wake(Cycles now) {
   have_snapshot_ = false;
   snapshot_.cycle = now;
   if (now >= sequencer_->next_due()) sequencer_->Poll(now, *this, result_.step_notes);
-  if (now >= next_effect_end_) UpdateTimedEffects(now);
-  if (holding_) UpdateHand(now);
+  if (now >= NextEffectEnd()) UpdateTimedEffects(now);
+  if (hand_.holding()) UpdateHand(now);
 
   Plan(now);
 
@@ -489,7 +447,7 @@ void Engine::Plan(Cycles now) {
     }
   }
   horizon = std::min(horizon, CeilToQuantum(sequencer_->next_due()));
-  horizon = std::min(horizon, CeilToQuantum(next_effect_end_));
+  horizon = std::min(horizon, CeilToQuantum(NextEffectEnd()));
   horizon = std::min(horizon, CeilToQuantum(end_));
   // Half the plant's trace for sub-steps, the rest for splits at end-stop impacts.
   const double max_plan_s = double(plant::StepTrace::kMaxPieces / 2) * plant_->substep_s();
@@ -591,7 +549,7 @@ void Engine::FillPlantColumns(Sample& sample, Cycles now, bool period) {
   sample[kColEchoWidth_us] = ToSeconds(sonar_->last_echo_width(), f_cpu_hz_) * 1e6;
   sample[kColDisturbanceCart_n] = d.cart_force_n;
   sample[kColDisturbancePendulum_n] = d.pendulum_force_n;
-  sample[kColHeld] = holding_ ? 1.0 : 0.0;
+  sample[kColHeld] = hand_.holding() ? 1.0 : 0.0;
   const avr_t* avr = avr_->raw();
   sample.firmware_count = int(firmware_vars_.size());
   for (std::size_t i = 0; i < firmware_vars_.size(); ++i) {
@@ -619,21 +577,7 @@ void Engine::TakeSample(Cycles now) {
   window_hi_n_ = -std::numeric_limits<double>::infinity();
   have_sample_ = true;
   CheckEncoderCounter(sample, now);
-  const double theta = sample[kColTheta_deg] / kRadToDeg;
-
-  // Falling: only a free pendulum that has been up can fall.
-  if (!holding_) {
-    const double abs_theta = std::fabs(theta);
-    if (abs_theta < options_.fall_angle_rad) was_up_ = true;
-    if (was_up_) result_.max_abs_theta_deg = std::max(result_.max_abs_theta_deg, abs_theta * kRadToDeg);
-    if (was_up_ && abs_theta >= options_.fall_angle_rad && !result_.fell_at_s) {
-      result_.fell_at_s = sample[kColTime_s];
-      if (options_.stop_on_fall) {
-        result_.simulated = now;
-        Stop(Outcome::kFell, "the pendulum fell at t = " + std::to_string(sample[kColTime_s]) + " s", std::nullopt);
-      }
-    }
-  }
+  WatchFall(sample, now);
 
   if (csv_) csv_->Add(sample);
   if (options_.keep_samples) result_.samples.push_back(sample);
@@ -778,192 +722,6 @@ bool Engine::HaltedByHook() {
 void Engine::Pace(Cycles now, double wall_s) {
   const double target_wall_s = ToSeconds(now, f_cpu_hz_) / options_.realtime_factor;
   if (target_wall_s > wall_s) std::this_thread::sleep_for(std::chrono::duration<double>(target_wall_s - wall_s));
-}
-
-// ---------------------------------------------------------------------------
-// Steps.
-
-void Engine::Hold(double angle_rad, Cycles now) {
-  const double theta = plant_->state().theta_rad;
-  hand_goal_rad_ = angle_rad + 2.0 * std::numbers::pi * std::round((theta - angle_rad) / (2.0 * std::numbers::pi));
-  if (!holding_) {
-    hand_target_rad_ = theta;
-    hand_moved_ = now;
-  }
-  holding_ = true;
-  was_up_ = false;
-  plant_->Grab(hand_target_rad_);
-}
-
-void Engine::UpdateHand(Cycles now) {
-  const double elapsed_s = double((now - hand_moved_).count) / double(f_cpu_hz_);
-  hand_moved_ = now;
-  if (hand_target_rad_ == hand_goal_rad_) return;
-  const double step = sensor_params_.hand_max_rate_rad_per_s * elapsed_s;
-  const double gap = hand_goal_rad_ - hand_target_rad_;
-  hand_target_rad_ = std::fabs(gap) <= step ? hand_goal_rad_ : hand_target_rad_ + std::copysign(step, gap);
-  plant_->Grab(hand_target_rad_);
-}
-
-void Engine::Release(Cycles) {
-  plant_->Release();
-  holding_ = false;
-  ever_released_ = true;
-  result_.max_abs_theta_deg = 0.0;  // the peak counts from the release
-}
-
-void Engine::Disturb(const DisturbStep& step, Cycles now) {
-  TimedEffect e;
-  e.until = step.duration_s > 0.0 ? now + Cycles{SecondsToCycles(step.duration_s, f_cpu_hz_)} : Cycles{~std::uint64_t{0}};
-  e.value = step.force_n;
-  if (step.point == ForcePoint::kCart) {
-    e.kind = TimedEffect::Kind::kCartForce;
-  } else {
-    e.kind = TimedEffect::Kind::kPendulumForce;
-    e.point = step.point == ForcePoint::kPendulumTip ? plant::PendulumForcePoint::kTip : plant::PendulumForcePoint::kCom;
-  }
-  effects_.push_back(e);
-  next_effect_end_ = std::min(next_effect_end_, e.until);
-  ApplyDisturbance();
-}
-
-void Engine::ApplyDisturbance() {
-  plant::Disturbance d;
-  for (const TimedEffect& e : effects_) {
-    if (e.kind == TimedEffect::Kind::kCartForce) d.cart_force_n += e.value;
-    if (e.kind == TimedEffect::Kind::kPendulumForce) {
-      d.pendulum_force_n += e.value;
-      d.pendulum_point = e.point;  // simultaneous tip and COM forces: the latest point wins
-    }
-  }
-  plant_->SetDisturbance(d);
-}
-
-void Engine::UpdateTimedEffects(Cycles now) {
-  bool disturbance_changed = false;
-  std::vector<TimedEffect> still;
-  for (const TimedEffect& e : effects_) {
-    if (e.until > now) {
-      still.push_back(e);
-      continue;
-    }
-    switch (e.kind) {
-      case TimedEffect::Kind::kCartForce:
-      case TimedEffect::Kind::kPendulumForce: disturbance_changed = true; break;
-      case TimedEffect::Kind::kEncoderStuck: encoder_->Unstick(e.channel); break;
-      case TimedEffect::Kind::kSonarDropout: sonar_dropout_ = false; break;
-      case TimedEffect::Kind::kSupplySag: {
-        SetStep restore{"plant.bridge.supply_voltage_v", nominal_supply_v_};
-        Set(restore, now);
-        break;
-      }
-    }
-  }
-  effects_ = std::move(still);
-  next_effect_end_ = Cycles{~std::uint64_t{0}};
-  for (const TimedEffect& e : effects_) next_effect_end_ = std::min(next_effect_end_, e.until);
-  if (disturbance_changed) ApplyDisturbance();
-}
-
-void Engine::SerialWrite(const std::string& text, Cycles) { serial_->Send(text); }
-
-void Engine::Set(const SetStep& step, Cycles) {
-  const std::string& name = step.parameter;
-  if (name.rfind("plant.", 0) == 0) {
-    SetPlantParameter(plant_params_, name.substr(6), step.value);
-    // The plant has no setters: a new one continues from the same state.
-    const plant::State state = plant_->state();
-    const plant::Disturbance disturbance = plant_->disturbance();
-    const plant::ActuationIntegral integral = plant_->integral();
-    plant_ = std::make_unique<plant::Plant>(plant_params_, state);
-    plant_->ContinueIntegral(integral);
-    plant_->SetDisturbance(disturbance);
-    if (holding_) plant_->Grab(hand_target_rad_);
-    return;
-  }
-  SetSensorParameter(sensor_params_, name.rfind("sensors.", 0) == 0 ? name.substr(8) : name, step.value);
-  if (name.find("encoder.") != std::string::npos) {
-    encoder_model_ = std::make_unique<plant::Encoder>(sensor_params_.encoder,
-                                                      plant::Rng(scenario_.seed, kEncoderStream + 16 * ++set_count_));
-  } else if (name.find("sonar.") != std::string::npos) {
-    sonar_model_ = std::make_unique<plant::Hcsr04Model>(sensor_params_.sonar,
-                                                        plant::Rng(scenario_.seed, kSonarStream + 16 * ++set_count_));
-    sonar_->SetTiming(sensor_params_.sonar.min_trigger_high_s, sensor_params_.sonar.min_cycle_s,
-                      sensor_params_.sonar.lockout_s);
-  }
-}
-
-void Engine::PressPin(const PinStep& step, Cycles now) { switches_->Press(step, now); }
-
-void Engine::Fault(const FaultStep& step, Cycles now) {
-  TimedEffect e;
-  e.until = step.duration_s > 0.0 ? now + Cycles{SecondsToCycles(step.duration_s, f_cpu_hz_)} : Cycles{~std::uint64_t{0}};
-  switch (step.kind) {
-    case FaultKind::kEncoderChannelStuck:
-      e.kind = TimedEffect::Kind::kEncoderStuck;
-      e.channel = step.channel;
-      encoder_->Stick(step.channel, step.stuck_level);
-      break;
-    case FaultKind::kSonarDropout:
-      e.kind = TimedEffect::Kind::kSonarDropout;
-      sonar_dropout_ = true;
-      break;
-    case FaultKind::kMotorSupplySag: {
-      e.kind = TimedEffect::Kind::kSupplySag;
-      SetStep sag{"plant.bridge.supply_voltage_v", step.supply_v};
-      Set(sag, now);
-      break;
-    }
-  }
-  effects_.push_back(e);
-  next_effect_end_ = std::min(next_effect_end_, e.until);
-}
-
-bool Engine::SerialLineMatches(const std::regex& pattern, std::size_t& cursor) {
-  // Run indices: the port has forgotten the bytes before `base` (never past a cursor).
-  const auto& bytes = serial_->from_firmware();
-  const std::size_t base = serial_->from_firmware_dropped();
-  std::string line;
-  std::size_t start = cursor;
-  bool found = false;
-  for (std::size_t i = cursor; i < base + bytes.size(); ++i) {
-    if (bytes[i - base].value != '\n') continue;
-    line.clear();
-    for (std::size_t j = start; j < i; ++j) line.push_back(char(bytes[j - base].value));
-    if (!line.empty() && line.back() == '\r') line.pop_back();
-    start = i + 1;
-    if (std::regex_search(line, pattern)) {
-      found = true;
-      break;
-    }
-  }
-  cursor = serial_cursor_ = start;
-  return found;
-}
-
-bool Engine::ConditionHolds(const Condition& c) {
-  if (c.pin) return (avr_->PinIrq(c.pin->port, c.pin->bit)->value != 0) == (c.value != 0.0);
-  // The signals at this wake (instant values: a period mean would depend on
-  // the sample period).
-  if (!have_snapshot_) {
-    FillPlantColumns(snapshot_, snapshot_.cycle, false);
-    have_snapshot_ = true;
-  }
-  double value = 0.0;
-  if (auto column = FindSampleColumn(c.signal)) {
-    value = snapshot_[*column];
-  } else {
-    const auto it = std::find(result_.firmware_columns.begin(), result_.firmware_columns.end(), c.signal);
-    if (it == result_.firmware_columns.end()) return false;
-    value = snapshot_.firmware[std::size_t(it - result_.firmware_columns.begin())];
-  }
-  if (c.op == "<") return value < c.value;
-  if (c.op == "<=") return value <= c.value;
-  if (c.op == ">") return value > c.value;
-  if (c.op == ">=") return value >= c.value;
-  if (c.op == "abs<") return std::fabs(value) < c.value;
-  if (c.op == "abs>") return std::fabs(value) > c.value;
-  throw std::invalid_argument("condition on '" + c.signal + "': unknown operator '" + c.op + "'");
 }
 
 // ---------------------------------------------------------------------------

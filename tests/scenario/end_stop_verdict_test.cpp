@@ -7,6 +7,7 @@
 #include <memory>
 #include <string>
 
+#include "cosim/compare_op.h"
 #include "cosim/verdict.h"
 
 namespace cosim {
@@ -36,11 +37,11 @@ Expectation EndStops(std::string name, std::uint64_t max_hits, double from_s = 0
   return e;
 }
 
-Expectation Bound(std::string op, double value) {
+Expectation Bound(CompareOp op, double value) {
   Expectation e;
   e.kind = Expectation::Kind::kBound;
-  e.name = "x " + op;
-  e.condition = {"cart_position_m", std::move(op), value, std::nullopt};
+  e.name = "x " + std::string(CompareSymbol(op));
+  e.condition = {"cart_position_m", op, value, std::nullopt};
   return e;
 }
 
@@ -103,8 +104,9 @@ TEST(BoundVerdict, EachComparisonReportsTheSampleNearestItsLimit) {
   // x from -0.30 m to +0.09 m: every bound below holds.
   const RunResult run = Ramp(40, -0.30, 0.01);
   Scenario sc;
-  sc.expectations = {Bound(">", -0.5), Bound(">=", -0.3), Bound("<", 0.1), Bound("<=", 0.1), Bound("abs<", 0.31),
-                     Bound("abs>", -1.0)};
+  sc.expectations = {Bound(CompareOp::kAbove, -0.5), Bound(CompareOp::kAtLeast, -0.3), Bound(CompareOp::kBelow, 0.1),
+                     Bound(CompareOp::kAtMost, 0.1), Bound(CompareOp::kAbsBelow, 0.31),
+                     Bound(CompareOp::kAbsAbove, -1.0)};
   const std::vector<ExpectationResult> r = EvaluateExpectations(sc, run);
   ASSERT_EQ(r.size(), 6u);
   for (const ExpectationResult& e : r) EXPECT_TRUE(e.passed) << e.name << ": " << e.message;

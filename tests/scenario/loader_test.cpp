@@ -95,7 +95,7 @@ expect:
   const auto& until = std::get<WaitUntilStep>(s.steps[5].action);
   EXPECT_EQ(until.condition.signal, "theta_deg");
   EXPECT_DOUBLE_EQ(until.condition.value, 1.0);
-  EXPECT_EQ(until.condition.op, "abs<");
+  EXPECT_EQ(until.condition.op, CompareOp::kAbsBelow);
   EXPECT_EQ(std::get<SetStep>(s.steps[6].action).parameter, "plant.cart_pendulum.cart_mass_kg");
   EXPECT_DOUBLE_EQ(std::get<SetStep>(s.steps[6].action).value, 0.6);
   EXPECT_DOUBLE_EQ(std::get<FaultStep>(s.steps[7].action).supply_v, 9.0);

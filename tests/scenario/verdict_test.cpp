@@ -44,7 +44,7 @@ TEST(SummaryMetrics, SaturationTimeIsTheSpansInsideTheWindow) {
   Expectation e;
   e.kind = Expectation::Kind::kMetric;
   e.metric = "saturation_time";
-  e.condition.op = "<";
+  e.condition.op = CompareOp::kBelow;
   e.condition.value = 1.0;
   e.from_s = 0.0025;
   e.to_s = 0.0045;
@@ -87,7 +87,7 @@ TEST(VerdictBuilder, LiveEqualsTheKeptRecording) {
     e.metric = std::move(metric);
     e.from_s = from_s;
     e.to_s = to_s;
-    e.condition = {"cart_position_m", "abs<", 0.2, std::nullopt};
+    e.condition = {"cart_position_m", CompareOp::kAbsBelow, 0.2, std::nullopt};
     e.pattern = "^ready$";
     sc.expectations.push_back(e);
   };

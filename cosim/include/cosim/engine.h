@@ -33,6 +33,7 @@
 // About every millisecond of simulated time the engine leaves simavr's loop
 // to check the wall clock, pace to real time (--realtime only), report
 // progress and let hooks run. No threads, no sleeping unless pacing.
+#include <algorithm>
 #include <cstdint>
 #include <exception>
 #include <filesystem>
@@ -45,8 +46,11 @@
 
 #include "cosim/avr.h"
 #include "cosim/counter_check.h"
+#include "cosim/disturbances.h"
 #include "cosim/elf_symbols.h"
+#include "cosim/fall_watch.h"
 #include "cosim/fault_monitor.h"
+#include "cosim/hand.h"
 #include "cosim/firmware_variables.h"
 #include "cosim/hcsr04.h"
 #include "cosim/input_pins.h"
@@ -60,6 +64,7 @@
 #include "cosim/scenario.h"
 #include "cosim/serial_port.h"
 #include "cosim/step_sequencer.h"
+#include "cosim/timed_faults.h"
 #include "plant/plant.h"
 
 namespace cosim {
@@ -194,9 +199,12 @@ class Engine final : private StepTarget, private SonarEchoSource {
   void EmitSaturation(const std::optional<SaturationSpan>& span);
   void CheckEncoderCounter(const Sample& sample, Cycles now);
   void QueueEncoderEdges(Cycles step_start);
+  // The steps' side of the run (engine_steps.cpp).
+  void PrepareSteps();  // checks what the steps name, builds the sequencer
   void UpdateHand(Cycles now);
   void UpdateTimedEffects(Cycles now);
-  void ApplyDisturbance();
+  Cycles NextEffectEnd() const noexcept { return std::min(disturbances_.next_end(), faults_.next_end()); }
+  void WatchFall(const Sample& sample, Cycles now);
   void Stop(Outcome outcome, std::string detail, std::optional<FirmwareSite> site) noexcept;
   FirmwareSite SiteHere(Cycles cycle) const;
   void HandleMcuReset();
@@ -285,24 +293,16 @@ class Engine final : private StepTarget, private SonarEchoSource {
   bool serial_waits_ = false;
   Cycles serial_flushed_{0};  // the log holds every line before this
 
-  // The hand and the fall.
-  bool holding_ = false;
-  double hand_goal_rad_ = 0.0;    // continuous angle the hand is moving to
-  double hand_target_rad_ = 0.0;  // where it holds now
-  Cycles hand_moved_{0};          // when hand_target_rad_ was last moved
-  bool was_up_ = false;           // eligible to fall
-  bool ever_released_ = false;
-
-  // Disturbances and faults with an end time.
-  struct TimedEffect {
-    Cycles until;
-    enum class Kind { kCartForce, kPendulumForce, kEncoderStuck, kSonarDropout, kSupplySag } kind;
-    double value = 0.0;
-    char channel = 'A';
-    plant::PendulumForcePoint point = plant::PendulumForcePoint::kTip;
-  };
-  std::vector<TimedEffect> effects_;
-  Cycles next_effect_end_{~std::uint64_t{0}};
+  // The hand, the fall, disturbances and faults with an end time (cosim::steps);
+  // their clocks are set to the MCU's once the firmware is loaded.
+  Hand hand_{0.0};
+  FallWatch fall_{std::numbers::pi / 2};
+  Disturbances disturbances_{0.0};
+  TimedFaults faults_{0.0};
+  // Per-consumer random streams (plant::Rng's stream ids); a `set` step that
+  // rebuilds a sensor model gives it a stream of its own.
+  static constexpr std::uint64_t kEncoderStream = 1;
+  static constexpr std::uint64_t kSonarStream = 2;
   bool sonar_dropout_ = false;
   std::uint64_t set_count_ = 0;  // sensor models rebuilt by `set` steps (new noise streams)
   double nominal_supply_v_ = 12.0;

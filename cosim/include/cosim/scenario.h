@@ -68,12 +68,16 @@ struct WaitSerialStep {
   std::string pattern;  // ECMAScript regex matched against each received line
   double timeout_s = 1.0;
 };
+// A comparison, as the file's keys name them (below, above, at_most,
+// at_least, abs_below, abs_above); cosim/compare_op.h evaluates and names them.
+enum class CompareOp { kBelow, kAbove, kAtMost, kAtLeast, kAbsBelow, kAbsAbove };
+
 // A condition on a recorded signal: `signal` is a column name of
 // cosim/sample.h and `value` is in that column's unit, e.g. "theta_deg"
-// "abs<" 3.0 (the loader converts the file's `3 deg`).
+// kAbsBelow 3.0 (the loader converts the file's `3 deg`).
 struct Condition {
   std::string signal;
-  std::string op;  // "<", "<=", ">", ">=", "abs<", "abs>"
+  CompareOp op = CompareOp::kBelow;
   double value = 0.0;
   // A pin's level instead of a recorded signal (firmware runs only): holds
   // when the pin is at `value` (1 high, 0 low); `signal` and `op` unused.

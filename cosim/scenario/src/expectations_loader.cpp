@@ -134,7 +134,7 @@ void ReadExpectations(const YamlContext& ctx, const YAML::Node& node, const Load
       }
       e.metric = metric;
       const std::string op = ReadOperatorKey(map, true);
-      e.condition.op = OperatorSymbol(op);
+      e.condition.op = ReadCompareOp(map, op);
       e.condition.value = ReadQuantity(ctx, map.Get(op), map.Field(op), spec->dimension);
       if (map.Has("reference")) {
         e.reference_m = ReadQuantity(ctx, map.Get("reference"), map.Field("reference"), Dimension::kLength);

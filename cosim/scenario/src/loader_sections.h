@@ -35,7 +35,8 @@ inline constexpr std::array<std::string_view, 6> kConditionKeys{"below",   "abov
 std::string ReadOperatorKey(const MapReader& map, bool required);
 // The outcomes an expectation may name.
 const std::vector<std::string_view>& OutcomeNames();
-// "below" -> "<" ...
-std::string OperatorSymbol(std::string_view key);
+// The comparison the operator key `key` of `map` names ("below" -> kBelow ...);
+// any other key is an error at its place in the file.
+CompareOp ReadCompareOp(const MapReader& map, std::string_view key);
 
 }  // namespace cosim::detail

@@ -7,8 +7,13 @@
 #include <numbers>
 #include <stdexcept>
 
+#include "cosim/compare_op.h"
 #include "cosim/csv_recorder.h"
+#include "cosim/disturbances.h"
+#include "cosim/fall_watch.h"
+#include "cosim/hand.h"
 #include "cosim/model_controller.h"
+#include "cosim/parameter_path.h"
 #include "cosim/plant_config.h"
 #include "cosim/step_sequencer.h"
 #include "plant/dynamics.h"
@@ -35,7 +40,8 @@ class MilRun final : private StepTarget {
         params_(MakePlantParams(scenario.plant_preset, scenario.plant_overrides)),
         dyn_(std::make_unique<plant::Dynamics>(params_)),
         controller_(scenario.model, params_),
-        setpoint_m_(scenario.model.setpoint_m) {
+        setpoint_m_(scenario.model.setpoint_m),
+        hand_max_rate_rad_per_s_(MakeSensorParams(scenario.sensor_overrides).hand_max_rate_rad_per_s) {
     const double step_s = scenario.model.integration_step_s;
     step_ = Cycles{std::uint64_t(std::llround(step_s * kCpuHz))};
     if (step_.count == 0) throw std::invalid_argument("model.integration_step_s is below one CPU cycle");
@@ -66,7 +72,8 @@ class MilRun final : private StepTarget {
     for (std::uint64_t k = 0;; ++k) {
       const Cycles now{k * step_.count};
       sequencer.Poll(now, *this, result_.step_notes);
-      ExpireEffects(now);
+      if (disturbances_.Expire(now)) dyn_->disturbance = disturbances_.Sum();
+      if (hand_.holding() && hand_.Follow(now, hand_max_rate_rad_per_s_)) dyn_->hand.target_rad = hand_.held_at_rad();
       if (control_every_ > 0 && k % control_every_ == 0) held_force_n_ = Force(y_);
       const bool fell_before = result_.fell_at_s.has_value();
       WatchFall(now);
@@ -195,15 +202,10 @@ class MilRun final : private StepTarget {
     last_sample_ = s;
   }
 
+  // At every integration step: the fall is found to the step.
   void WatchFall(Cycles now) {
-    const double angle = std::abs(y_[2]);
-    if (dyn_->hand.holding) return;
-    if (angle < kFallAngleRad) {
-      was_up_ = true;
-      result_.max_abs_theta_deg = std::max(result_.max_abs_theta_deg, angle * kDegPerRad);
-    } else if (was_up_ && !result_.fell_at_s) {
-      result_.fell_at_s = ToSeconds(now, kCpuHz);
-    }
+    if (fall_.Observe(ToSeconds(now, kCpuHz), y_[2], dyn_->hand.holding)) result_.fell_at_s = fall_.fell_at_s();
+    result_.max_abs_theta_deg = fall_.peak_deg();
   }
 
   // The model's cart has no rail (ideal actuator, as in the paper's Simulink
@@ -239,70 +241,50 @@ class MilRun final : private StepTarget {
     if (options_.sink != nullptr) options_.sink->OnSaturationSpan(*span);
   }
 
-  void ExpireEffects(Cycles now) {
-    if (cart_force_until_ && now >= *cart_force_until_) {
-      dyn_->disturbance.cart_force_n = 0.0;
-      cart_force_until_.reset();
-    }
-    if (pendulum_force_until_ && now >= *pendulum_force_until_) {
-      dyn_->disturbance.pendulum_force_n = 0.0;
-      pendulum_force_until_.reset();
-    }
-  }
-
   // StepTarget
-  void Hold(double angle_rad, Cycles) override {
-    dyn_->hand.holding = true;
-    dyn_->hand.target_rad = angle_rad;
-    was_up_ = false;
-    result_.max_abs_theta_deg = 0.0;
+  void Hold(double angle_rad, Cycles now) override {
+    hand_.Hold(angle_rad, y_[2], now);
+    fall_.OnHold();
+    dyn_->hand = {true, hand_.held_at_rad()};
   }
-  void Release(Cycles) override { dyn_->hand.holding = false; }
+  void Release(Cycles) override {
+    dyn_->hand.holding = false;
+    hand_.Release();
+    fall_.OnRelease();
+    result_.max_abs_theta_deg = fall_.peak_deg();
+  }
   void Disturb(const DisturbStep& step, Cycles now) override {
-    const Cycles until = now + FromSeconds(step.duration_s, kCpuHz);
-    if (step.point == ForcePoint::kCart) {
-      dyn_->disturbance.cart_force_n = step.force_n;
-      cart_force_until_ = until;
-    } else {
-      dyn_->disturbance.pendulum_force_n = step.force_n;
-      dyn_->disturbance.pendulum_point =
-          step.point == ForcePoint::kPendulumTip ? plant::PendulumForcePoint::kTip : plant::PendulumForcePoint::kCom;
-      pendulum_force_until_ = until;
-    }
+    disturbances_.Push(step, now);
+    dyn_->disturbance = disturbances_.Sum();
   }
   void SerialWrite(const std::string&, Cycles) override {}
   void Fault(const FaultStep&, Cycles) override {}
   void PressPin(const PinStep&, Cycles) override {}  // refused at load: a model run has no pins
   bool SerialLineMatches(const std::regex&, std::size_t&) override { return false; }
   void Set(const SetStep& step, Cycles) override {
-    const std::string& name = step.parameter;
-    if (name == "model.setpoint_m") {
+    const ParameterPath path = SplitParameter(step.parameter);
+    const bool model = path.group == ParameterPath::Group::kModel;
+    if (model && path.name == "setpoint_m") {
       setpoint_m_ = step.value;
-    } else if (name == "model.force_limit_n") {
+    } else if (model && path.name == "force_limit_n") {
       controller_.SetForceLimit(step.value);
-    } else if (name.starts_with("model.gains.")) {
-      controller_.SetGain(name.substr(12), step.value);
-    } else if (name.starts_with("plant.")) {
-      SetPlantParameter(params_, name.substr(6), step.value);
+    } else if (model && path.name.starts_with("gains.")) {
+      controller_.SetGain(path.name.substr(6), step.value);
+    } else if (path.group == ParameterPath::Group::kPlant) {
+      SetPlantParameter(params_, path.name, step.value);
       auto next = std::make_unique<plant::Dynamics>(params_);
       next->disturbance = dyn_->disturbance;
       next->hand = dyn_->hand;
       dyn_ = std::move(next);
     } else {
-      result_.step_notes.push_back("set " + name + ": no effect on a model run (no sensors)");
+      result_.step_notes.push_back("set " + step.parameter + ": no effect on a model run (no sensors)");
     }
   }
   bool ConditionHolds(const Condition& c) override {
     const Sample s = MakeSample(Cycles{0});
     const auto column = FindSampleColumn(c.signal);
     if (!column) return false;
-    const double v = s[*column];
-    if (c.op == "<") return v < c.value;
-    if (c.op == "<=") return v <= c.value;
-    if (c.op == ">") return v > c.value;
-    if (c.op == ">=") return v >= c.value;
-    if (c.op == "abs<") return std::abs(v) < c.value;
-    return std::abs(v) > c.value;
+    return Compare(c.op, s[*column], c.value);
   }
 
   const Scenario& scenario_;
@@ -323,9 +305,10 @@ class MilRun final : private StepTarget {
   bool have_sample_ = false;
   double last_integral_n_s_ = 0.0, last_abs_integral_n_s_ = 0.0;
   double window_lo_n_ = 0.0, window_hi_n_ = 0.0;
-  std::optional<Cycles> cart_force_until_;
-  std::optional<Cycles> pendulum_force_until_;
-  bool was_up_ = false;
+  double hand_max_rate_rad_per_s_;
+  Hand hand_{kCpuHz};
+  FallWatch fall_{kFallAngleRad};
+  Disturbances disturbances_{kCpuHz};
   std::unique_ptr<CsvRecorder> csv_;
   RunResult result_;
   Sample last_sample_;

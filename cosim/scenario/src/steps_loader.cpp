@@ -2,6 +2,7 @@
 // relative to the end of the previous step).
 #include <regex>
 
+#include "cosim/compare_op.h"
 #include "cosim/mega_pins.h"
 #include "cosim/scenario_parameters.h"
 #include "loader_sections.h"
@@ -181,13 +182,10 @@ StepAction ReadPin(const YamlContext& ctx, const YAML::Node& node, const std::st
 
 }  // namespace
 
-std::string OperatorSymbol(std::string_view key) {
-  if (key == "below") return "<";
-  if (key == "above") return ">";
-  if (key == "at_most") return "<=";
-  if (key == "at_least") return ">=";
-  if (key == "abs_below") return "abs<";
-  return "abs>";
+CompareOp ReadCompareOp(const MapReader& map, std::string_view key) {
+  if (const std::optional<CompareOp> op = CompareOpFromKey(key)) return *op;
+  map.ctx().Fail(map.KeyMark(key), "expected a comparison (below, above, at_most, at_least, abs_below, abs_above) in " +
+                                       map.Where() + ", got `" + std::string(key) + "`");
 }
 
 std::string ReadOperatorKey(const MapReader& map, bool required) {
@@ -220,7 +218,7 @@ Condition ReadCondition(const MapReader& map) {
   Condition c;
   c.signal = spec->column;
   const std::string op = ReadOperatorKey(map, true);
-  c.op = OperatorSymbol(op);
+  c.op = ReadCompareOp(map, op);
   c.value = ReadQuantity(ctx, map.Get(op), map.Field(op), spec->dimension) * spec->column_scale;
   return c;
 }

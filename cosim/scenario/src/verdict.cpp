@@ -7,6 +7,7 @@
 #include <numbers>
 #include <regex>
 
+#include "cosim/compare_op.h"
 #include "cosim/counter_check.h"
 #include "cosim/metrics.h"
 #include "cosim/scenario_parameters.h"
@@ -128,29 +129,19 @@ double DisplayThreshold(const std::string& metric, double si_value) {
   return metric == "peak_angle" ? si_value * kDegPerRad : si_value;
 }
 
-bool Compare(double v, const std::string& op, double threshold) {
-  if (std::isnan(v)) return false;
-  if (op == "<") return v < threshold;
-  if (op == "<=") return v <= threshold;
-  if (op == ">") return v > threshold;
-  if (op == ">=") return v >= threshold;
-  if (op == "abs<") return std::abs(v) < threshold;
-  if (op == "abs>") return std::abs(v) > threshold;
-  return false;
-}
-
-
 // What a bound's message reports: the sample nearest its limit. An upper
 // bound (below, at_most) its maximum, a lower bound (above, at_least) its
 // minimum, abs_below the maximum |v|, abs_above the minimum |v|.
-bool IsLowerBound(const std::string& op) { return op == ">" || op == ">=" || op == "abs>"; }
-bool IsAbsBound(const std::string& op) { return op == "abs<" || op == "abs>"; }
-double BoundValue(const std::string& op, double v) { return IsAbsBound(op) ? std::abs(v) : v; }
-double BoundWorst(const std::string& op, double worst, double v) {
+bool IsLowerBound(CompareOp op) {
+  return op == CompareOp::kAbove || op == CompareOp::kAtLeast || op == CompareOp::kAbsAbove;
+}
+bool IsAbsBound(CompareOp op) { return op == CompareOp::kAbsBelow || op == CompareOp::kAbsAbove; }
+double BoundValue(CompareOp op, double v) { return IsAbsBound(op) ? std::abs(v) : v; }
+double BoundWorst(CompareOp op, double worst, double v) {
   const double value = BoundValue(op, v);
   return IsLowerBound(op) ? std::min(worst, value) : std::max(worst, value);
 }
-std::string BoundWorstName(const std::string& op, const std::string& signal) {
+std::string BoundWorstName(CompareOp op, const std::string& signal) {
   const std::string what = IsAbsBound(op) ? "|" + signal + "|" : signal;
   return (IsLowerBound(op) ? "min " : "max ") + what;
 }
@@ -247,10 +238,10 @@ void VerdictBuilder::OnSample(const Sample& s) {
       const double v = c.column ? s[*c.column] : std::numeric_limits<double>::quiet_NaN();
       c.worst = c.checked == 0 ? BoundValue(e.condition.op, v) : BoundWorst(e.condition.op, c.worst, v);
       ++c.checked;
-      if (!Compare(v, e.condition.op, e.condition.value)) {
+      if (!Compare(e.condition.op, v, e.condition.value)) {
         ExpectationResult r;
-        r.message = e.condition.signal + " = " + Number(v) + " at " + Number(t) + " s, expected " + e.condition.op +
-                    " " + Number(e.condition.value);
+        r.message = e.condition.signal + " = " + Number(v) + " at " + Number(t) + " s, expected " +
+                    std::string(CompareSymbol(e.condition.op)) + " " + Number(e.condition.value);
         r.measured = v;
         c.decided = std::move(r);
       }
@@ -346,8 +337,9 @@ std::vector<ExpectationResult> VerdictBuilder::Expectations(const RunResult& run
           const double threshold = DisplayThreshold(e.metric, e.condition.value);
           r.measured = m.value;
           r.unit = m.unit;
-          r.passed = Compare(m.value, e.condition.op, threshold);
-          r.message = e.metric + " " + Number(m.value) + " " + m.unit + ", expected " + e.condition.op + " " +
+          r.passed = Compare(e.condition.op, m.value, threshold);
+          r.message = e.metric + " " + Number(m.value) + " " + m.unit + ", expected " +
+                      std::string(CompareSymbol(e.condition.op)) + " " +
                       Number(threshold) + " " + m.unit;
           if (e.to_s && end_s_ + 1e-9 < *e.to_s) r.message += " (the run ended before the window did)";
           break;

@@ -1,0 +1,196 @@
+// What a scenario's steps do to a firmware run: the engine's StepTarget. The
+// meaning of each step (the hand, summed pushes, the faults' clocks, `set`
+// names, conditions, the peak and the fall) is cosim::steps', shared with the
+// model runner; here it meets the plant, the parts and the serial port.
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <stdexcept>
+
+#include "cosim/compare_op.h"
+#include "cosim/engine.h"
+#include "cosim/parameter_path.h"
+
+namespace cosim {
+namespace {
+
+// How often wait conditions on recorded signals are checked: fixed, so that
+// the sample period cannot move the wakes.
+constexpr double kConditionPoll_s = 1e-3;
+
+std::string AtLine(int line) {
+  return line > 0 ? " (scenario line " + std::to_string(line) + ")" : std::string();
+}
+
+// The sensor name a `set` gives SetSensorParameter (a `model.` name is not
+// one: it fails there, naming itself).
+std::string SensorName(const SetStep& step) {
+  const ParameterPath path = SplitParameter(step.parameter);
+  return path.group == ParameterPath::Group::kSensors ? path.name : step.parameter;
+}
+
+}  // namespace
+
+void Engine::PrepareSteps() {
+  hand_ = Hand(f_cpu_hz_);
+  fall_ = FallWatch(options_.fall_angle_rad);
+  disturbances_ = Disturbances(f_cpu_hz_);
+  faults_ = TimedFaults(f_cpu_hz_);
+  // Everything a step names must exist before the run starts.
+  for (const TimedStep& step : scenario_.steps) {
+    serial_waits_ = serial_waits_ || std::holds_alternative<WaitSerialStep>(step.action);
+    if (const auto* set = std::get_if<SetStep>(&step.action)) {
+      try {
+        const ParameterPath path = SplitParameter(set->parameter);
+        if (path.group == ParameterPath::Group::kPlant) {
+          plant::PlantParams copy = plant_params_;
+          SetPlantParameter(copy, path.name, set->value);
+        } else {
+          SensorParams copy = sensor_params_;
+          SetSensorParameter(copy, SensorName(*set), set->value);
+        }
+      } catch (const std::invalid_argument& e) {
+        throw std::invalid_argument("set '" + set->parameter + "'" + AtLine(step.source_line) + ": " + e.what());
+      }
+    }
+    if (const auto* wait = std::get_if<WaitUntilStep>(&step.action); wait != nullptr && !wait->condition.pin) {
+      const std::string& signal = wait->condition.signal;
+      const bool known = FindSampleColumn(signal).has_value() ||
+                         std::find(result_.firmware_columns.begin(), result_.firmware_columns.end(), signal) !=
+                             result_.firmware_columns.end();
+      if (!known) {
+        throw std::invalid_argument("wait_until" + AtLine(step.source_line) + ": no recorded signal '" + signal + "'");
+      }
+    }
+  }
+  sequencer_ = std::make_unique<StepSequencer>(scenario_.steps, double(f_cpu_hz_),
+                                               FromSeconds(kConditionPoll_s, f_cpu_hz_));
+}
+
+void Engine::Hold(double angle_rad, Cycles now) {
+  hand_.Hold(angle_rad, plant_->state().theta_rad, now);
+  fall_.OnHold();
+  plant_->Grab(hand_.held_at_rad());
+}
+
+void Engine::UpdateHand(Cycles now) {
+  if (hand_.Follow(now, sensor_params_.hand_max_rate_rad_per_s)) plant_->Grab(hand_.held_at_rad());
+}
+
+void Engine::Release(Cycles) {
+  plant_->Release();
+  hand_.Release();
+  fall_.OnRelease();
+  result_.max_abs_theta_deg = fall_.peak_deg();
+}
+
+void Engine::Disturb(const DisturbStep& step, Cycles now) {
+  disturbances_.Push(step, now);
+  plant_->SetDisturbance(disturbances_.Sum());
+}
+
+void Engine::UpdateTimedEffects(Cycles now) {
+  for (const FaultStep& ended : faults_.Expire(now)) {
+    switch (ended.kind) {
+      case FaultKind::kEncoderChannelStuck: encoder_->Unstick(ended.channel); break;
+      case FaultKind::kSonarDropout: sonar_dropout_ = false; break;
+      case FaultKind::kMotorSupplySag: Set(SetStep{"plant.bridge.supply_voltage_v", nominal_supply_v_}, now); break;
+    }
+  }
+  if (disturbances_.Expire(now)) plant_->SetDisturbance(disturbances_.Sum());
+}
+
+void Engine::SerialWrite(const std::string& text, Cycles) { serial_->Send(text); }
+
+void Engine::Set(const SetStep& step, Cycles) {
+  const ParameterPath path = SplitParameter(step.parameter);
+  if (path.group == ParameterPath::Group::kPlant) {
+    SetPlantParameter(plant_params_, path.name, step.value);
+    // The plant has no setters: a new one continues from the same state.
+    const plant::State state = plant_->state();
+    const plant::Disturbance disturbance = plant_->disturbance();
+    const plant::ActuationIntegral integral = plant_->integral();
+    plant_ = std::make_unique<plant::Plant>(plant_params_, state);
+    plant_->ContinueIntegral(integral);
+    plant_->SetDisturbance(disturbance);
+    if (hand_.holding()) plant_->Grab(hand_.held_at_rad());
+    return;
+  }
+  SetSensorParameter(sensor_params_, SensorName(step), step.value);
+  if (step.parameter.find("encoder.") != std::string::npos) {
+    encoder_model_ = std::make_unique<plant::Encoder>(sensor_params_.encoder,
+                                                      plant::Rng(scenario_.seed, kEncoderStream + 16 * ++set_count_));
+  } else if (step.parameter.find("sonar.") != std::string::npos) {
+    sonar_model_ = std::make_unique<plant::Hcsr04Model>(sensor_params_.sonar,
+                                                        plant::Rng(scenario_.seed, kSonarStream + 16 * ++set_count_));
+    sonar_->SetTiming(sensor_params_.sonar.min_trigger_high_s, sensor_params_.sonar.min_cycle_s,
+                      sensor_params_.sonar.lockout_s);
+  }
+}
+
+void Engine::PressPin(const PinStep& step, Cycles now) { switches_->Press(step, now); }
+
+void Engine::Fault(const FaultStep& step, Cycles now) {
+  switch (step.kind) {
+    case FaultKind::kEncoderChannelStuck: encoder_->Stick(step.channel, step.stuck_level); break;
+    case FaultKind::kSonarDropout: sonar_dropout_ = true; break;
+    case FaultKind::kMotorSupplySag: Set(SetStep{"plant.bridge.supply_voltage_v", step.supply_v}, now); break;
+  }
+  faults_.Begin(step, now);
+}
+
+bool Engine::SerialLineMatches(const std::regex& pattern, std::size_t& cursor) {
+  // Run indices: the port has forgotten the bytes before `base` (never past a cursor).
+  const auto& bytes = serial_->from_firmware();
+  const std::size_t base = serial_->from_firmware_dropped();
+  std::string line;
+  std::size_t start = cursor;
+  bool found = false;
+  for (std::size_t i = cursor; i < base + bytes.size(); ++i) {
+    if (bytes[i - base].value != '\n') continue;
+    line.clear();
+    for (std::size_t j = start; j < i; ++j) line.push_back(char(bytes[j - base].value));
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    start = i + 1;
+    if (std::regex_search(line, pattern)) {
+      found = true;
+      break;
+    }
+  }
+  cursor = serial_cursor_ = start;
+  return found;
+}
+
+bool Engine::ConditionHolds(const Condition& c) {
+  if (c.pin) return (avr_->PinIrq(c.pin->port, c.pin->bit)->value != 0) == (c.value != 0.0);
+  // The signals at this wake (instant values: a period mean would depend on
+  // the sample period).
+  if (!have_snapshot_) {
+    FillPlantColumns(snapshot_, snapshot_.cycle, false);
+    have_snapshot_ = true;
+  }
+  double value = 0.0;
+  if (auto column = FindSampleColumn(c.signal)) {
+    value = snapshot_[*column];
+  } else {
+    const auto it = std::find(result_.firmware_columns.begin(), result_.firmware_columns.end(), c.signal);
+    if (it == result_.firmware_columns.end()) return false;
+    value = snapshot_.firmware[std::size_t(it - result_.firmware_columns.begin())];
+  }
+  return Compare(c.op, value, c.value);
+}
+
+// At each sample: the recorded (wrapped) angle, so the fall is where the CSV shows it.
+void Engine::WatchFall(const Sample& sample, Cycles now) {
+  const double theta_rad = sample[kColTheta_deg] / (180.0 / std::numbers::pi);
+  const bool fell = fall_.Observe(sample[kColTime_s], theta_rad, hand_.holding());
+  result_.max_abs_theta_deg = fall_.peak_deg();
+  if (!fell) return;
+  result_.fell_at_s = fall_.fell_at_s();
+  if (options_.stop_on_fall) {
+    result_.simulated = now;
+    Stop(Outcome::kFell, "the pendulum fell at t = " + std::to_string(sample[kColTime_s]) + " s", std::nullopt);
+  }
+}
+
+}  // namespace cosim
