@@ -90,7 +90,7 @@ struct RunResult {
   double realtime_factor = 0.0;  // simulated s per wall s
 
   // The plant.
-  double max_abs_theta_deg = 0.0;  // after the last release (or from the start if never held)
+  double max_abs_theta_deg = 0.0;  // the free pendulum once up, since the last release (a hold keeps it)
   double final_cart_position_m = 0.0;
   double final_theta_deg = 0.0;
   std::optional<double> fell_at_s;
