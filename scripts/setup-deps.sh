@@ -11,6 +11,7 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev
   libyaml-cpp-dev libcli11-dev libfmt-dev
   python3 python3-matplotlib ffmpeg gdb-avr
+  parallel  # the sharded Monte Carlo test (tests/app: GNU parallel over 4 shards)
 )
 
 missing=()

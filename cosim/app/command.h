@@ -47,6 +47,10 @@ void AddDescribeCommand(CLI::App& app, CommandResult& result);
 // `cosim check FILE...`: validates scenarios without running them.
 void AddCheckCommand(CLI::App& app, CommandResult& result);
 
+// `cosim merge DIR... --out OUT`: the shards of `cosim run --shard K/N` joined
+// into the unsharded run's reports (merge_command.cpp).
+void AddMergeCommand(CLI::App& app, CommandResult& result);
+
 // `cosim init DIR`: writes starter files (starter_files.h) into a firmware repository.
 void AddInitCommand(CLI::App& app, CommandResult& result);
 

@@ -16,6 +16,7 @@ int main(int argc, char** argv) {
   cosim::app::AddDescribeCommand(app, result);
   cosim::app::AddCheckCommand(app, result);
   cosim::app::AddInitCommand(app, result);
+  cosim::app::AddMergeCommand(app, result);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

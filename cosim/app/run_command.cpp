@@ -11,6 +11,7 @@
 #include <optional>
 #include <string>
 
+#include "across_runs.h"
 #include "animation_invoker.h"
 #include "command.h"
 #include "debug_session.h"
@@ -24,6 +25,8 @@
 #include "cosim/units.h"
 #include "load_defaults.h"
 #include "plot_invoker.h"
+#include "cosim/shard_file.h"
+#include "shard_option.h"
 #include "stale_outputs.h"
 #include "stop_signals.h"
 #include "sweep_runner.h"
@@ -48,6 +51,8 @@ struct RunOptions {
   AnimationSettings animation;
   unsigned jobs = 0;       // parallel runs of a sweep; 0: one per core
   DebugOptions debug;      // --profile, --serial-tcp, --gdb (debug_session.h)
+  std::uint32_t mc_run = 0;  // --mc-run N: only that Monte Carlo run
+  ShardSpec shard;           // --shard K/N (shard_option.h)
 };
 
 void PrintProgress(const Progress& p, bool tty) {
@@ -131,8 +136,12 @@ int RunScenario(const RunOptions& options) {
   const std::filesystem::path out_dir =
       options.out_dir.empty() ? std::filesystem::path("cosim-out") / stem : std::filesystem::path(options.out_dir);
   std::vector<PlannedRun> plans;
+  std::size_t total_runs = 0;
+  std::vector<std::size_t> shard_indices;
   try {
-    plans = PlanRuns(scenario, stem);
+    plans = PlanRuns(scenario, stem, options.mc_run);
+    total_runs = plans.size();
+    shard_indices = TakeShard(options.shard, plans);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "cosim: %s\n", e.what());
     return kExitInvalidInput;
@@ -149,7 +158,7 @@ int RunScenario(const RunOptions& options) {
   }
 
   try {
-    RemoveStaleOutputs(out_dir, stem, scenario.sweep.has_value());
+    RemoveStaleOutputs(out_dir, stem, scenario.sweep.has_value() || scenario.monte_carlo.has_value());
   } catch (const std::exception& e) {
     std::fprintf(stderr, "cosim: %s\n", e.what());
     return kExitInvalidInput;
@@ -226,7 +235,6 @@ int RunScenario(const RunOptions& options) {
   RunSet set;
   set.scenario_name = scenario.name;
   set.scenario_file = scenario.source_file;
-  std::vector<std::vector<MetricValue>> metrics_per_run;
   for (std::size_t i = 0; i < outcomes.size(); ++i) {
     const PlannedRun& plan = plans[i];
     const RunResult& result = outcomes[i].result;
@@ -236,16 +244,13 @@ int RunScenario(const RunOptions& options) {
     PrintMetrics(set.runs.back().metrics);
     PrintExpectations(set.runs.back().results);
     PrintUncheckedEndStops(set.runs.back());
-    metrics_per_run.push_back(set.runs.back().metrics);
   }
-  if (scenario.sweep) {
-    set.trends = EvaluateTrends(*scenario.sweep, metrics_per_run);
-    std::vector<std::string> outcome_per_run;
-    for (const RunReport& run : set.runs) outcome_per_run.emplace_back(OutcomeName(run.outcome));
-    for (ExpectationResult& limit : EvaluateLimits(*scenario.sweep, outcome_per_run)) set.trends.push_back(std::move(limit));
-    if (!set.trends.empty()) std::printf("\nsweep           %zu runs\n", plans.size());
-    PrintExpectations(set.trends);
+  if (options.shard.sharded()) {  // the checks across runs and the reports are `cosim merge`'s
+    return WriteShard(options.shard, options.scenario, options.seed, options.duration_s, total_runs, shard_indices,
+                      out_dir / ShardFileName(stem, options.shard.index, options.shard.count), set);
   }
+  AddAcrossRunChecks(scenario, plans, options.scenario, options.mc_run, set);
+  PrintAcrossRunChecks(set);
 
   const std::filesystem::path junit = options.junit_path.empty() ? out_dir / (stem + ".junit.xml") : std::filesystem::path(options.junit_path);
   const std::filesystem::path json = options.json_path.empty() ? out_dir / (stem + ".json") : std::filesystem::path(options.json_path);
@@ -349,6 +354,9 @@ void AddRunCommand(CLI::App& app, CommandResult& result) {
   run->add_option("--animate-fps", options->animation.fps, "frames per second of video (default 25)")
       ->check(PositiveAtMost(120.0, "120"));
   run->add_option("--jobs", options->jobs, "parallel runs of a sweep (default: one per core)");
+  run->add_option("--mc-run", options->mc_run, "run only this Monte Carlo run (1-based), e.g. a worst run")
+      ->check(CLI::Range(1u, 1000000u));
+  AddShardOption(run, options->shard);
   AddDebugOptions(run, options->debug);
   run->callback([options, &result] { result.exit_code = RunScenario(*options); });
 }

@@ -6,6 +6,7 @@
 #include <thread>
 
 #include "command.h"
+#include "cosim/monte_carlo.h"
 #include "cosim/sweep.h"
 
 namespace cosim::app {
@@ -24,8 +25,25 @@ RunOutcome RunOne(const PlannedRun& plan, const RunFunction& run) {
 
 }  // namespace
 
-std::vector<PlannedRun> PlanRuns(const Scenario& scenario, const std::string& file_stem) {
+std::vector<PlannedRun> PlanRuns(const Scenario& scenario, const std::string& file_stem, std::uint32_t mc_only_run) {
   std::vector<PlannedRun> plans;
+  if (scenario.monte_carlo) {
+    std::vector<MonteCarloPoint> points;
+    if (mc_only_run != 0) {
+      points.push_back(PlanMonteCarloRun(scenario, mc_only_run));
+    } else {
+      points = ExpandMonteCarlo(scenario);
+    }
+    for (MonteCarloPoint& p : points) {
+      PlannedRun plan{std::move(p.scenario), p.label, file_stem + "-" + p.label};
+      plan.mc_run = p.run_number;
+      plan.mc_seed = p.seed;
+      plan.mc_values = std::move(p.values);
+      plans.push_back(std::move(plan));
+    }
+    return plans;
+  }
+  if (mc_only_run != 0) throw std::invalid_argument("--mc-run: the scenario has no monte_carlo section");
   for (SweepPoint& p : ExpandSweep(scenario)) {
     std::string stem = p.label.empty() ? file_stem : file_stem + "-" + p.label;
     plans.push_back(PlannedRun{std::move(p.scenario), std::move(p.label), std::move(stem)});

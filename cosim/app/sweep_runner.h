@@ -15,10 +15,15 @@ struct PlannedRun {
   Scenario scenario;      // the sweep's value applied
   std::string label;      // "" or "2-setpoint_m=0.25" (sweep.h: unique)
   std::string file_stem;  // "<stem>" or "<stem>-2-setpoint_m=0.25": its CSV, VCD, serial log
+  // A Monte Carlo run (monte_carlo.h): its number (1-based), seed and draws; 0 otherwise.
+  std::uint32_t mc_run = 0;
+  std::uint64_t mc_seed = 0;
+  std::vector<std::pair<std::string, double>> mc_values;
 };
 
-// Expands the sweep (sweep.h) and names each run's files.
-std::vector<PlannedRun> PlanRuns(const Scenario& scenario, const std::string& file_stem);
+// Expands the sweep (sweep.h) or the Monte Carlo (monte_carlo.h; only run
+// `mc_only_run` if not 0, as --mc-run does) and names each run's files.
+std::vector<PlannedRun> PlanRuns(const Scenario& scenario, const std::string& file_stem, std::uint32_t mc_only_run = 0);
 
 struct RunOutcome {
   RunResult result;

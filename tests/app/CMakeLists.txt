@@ -432,3 +432,11 @@ add_test(NAME cli.animate_speed_zero_exits_2
                  -DEXPECT_RC=2 "-DARGS=--animate\\;--animate-speed\\;0"
                  "-DEXPECT_OUTPUT=--animate-speed: expected a number > 0 and at most 1000, got `0`"
                  -DEXPECT_NO_FILE=${_out}/animate_bad_speed/animate_model.json -P ${_check})
+
+# Monte Carlo scale-out: the example Monte Carlo whole and as 4 GNU parallel
+# shards merged (byte-identical JSON, JUnit, CSVs), its worst run alone with
+# --mc-run reproducing its CSV and metrics. Skipped without GNU parallel.
+add_test(NAME cli.monte_carlo_shards_merge_equal_whole
+         COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/check_mc_shards.sh $<TARGET_FILE:cosim>
+                 ${_scenarios}/examples/monte_carlo.yaml ${_out}/mc_shards)
+set_tests_properties(cli.monte_carlo_shards_merge_equal_whole PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)

@@ -11,6 +11,8 @@
 #include <variant>
 #include <vector>
 
+#include "cosim/monte_carlo_config.h"
+
 namespace cosim {
 
 // The longest run a scenario (`duration`) or the command line (`--duration`)
@@ -285,6 +287,7 @@ struct Scenario {
   std::vector<TimedStep> steps;
   std::vector<Expectation> expectations;
   std::optional<Sweep> sweep;
+  std::optional<MonteCarlo> monte_carlo;  // monte_carlo_config.h
 };
 
 }  // namespace cosim

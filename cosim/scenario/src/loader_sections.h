@@ -33,6 +33,9 @@ inline constexpr std::array<std::string_view, 6> kConditionKeys{"below",   "abov
 // The operator key present in `map` (exactly one, else an error); "" if none is
 // allowed to be absent and none is there.
 std::string ReadOperatorKey(const MapReader& map, bool required);
+// `monte_carlo:` (monte_carlo_config.h); `steps` for its step parameters.
+void ReadMonteCarlo(const YamlContext& ctx, const YAML::Node& node, const std::vector<TimedStep>& steps,
+                    MonteCarlo& mc);
 // The outcomes an expectation may name.
 const std::vector<std::string_view>& OutcomeNames();
 // "below" -> "<" ...

@@ -1,5 +1,6 @@
 #include "cosim/run_report.h"
 
+#include <charconv>
 #include <cmath>
 #include <cstdio>
 #include <stdexcept>
@@ -144,8 +145,60 @@ RunReport MakeRunReport(const Scenario& scenario, const RunResult& run, std::str
   return r;
 }
 
+namespace {
+std::vector<ExpectationResult> MonteCarloResults(const RunSet& set) {
+  std::vector<ExpectationResult> results;
+  if (set.monte_carlo) {
+    for (const MonteCarloCheck& c : set.monte_carlo->checks) results.push_back(c.result);
+  }
+  return results;
+}
+
+std::string RoundTripNumber(double v) {
+  if (!std::isfinite(v)) return "null";
+  char buffer[32];
+  const auto [end, ec] = std::to_chars(buffer, buffer + sizeof buffer, v);
+  return ec == std::errc{} ? std::string(buffer, end) : JsonNumber(v);
+}
+
+std::string MonteCarloJson(const MonteCarloReport& mc) {
+  std::string j = ",\n  \"monte_carlo\": {\n    \"runs\": " + std::to_string(mc.runs_total) +
+                  ",\n    \"only_run\": " + (mc.only_run == 0 ? std::string("null") : std::to_string(mc.only_run)) +
+                  ",\n    \"scenario_seed\": " + std::to_string(mc.scenario_seed) + ",\n    \"run_draws\": [";
+  for (std::size_t i = 0; i < mc.runs.size(); ++i) {
+    const MonteCarloRunInfo& r = mc.runs[i];
+    j += std::string(i == 0 ? "\n" : ",\n") + "      {\"run\": " + std::to_string(r.run_number) + ", \"label\": " +
+         JsonString(r.label) + ", \"seed\": " + std::to_string(r.seed) + ", \"values\": {";
+    for (std::size_t k = 0; k < r.values.size(); ++k) {
+      j += (k == 0 ? "" : ", ") + JsonString(r.values[k].first) + ": " + RoundTripNumber(r.values[k].second);
+    }
+    j += "}}";
+  }
+  j += mc.runs.empty() ? "],\n    \"checks\": [" : "\n    ],\n    \"checks\": [";
+  for (std::size_t i = 0; i < mc.checks.size(); ++i) {
+    const MonteCarloCheck& c = mc.checks[i];
+    std::string check = ExpectationJson(c.result);
+    check.pop_back();  // its closing brace: the worst runs go inside
+    j += std::string(i == 0 ? "\n" : ",\n") + "      " + check + ", \"worst_runs\": [";
+    for (std::size_t k = 0; k < c.worst.size(); ++k) {
+      const WorstRun& w = c.worst[k];
+      std::uint64_t seed = 0;
+      for (const MonteCarloRunInfo& r : mc.runs) {
+        if (r.run_number == w.run_number) seed = r.seed;
+      }
+      j += std::string(k == 0 ? "" : ", ") + "{\"run\": " + std::to_string(w.run_number) + ", \"seed\": " +
+           std::to_string(seed) + ", \"outcome\": " + JsonString(w.outcome) + ", \"value\": " + JsonNumber(w.value) +
+           ", \"command\": " + JsonString(mc.command + " --mc-run " + std::to_string(w.run_number)) + "}";
+    }
+    j += "]}";
+  }
+  j += mc.checks.empty() ? "]\n  }" : "\n    ]\n  }";
+  return j;
+}
+}  // namespace
+
 int CombinedExitCode(const RunSet& set) {
-  int code = Failures(set.trends) > 0 ? 1 : 0;
+  int code = Failures(set.trends) > 0 || Failures(MonteCarloResults(set)) > 0 ? 1 : 0;
   for (const RunReport& r : set.runs) {
     if (r.exit_code > 128) return r.exit_code;  // interrupted: the command stops for it
   }
@@ -178,7 +231,9 @@ std::string VersionJson() {
 }  // namespace
 
 std::string JUnitXml(const RunSet& set) {
-  int tests = int(set.trends.size()), failures = Failures(set.trends), errors = 0;
+  const std::vector<ExpectationResult> mc_results = MonteCarloResults(set);
+  int tests = int(set.trends.size() + mc_results.size()), failures = Failures(set.trends) + Failures(mc_results),
+      errors = 0;
   for (const RunReport& r : set.runs) {
     tests += int(r.results.size());
     failures += Failures(r.results);
@@ -221,6 +276,14 @@ std::string JUnitXml(const RunSet& set) {
     x += TestcasesXml(suite, set.scenario_file, set.trends);
     x += "  </testsuite>\n";
   }
+  if (!mc_results.empty()) {
+    const std::string suite = XmlEscape(set.scenario_name + "[monte_carlo]");
+    x += "  <testsuite name=\"" + suite + "\" tests=\"" + std::to_string(mc_results.size()) + "\" failures=\"" +
+         std::to_string(Failures(mc_results)) + "\" errors=\"0\" file=\"" + XmlEscape(set.scenario_file.string()) +
+         "\">\n";
+    x += TestcasesXml(suite, set.scenario_file, mc_results);
+    x += "  </testsuite>\n";
+  }
   x += "</testsuites>\n";
   return x;
 }
@@ -261,7 +324,10 @@ std::string JsonSummary(const RunSet& set) {
   }
   j += "\n  ],\n  \"sweep_trends\": [";
   for (std::size_t k = 0; k < set.trends.size(); ++k) j += (k == 0 ? "\n" : ",\n") + std::string(4, ' ') + ExpectationJson(set.trends[k]);
-  j += set.trends.empty() ? "]\n}\n" : "\n  ]\n}\n";
+  j += set.trends.empty() ? "]" : "\n  ]";
+  // Only with a Monte Carlo, so every other summary is as it was.
+  if (set.monte_carlo) j += MonteCarloJson(*set.monte_carlo);
+  j += "\n}\n";
   return j;
 }
 

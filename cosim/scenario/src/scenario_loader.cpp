@@ -591,7 +591,7 @@ Scenario ReadScenario(const YAML::Node& root, const std::filesystem::path& file,
   const MapReader top(ctx, root, "",
                       {"name", "description", "controller", "firmware", "model", "wiring", "plant", "sensors",
                        "initial", "eeprom", "duration", "quantum", "seed", "wall_clock_limit", "hang_timeout",
-                       "recording", "steps", "expect", "sweep"});
+                       "recording", "steps", "expect", "sweep", "monte_carlo"});
   Scenario s;
   s.source_file = file;
   s.name = detail::ReadString(ctx, top.Require("name", "a short name for reports"), "name");
@@ -679,6 +679,14 @@ Scenario ReadScenario(const YAML::Node& root, const std::filesystem::path& file,
     if (!s.eeprom.keep_file.empty()) {
       ctx.Fail(top.Get("eeprom")["keep"], "expected no `eeprom.keep` in a scenario with `sweep` (its runs would "
                                           "write one file at once), got one");
+    }
+  }
+  if (top.Has("monte_carlo")) {
+    if (s.sweep) ctx.Fail(top.KeyMark("monte_carlo"), "expected `sweep` or `monte_carlo`, got both");
+    s.monte_carlo.emplace();
+    detail::ReadMonteCarlo(ctx, top.Get("monte_carlo"), s.steps, *s.monte_carlo);
+    if (!s.eeprom.keep_file.empty()) {  // as for a sweep: one file cannot keep every run
+      ctx.Fail(top.Get("eeprom")["keep"], "expected no `eeprom.keep` in a scenario with `monte_carlo`, got one");
     }
   }
   if (options.check_firmware_file) CheckSymbols(ctx, top, s);

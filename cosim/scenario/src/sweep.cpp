@@ -1,5 +1,6 @@
 #include "cosim/sweep.h"
 
+#include "cosim/plant_config.h"
 #include "cosim/scenario_parameters.h"
 
 #include <algorithm>
@@ -62,6 +63,31 @@ void ApplyParameter(Scenario& s, const std::string& name, double value) {
   } else {
     throw std::invalid_argument("sweep: cannot set parameter '" + name + "'");
   }
+}
+
+double ParameterValue(const Scenario& s, const std::string& name) {
+  auto strip = [&name](std::string_view prefix) -> std::optional<std::string> {
+    if (!name.starts_with(prefix)) return std::nullopt;
+    return name.substr(prefix.size());
+  };
+  if (auto rest = strip("plant.")) return PlantParameter(MakePlantParams(s.plant_preset, s.plant_overrides), *rest);
+  if (auto rest = strip("sensors.")) return SensorParameter(MakeSensorParams(s.sensor_overrides), *rest);
+  if (name == "model.setpoint_m") return s.model.setpoint_m;
+  if (name == "model.force_limit_n") return s.model.force_limit_n;
+  if (auto rest = strip("model.gains.")) {
+    const auto it = s.model.gains.find(*rest);
+    return it == s.model.gains.end() ? 0.0 : it->second;  // a missing gain is 0 (scenario.h)
+  }
+  if (name == "initial.cart_position_m") return s.initial.cart_position_m;
+  if (name == "initial.cart_velocity_m_per_s") return s.initial.cart_velocity_m_per_s;
+  if (name == "initial.theta_rad") return s.initial.theta_rad;
+  if (name == "initial.theta_rate_rad_per_s") return s.initial.theta_rate_rad_per_s;
+  if (const auto step = ParseStepParameter(name); step && step->step_index < s.steps.size()) {
+    const auto* disturb = std::get_if<DisturbStep>(&s.steps[step->step_index].action);
+    if (disturb == nullptr) throw std::invalid_argument("sweep: step of '" + name + "' is no disturb step");
+    return step->field == "force_n" ? disturb->force_n : disturb->duration_s;
+  }
+  throw std::invalid_argument("sweep: cannot read parameter '" + name + "'");
 }
 
 std::vector<SweepPoint> ExpandSweep(const Scenario& scenario) {

@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "cosim/monte_carlo.h"
 #include "cosim/run_result.h"
 #include "cosim/scenario.h"
 #include "cosim/verdict.h"
@@ -45,6 +46,9 @@ struct RunSet {
   std::filesystem::path scenario_file;
   std::vector<RunReport> runs;
   std::vector<ExpectationResult> trends;
+  // A Monte Carlo's seeds, values and checks (monte_carlo.h): a
+  // "<name>[monte_carlo]" testsuite and a "monte_carlo" object in the JSON.
+  std::optional<MonteCarloReport> monte_carlo;
 };
 
 // The exit code of the set: 128 + the signal if one stopped a run, else 3 if

@@ -27,6 +27,10 @@ std::vector<SweepPoint> ExpandSweep(const Scenario& scenario);
 // run: "plant.<engine name>", "sensors.<engine name>", "model.setpoint_m",
 // "model.force_limit_n", "model.gains.<g>", "initial.<field>".
 void ApplyParameter(Scenario& scenario, const std::string& stored_name, double value);
+// The value a run of `scenario` would use for a parameter by its stored name
+// (the preset's or rig file's, overridden by the scenario's): what a Monte
+// Carlo's relative widths are relative to. Throws like ApplyParameter.
+double ParameterValue(const Scenario& scenario, const std::string& stored_name);
 
 // The summary metric (SummaryMetrics) an expectation's metric name means:
 // "overshoot" -> "overshoot_percent". Empty if none.
