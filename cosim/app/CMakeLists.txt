@@ -13,6 +13,7 @@ target_compile_definitions(cosim PRIVATE COSIM_FIRMWARE_DIR="${CMAKE_BINARY_DIR}
 # files and, if it was built, the paper's firmware.
 install(TARGETS cosim RUNTIME DESTINATION bin)
 install(PROGRAMS "${PROJECT_SOURCE_DIR}/tools/plot/plot_run.py" "${PROJECT_SOURCE_DIR}/tools/plot/animate_run.py"
+                 "${PROJECT_SOURCE_DIR}/tools/plot/mc_histograms.py"
         DESTINATION share/pendulum-cosim)
 install(DIRECTORY "${PROJECT_SOURCE_DIR}/scenarios/rigs/" DESTINATION share/pendulum-cosim/rigs
         FILES_MATCHING PATTERN "*.yaml")

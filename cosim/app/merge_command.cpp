@@ -18,6 +18,7 @@
 #include "cosim/scenario_loader.h"
 #include "cosim/shard_file.h"
 #include "load_defaults.h"
+#include "mc_histograms.h"
 #include "plot_invoker.h"
 #include "sweep_runner.h"
 #include "verdict_printer.h"
@@ -174,7 +175,9 @@ int Merge(const MergeOptions& options) {
     return kExitInvalidInput;
   }
   std::printf("\njunit           %s\njson            %s\n", junit.string().c_str(), json.string().c_str());
-  if (options.plot || scenario.recording.plot) {
+  if ((options.plot || scenario.recording.plot) && scenario.monte_carlo) {
+    DrawMonteCarloHistograms(json, out_dir / stem);
+  } else if (options.plot || scenario.recording.plot) {
     PlotRequest request;
     request.png = out_dir / (stem + ".png");
     request.title = scenario.name;

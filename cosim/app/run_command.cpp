@@ -24,6 +24,7 @@
 #include "cosim/sweep.h"
 #include "cosim/units.h"
 #include "load_defaults.h"
+#include "mc_histograms.h"
 #include "plot_invoker.h"
 #include "cosim/shard_file.h"
 #include "shard_option.h"
@@ -264,7 +265,12 @@ int RunScenario(const RunOptions& options) {
   std::printf("%sjunit           %s\njson            %s\n", single ? "" : "\n", junit.string().c_str(),
               json.string().c_str());
 
-  if ((options.plot || scenario.recording.plot) && StopSignal() == 0) {
+  // A Monte Carlo's figure is a histogram per metric, not its runs overlaid.
+  const bool histograms = scenario.monte_carlo.has_value() && options.mc_run == 0;
+  if (histograms && (options.plot || scenario.recording.plot) && StopSignal() == 0) {
+    DrawMonteCarloHistograms(json, out_dir / stem);
+  }
+  if (!histograms && (options.plot || scenario.recording.plot) && StopSignal() == 0) {
     PlotRequest request;
     request.png = out_dir / (stem + ".png");
     request.title = scenario.name;

@@ -15,11 +15,11 @@ fail() { echo "FAIL: $*"; exit 1; }
 rm -rf "$work" && mkdir -p "$work/whole" "$work/sharded" || exit 1
 
 # Each in its own directory with the same --out, so the paths in the reports agree.
-(cd "$work/whole" && "$cosim" run "$scenario" --out out --quiet --jobs 1 > log) 
+(cd "$work/whole" && "$cosim" run "$scenario" --out out --plot --quiet --jobs 1 > log)
 whole_rc=$?
 (cd "$work/sharded" &&
    parallel --halt now,fail=1 "'$cosim'" run "'$scenario'" --out shards/{} --shard {}/4 --quiet --jobs 1 ::: 1 2 3 4 > log &&
-   "$cosim" merge shards/1 shards/2 shards/3 shards/4 --out out > merge.log)
+   "$cosim" merge shards/1 shards/2 shards/3 shards/4 --out out --plot > merge.log)
 merged_rc=$?
 [ "$whole_rc" = "$merged_rc" ] || fail "exit codes differ: whole $whole_rc, merged $merged_rc"
 [ "$whole_rc" -le 1 ] || fail "whole run exited $whole_rc"
@@ -32,6 +32,16 @@ for f in "$work/whole/out/$stem"-mc*.csv; do
   csvs=$((csvs + 1))
 done
 [ "$csvs" -ge 8 ] || fail "expected at least 8 runs' CSVs, got $csvs"
+# The histograms (with python3-matplotlib): the same PNGs from the same JSON.
+pngs=0
+for f in "$work/whole/out/$stem".hist-*.png; do
+  [ -e "$f" ] || break
+  cmp "$f" "$work/sharded/out/$(basename "$f")" || fail "$(basename "$f") differs"
+  pngs=$((pngs + 1))
+done
+if python3 -c "import matplotlib" 2>/dev/null; then
+  [ "$pngs" -ge 3 ] || fail "expected a histogram per metric, got $pngs PNGs"
+fi
 grep -q '"monte_carlo"' "$work/whole/out/$stem.json" || fail "no monte_carlo section in the JSON"
 
 # The worst run of the first check that names one, alone.
@@ -64,4 +74,4 @@ rc=$?
 (cd "$work/sharded" && "$cosim" merge shards/1 shards/1 shards/2 shards/3 shards/4 --out bad > /dev/null 2> err)
 rc=$?
 [ "$rc" = 2 ] && grep -q "each shard once" "$work/sharded/err" || fail "a doubled shard: exit $rc, $(cat "$work/sharded/err")"
-echo "PASS: $csvs runs, merged from 4 shards = whole; run $worst alone = run $worst"
+echo "PASS: $csvs runs, $pngs histograms, merged from 4 shards = whole; run $worst alone = run $worst"

@@ -13,6 +13,7 @@
 #include "cosim/run_report.h"
 #include "cosim/scenario_loader.h"
 #include "cosim/shard_file.h"
+#include "cosim/sweep.h"
 
 namespace cosim {
 namespace {
@@ -221,27 +222,27 @@ void ExpectError(const std::string& section, const std::string& where, const std
 
 TEST(MonteCarloTest, BadInputNamesItsPlace) {
   // kModelHead has 8 lines: the section starts on line 9.
-  ExpectError("monte_carlo: {runs: 0}\n", "mc.yaml:9:20:", "got 0");
+  ExpectError("monte_carlo: {runs: 0}\n", "mc.yaml:9:21:", "got 0");
   ExpectError("monte_carlo:\n  runs: 5\n  parameters:\n    - {parameter: plant.colour, normal: {sigma: 1 %}}\n",
-              "mc.yaml:12:20:", "plant.colour");
+              "mc.yaml:12:19:", "plant.colour");
   ExpectError("monte_carlo:\n  runs: 5\n  parameters:\n    - {parameter: plant.cart_mass, normal: {sigma: -1 %}}\n",
-              "mc.yaml:12:58:", "-1 %");
+              "mc.yaml:12:52:", "-1 %");
   ExpectError("monte_carlo:\n  runs: 5\n  parameters:\n    - {parameter: plant.cart_mass}\n", "mc.yaml:12:7:",
               "exactly one distribution");
   ExpectError("monte_carlo:\n  runs: 5\n  parameters:\n    - {parameter: plant.cart_mass, uniform: [2 kg, 1 kg]}\n",
-              "mc.yaml:12:51:", "low <= high");
+              "mc.yaml:12:45:", "low <= high");
   ExpectError("monte_carlo:\n  runs: 5\n  parameters:\n    - {parameter: plant.cart_mass, uniform: [1 s, 2 kg]}\n",
-              "mc.yaml:12:52:", "1 s");
+              "mc.yaml:12:46:", "1 s");
   ExpectError("monte_carlo:\n  runs: 5\n  expect:\n    - {outcome: completed, rate_at_least: 101 %}\n",
-              "mc.yaml:12:45:", "101 %");
+              "mc.yaml:12:43:", "101 %");
   ExpectError("monte_carlo:\n  runs: 5\n  expect:\n    - {outcome: completed, rate_at_least: 90 %, confidence: 100 %}\n",
-              "mc.yaml:12:63:", "100 %");
+              "mc.yaml:12:61:", "100 %");
   ExpectError("monte_carlo:\n  runs: 5\n  expect:\n    - {metric: peak_angle, quantile: 0.9}\n", "mc.yaml:12:7:",
               "comparison");
   ExpectError("monte_carlo:\n  runs: 5\n  expect:\n    - {metric: peak_angle, quantile: 0.9, below: 3 m}\n",
-              "mc.yaml:12:51:", "3 m");
+              "mc.yaml:12:50:", "3 m");
   ExpectError("monte_carlo:\n  runs: 5\n  parameters:\n    - {parameter: \"steps[3].disturb.force\", choice: [1 N]}\n",
-              "mc.yaml:12:20:", "steps[3].disturb.force");
+              "mc.yaml:12:19:", "steps[3].disturb.force");
   ExpectError("sweep: {parameter: model.setpoint, values: [1 cm, 2 cm]}\nmonte_carlo: {runs: 2}\n", "mc.yaml:10:1:",
               "got both");
 }

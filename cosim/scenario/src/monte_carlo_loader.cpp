@@ -44,7 +44,16 @@ std::pair<double, bool> ReadWidth(const YamlContext& ctx, const YAML::Node& node
   return {v, false};
 }
 
+// A dimensionless parameter (a probability) may also be written as a percentage.
 double ReadValue(const YamlContext& ctx, const YAML::Node& node, const std::string& field, const ResolvedParameter& r) {
+  if (r.dimension == Dimension::kDimensionless && !r.integer && IsPercent(node)) {
+    const double v = ReadQuantity(ctx, node, field, Dimension::kPercent) / 100.0;
+    if (!InRange(v, r.min, r.max, r.min_exclusive)) {
+      ctx.Fail(node, "expected a value " + DescribeRange(r.min, r.max, r.min_exclusive, r.dimension) + " for " +
+                         Backticked(field) + ", got " + node.Scalar());
+    }
+    return v * r.store_scale;
+  }
   return ReadParameterValue(ctx, node, field, r.dimension, r.min, r.max, r.min_exclusive, r.integer, r.store_scale);
 }
 
