@@ -19,7 +19,7 @@ mkdir -p "$out"
 out=$(realpath "$out")
 shard_dirs=()
 for ((k = 1; k <= shards; k++)); do shard_dirs+=("$out/shards/$k"); done
-run_cmd="$cosim run '$scenario' --out '$out/shards/\${SLURM_ARRAY_TASK_ID}' --shard \${SLURM_ARRAY_TASK_ID}/$shards --quiet --jobs \${SLURM_CPUS_PER_TASK:-1}"
+run_cmd="$cosim run '$scenario' --out \"$out/shards/\${SLURM_ARRAY_TASK_ID}\" --shard \${SLURM_ARRAY_TASK_ID}/$shards --quiet --jobs \${SLURM_CPUS_PER_TASK:-1}"
 # Run from OUT: the shards and the merge name the scenario by the same path.
 array=(sbatch --parsable --job-name=cosim-shards --array=1-"$shards" --cpus-per-task="${COSIM_CPUS:-1}"
        --chdir="$out" --output="$out/slurm-%A_%a.log" --wrap="$run_cmd")

@@ -361,7 +361,7 @@ void AddRunCommand(CLI::App& app, CommandResult& result) {
       ->check(PositiveAtMost(120.0, "120"));
   run->add_option("--jobs", options->jobs, "parallel runs of a sweep (default: one per core)");
   run->add_option("--mc-run", options->mc_run, "run only this Monte Carlo run (1-based), e.g. a worst run")
-      ->check(CLI::Range(1u, 1000000u));
+      ->check(CLI::Range(1u, 100000u));
   AddShardOption(run, options->shard);
   AddDebugOptions(run, options->debug);
   run->callback([options, &result] { result.exit_code = RunScenario(*options); });

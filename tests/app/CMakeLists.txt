@@ -440,3 +440,8 @@ add_test(NAME cli.monte_carlo_shards_merge_equal_whole
          COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/check_mc_shards.sh $<TARGET_FILE:cosim>
                  ${_scenarios}/examples/monte_carlo.yaml ${_out}/mc_shards)
 set_tests_properties(cli.monte_carlo_shards_merge_equal_whole PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)
+# The README's Slurm recipe, with a stand-in sbatch that runs the array here.
+add_test(NAME cli.slurm_array_merge_equals_whole
+         COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/check_slurm_array.sh $<TARGET_FILE:cosim>
+                 ${_scenarios}/examples/monte_carlo.yaml ${PROJECT_SOURCE_DIR}/scripts/slurm_array.sh ${_out}/mc_slurm)
+set_tests_properties(cli.slurm_array_merge_equals_whole PROPERTIES TIMEOUT 300)

@@ -152,7 +152,7 @@ TEST_F(LoaderTest, UnknownTopLevelKey) {
   EXPECT_EQ(ErrorOf("name: t\nduraton: 1 s\n"),
             "s.yaml:2:1: expected one of the keys name, description, controller, firmware, model, wiring, plant, "
             "sensors, initial, eeprom, duration, quantum, seed, wall_clock_limit, hang_timeout, recording, steps, "
-            "expect, sweep in the scenario, got `duraton`");
+            "expect, sweep, monte_carlo in the scenario, got `duraton`");
 }
 
 TEST_F(LoaderTest, DuplicateKey) {

@@ -186,6 +186,18 @@ TEST(MonteCarloTest, RunNAloneIsRunNOfTheWholeAndIndependentOfTheCount) {
   EXPECT_THROW(PlanMonteCarloRun(s, 0), std::invalid_argument);
 }
 
+// A relative width too wide for its nominal value draws impossible values:
+// planning stops with the parameter named (exit 2), nothing is clipped.
+TEST(MonteCarloTest, DrawOutsideTheRangeIsAnError) {
+  const Scenario s = Load("monte_carlo:\n  runs: 40\n  parameters:\n    - {parameter: plant.cart_mass, uniform: {plus_minus: 150 %}}\n");
+  try {
+    ExpandMonteCarlo(s);
+    FAIL() << "no error";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("plant.cart_mass: drew -"), std::string::npos) << e.what();
+  }
+}
+
 TEST(MonteCarloTest, ChecksNameTheWorstRuns) {
   MonteCarlo mc;
   mc.runs = 4;

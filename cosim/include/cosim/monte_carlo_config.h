@@ -28,7 +28,7 @@ struct MonteCarloParameter {
   bool half_width_relative = false;
   std::vector<double> choices;
   // The parameter's allowed range (stored unit): a normal draw outside it is drawn again.
-  double min = 0.0, max = 0.0;
+  double min = -1e308, max = 1e308;  // set by the loader; unbounded by default
   bool min_exclusive = false;
   bool integer = false;
   int source_line = 0;

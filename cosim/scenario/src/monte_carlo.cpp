@@ -77,6 +77,14 @@ double DrawParameter(const MonteCarloParameter& p, double nominal, plant::Rng& r
     }
   }
   if (p.integer) v = std::round(v);
+  // A uniform or choice draw is what was asked for: outside the range it is
+  // an error, not silently moved (the loader checks absolute bounds; a
+  // relative width only meets its nominal value here).
+  if (!InRange(v, p.min, p.max, p.min_exclusive)) {
+    throw std::invalid_argument("monte_carlo: " + p.yaml_name + ": drew " + Number(v) + ", outside its range " +
+                                "[" + Number(p.min) + ", " + Number(p.max) + "] (a width too large for its nominal value " +
+                                Number(nominal) + "?)");
+  }
   return v;
 }
 

@@ -12,7 +12,8 @@ namespace cosim::detail {
 namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
-constexpr std::uint64_t kMaxRuns = 1'000'000;
+// Every run is planned (a Scenario each) before any runs: a bound on memory.
+constexpr std::uint64_t kMaxRuns = 100'000;
 
 std::string Backticked(std::string_view s) { return "`" + std::string(s) + "`"; }
 
