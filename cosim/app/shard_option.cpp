@@ -51,7 +51,7 @@ std::vector<std::size_t> TakeShard(const ShardSpec& shard, std::vector<PlannedRu
     return indices;
   }
   if (plans.size() == 1 && plans.front().label.empty()) {
-    throw std::invalid_argument("--shard splits a sweep's or a Monte Carlo's runs; the scenario has one run");
+    throw std::invalid_argument("--shard splits a sweep's or a Monte Carlo's runs, got a scenario with one run");
   }
   std::vector<PlannedRun> kept;
   for (std::size_t i = 0; i < plans.size(); ++i) {

@@ -30,6 +30,11 @@ std::vector<PlannedRun> PlanRuns(const Scenario& scenario, const std::string& fi
   if (scenario.monte_carlo) {
     std::vector<MonteCarloPoint> points;
     if (mc_only_run != 0) {
+      if (mc_only_run > scenario.monte_carlo->runs) {
+        throw std::invalid_argument(scenario.source_file.string() + ": expected a run number in 1.." +
+                                    std::to_string(scenario.monte_carlo->runs) + " for --mc-run, got " +
+                                    std::to_string(mc_only_run));
+      }
       points.push_back(PlanMonteCarloRun(scenario, mc_only_run));
     } else {
       points = ExpandMonteCarlo(scenario);
@@ -43,7 +48,7 @@ std::vector<PlannedRun> PlanRuns(const Scenario& scenario, const std::string& fi
     }
     return plans;
   }
-  if (mc_only_run != 0) throw std::invalid_argument("--mc-run: the scenario has no monte_carlo section");
+  if (mc_only_run != 0) throw std::invalid_argument(scenario.source_file.string() + ": expected a `monte_carlo` section for --mc-run, got none");
   for (SweepPoint& p : ExpandSweep(scenario)) {
     std::string stem = p.label.empty() ? file_stem : file_stem + "-" + p.label;
     plans.push_back(PlannedRun{std::move(p.scenario), std::move(p.label), std::move(stem)});

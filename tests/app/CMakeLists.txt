@@ -445,3 +445,16 @@ add_test(NAME cli.slurm_array_merge_equals_whole
          COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/check_slurm_array.sh $<TARGET_FILE:cosim>
                  ${_scenarios}/examples/monte_carlo.yaml ${PROJECT_SOURCE_DIR}/scripts/slurm_array.sh ${_out}/mc_slurm)
 set_tests_properties(cli.slurm_array_merge_equals_whole PROPERTIES TIMEOUT 300)
+# --mc-run and --shard on what they cannot apply to: exit 2, one line naming the value.
+add_test(NAME cli.mc_run_out_of_range_exits_2
+         COMMAND ${CMAKE_COMMAND} -DCOSIM=$<TARGET_FILE:cosim> -DSCENARIO=${_scenarios}/examples/monte_carlo.yaml
+                 -DOUT=${_out}/mc_run_range -DEXPECT_RC=2 "-DARGS=--mc-run\\;13"
+                 "-DEXPECT_OUTPUT=monte_carlo.yaml: expected a run number in 1..12 for --mc-run, got 13" -P ${_check})
+add_test(NAME cli.mc_run_without_monte_carlo_exits_2
+         COMMAND ${CMAKE_COMMAND} -DCOSIM=$<TARGET_FILE:cosim> -DSCENARIO=${_scenarios}/examples/sweep.yaml
+                 -DOUT=${_out}/mc_run_sweep -DEXPECT_RC=2 "-DARGS=--mc-run\\;2"
+                 "-DEXPECT_OUTPUT=sweep.yaml: expected a `monte_carlo` section for --mc-run, got none" -P ${_check})
+add_test(NAME cli.bad_shard_exits_2
+         COMMAND ${CMAKE_COMMAND} -DCOSIM=$<TARGET_FILE:cosim> -DSCENARIO=${_scenarios}/examples/monte_carlo.yaml
+                 -DOUT=${_out}/bad_shard -DEXPECT_RC=2 "-DARGS=--shard\\;5/4"
+                 "-DEXPECT_OUTPUT=--shard: expected K/N with 1 <= K <= N, got `5/4`" -P ${_check})
