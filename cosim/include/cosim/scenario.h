@@ -11,6 +11,7 @@
 #include <variant>
 #include <vector>
 
+#include "cosim/compare_config.h"
 #include "cosim/monte_carlo_config.h"
 
 namespace cosim {
@@ -276,6 +277,7 @@ struct Scenario {
   std::map<std::string, std::filesystem::path> override_files;
   InitialState initial;
   EepromConfig eeprom;
+  CompareConfig compare;  // `compare:`: tolerances against a baseline run
 
   double duration_s = 10.0;
   std::uint32_t quantum_cycles = 160;
