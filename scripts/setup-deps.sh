@@ -12,6 +12,7 @@ packages=(
   libyaml-cpp-dev libcli11-dev libfmt-dev
   python3 python3-matplotlib ffmpeg gdb-avr
   chromium chromium-driver   # the live view's browser test (tests/live)
+  parallel  # the sharded Monte Carlo test (tests/app: GNU parallel over 4 shards)
 )
 
 missing=()

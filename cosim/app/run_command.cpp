@@ -13,6 +13,7 @@
 #include <optional>
 #include <string>
 
+#include "across_runs.h"
 #include "animation_invoker.h"
 #include "baseline_compare.h"
 #include "command.h"
@@ -27,7 +28,10 @@
 #include "cosim/sweep.h"
 #include "cosim/units.h"
 #include "load_defaults.h"
+#include "mc_histograms.h"
 #include "plot_invoker.h"
+#include "cosim/shard_file.h"
+#include "shard_option.h"
 #include "stale_outputs.h"
 #include "stop_signals.h"
 #include "sweep_runner.h"
@@ -60,6 +64,8 @@ struct RunOptions {
   bool live_paused = false;  // --live-paused: wait for a page's resume
   std::string live_endpoint;
   std::string push_replay;  // an earlier live run's <stem>.pushes.log
+  std::uint32_t mc_run = 0;  // --mc-run N: only that Monte Carlo run
+  ShardSpec shard;           // --shard K/N (shard_option.h)
 };
 
 constexpr const char* kDefaultLivePort = "8765";
@@ -154,13 +160,17 @@ int RunScenario(const RunOptions& options) {
                  options.scenario.c_str());
     return kExitInvalidInput;
   }
-  if (scenario.sweep && (options.compared || !options.baseline_dir.empty())) {
-    std::fprintf(stderr, "cosim: --baseline and --baseline-firmware compare one run, not a sweep (%s)\n", options.scenario.c_str());
+  if ((scenario.sweep || scenario.monte_carlo) && (options.compared || !options.baseline_dir.empty())) {
+    std::fprintf(stderr, "cosim: --baseline and --baseline-firmware compare one run, not a sweep or Monte Carlo (%s)\n", options.scenario.c_str());
     return kExitInvalidInput;
   }
   std::vector<PlannedRun> plans;
+  std::size_t total_runs = 0;
+  std::vector<std::size_t> shard_indices;
   try {
-    plans = PlanRuns(scenario, stem);
+    plans = PlanRuns(scenario, stem, options.mc_run);
+    total_runs = plans.size();
+    shard_indices = TakeShard(options.shard, plans);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "cosim: %s\n", e.what());
     return kExitInvalidInput;
@@ -179,7 +189,7 @@ int RunScenario(const RunOptions& options) {
   if ((options.live || !options.push_replay.empty()) &&
       (!single || scenario.controller == Scenario::Controller::kModel)) {
     std::fprintf(stderr, "cosim: --live and --push-replay run one firmware scenario, not %s\n",
-                 single ? "the model controller" : ("a sweep of " + std::to_string(plans.size())).c_str());
+                 single ? "the model controller" : (std::to_string(plans.size()) + " runs of a sweep or Monte Carlo").c_str());
     return kExitInvalidInput;
   }
   if (options.live_paused && !options.live) {
@@ -192,7 +202,7 @@ int RunScenario(const RunOptions& options) {
   }
 
   try {
-    RemoveStaleOutputs(out_dir, stem, scenario.sweep.has_value());
+    RemoveStaleOutputs(out_dir, stem, scenario.sweep.has_value() || scenario.monte_carlo.has_value());
   } catch (const std::exception& e) {
     std::fprintf(stderr, "cosim: %s\n", e.what());
     return kExitInvalidInput;
@@ -292,7 +302,6 @@ int RunScenario(const RunOptions& options) {
   RunSet set;
   set.scenario_name = scenario.name;
   set.scenario_file = scenario.source_file;
-  std::vector<std::vector<MetricValue>> metrics_per_run;
   for (std::size_t i = 0; i < outcomes.size(); ++i) {
     const PlannedRun& plan = plans[i];
     const RunResult& result = outcomes[i].result;
@@ -302,16 +311,13 @@ int RunScenario(const RunOptions& options) {
     PrintMetrics(set.runs.back().metrics);
     PrintExpectations(set.runs.back().results);
     PrintUncheckedEndStops(set.runs.back());
-    metrics_per_run.push_back(set.runs.back().metrics);
   }
-  if (scenario.sweep) {
-    set.trends = EvaluateTrends(*scenario.sweep, metrics_per_run);
-    std::vector<std::string> outcome_per_run;
-    for (const RunReport& run : set.runs) outcome_per_run.emplace_back(OutcomeName(run.outcome));
-    for (ExpectationResult& limit : EvaluateLimits(*scenario.sweep, outcome_per_run)) set.trends.push_back(std::move(limit));
-    if (!set.trends.empty()) std::printf("\nsweep           %zu runs\n", plans.size());
-    PrintExpectations(set.trends);
+  if (options.shard.sharded()) {  // the checks across runs and the reports are `cosim merge`'s
+    return WriteShard(options.shard, options.scenario, options.seed, options.duration_s, total_runs, shard_indices,
+                      out_dir / ShardFileName(stem, options.shard.index, options.shard.count), set);
   }
+  AddAcrossRunChecks(scenario, plans, options.scenario, options.mc_run, set);
+  PrintAcrossRunChecks(set);
 
   const std::filesystem::path junit = options.junit_path.empty() ? out_dir / (stem + ".junit.xml") : std::filesystem::path(options.junit_path);
   const std::filesystem::path json = options.json_path.empty() ? out_dir / (stem + ".json") : std::filesystem::path(options.json_path);
@@ -325,7 +331,12 @@ int RunScenario(const RunOptions& options) {
   std::printf("%sjunit           %s\njson            %s\n", single ? "" : "\n", junit.string().c_str(),
               json.string().c_str());
 
-  if ((options.plot || scenario.recording.plot) && StopSignal() == 0) {
+  // A Monte Carlo's figure is a histogram per metric, not its runs overlaid.
+  const bool histograms = scenario.monte_carlo.has_value() && options.mc_run == 0;
+  if (histograms && (options.plot || scenario.recording.plot) && StopSignal() == 0) {
+    DrawMonteCarloHistograms(json, out_dir / stem);
+  }
+  if (!histograms && (options.plot || scenario.recording.plot) && StopSignal() == 0) {
     PlotRequest request;
     request.png = out_dir / (stem + ".png");
     request.title = scenario.name;
@@ -445,6 +456,9 @@ void AddRunCommand(CLI::App& app, CommandResult& result) {
   run->add_option("--animate-fps", options->animation.fps, "frames per second of video (default 25)")
       ->check(PositiveAtMost(120.0, "120"));
   run->add_option("--jobs", options->jobs, "parallel runs of a sweep (default: one per core)");
+  run->add_option("--mc-run", options->mc_run, "run only this Monte Carlo run (1-based), e.g. a worst run")
+      ->check(CLI::Range(1u, 100000u));
+  AddShardOption(run, options->shard);
   AddDebugOptions(run, options->debug);
   run->add_option("--firmware", options->firmware, "run this ELF or HEX instead of the scenario's firmware")
       ->check(Utf8Path());

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "cosim/compare_config.h"
+#include "cosim/monte_carlo_config.h"
 
 namespace cosim {
 
@@ -292,6 +293,7 @@ struct Scenario {
   std::vector<TimedStep> steps;
   std::vector<Expectation> expectations;
   std::optional<Sweep> sweep;
+  std::optional<MonteCarlo> monte_carlo;  // monte_carlo_config.h
 };
 
 }  // namespace cosim
