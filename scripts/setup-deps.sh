@@ -13,6 +13,7 @@ packages=(
   python3 python3-matplotlib ffmpeg gdb-avr
   chromium chromium-driver   # the live view's browser test (tests/live)
   parallel  # the sharded Monte Carlo test (tests/app: GNU parallel over 4 shards)
+  slurmctld slurmd slurm-client  # the Slurm job-array test on a single-node cluster (tests/app)
 )
 
 missing=()

@@ -445,6 +445,12 @@ add_test(NAME cli.slurm_array_merge_equals_whole
          COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/check_slurm_array.sh $<TARGET_FILE:cosim>
                  ${_scenarios}/examples/monte_carlo.yaml ${PROJECT_SOURCE_DIR}/scripts/slurm_array.sh ${_out}/mc_slurm)
 set_tests_properties(cli.slurm_array_merge_equals_whole PROPERTIES TIMEOUT 300)
+# The same recipe on a real single-node Slurm started for the test (skipped
+# when Slurm is absent, not root, or the cluster is not up within a minute).
+add_test(NAME cli.slurm_single_node_merge_equals_whole
+         COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/check_slurm_single_node.sh $<TARGET_FILE:cosim>
+                 ${_scenarios}/examples/monte_carlo.yaml ${PROJECT_SOURCE_DIR}/scripts/slurm_array.sh ${_out}/mc_slurm_node)
+set_tests_properties(cli.slurm_single_node_merge_equals_whole PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 400)
 # --mc-run and --shard on what they cannot apply to: exit 2, one line naming the value.
 add_test(NAME cli.mc_run_out_of_range_exits_2
          COMMAND ${CMAKE_COMMAND} -DCOSIM=$<TARGET_FILE:cosim> -DSCENARIO=${_scenarios}/examples/monte_carlo.yaml
