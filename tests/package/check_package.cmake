@@ -43,11 +43,32 @@ if(NOT EXISTS "${tree}/firmware/lqr_cart.elf")
 endif()
 
 # The label selects the registered scenario; the test runs the installed cosim.
+# The labels select the registered scenarios: the single run, its
+# comparison against the release build, the Monte Carlo.
 run("ctest -N" ${env} ctest --test-dir "${tree}" -N -L balance)
-if(NOT run_output MATCHES "cosim\\.lqr_cart_balances" OR NOT run_output MATCHES "Total Tests: 1")
-  message(FATAL_ERROR "cosim_add_scenario_tests did not register cosim.lqr_cart_balances with the label balance")
+if(NOT run_output MATCHES "cosim\\.lqr_cart_balances\n" OR NOT run_output MATCHES "Total Tests: 3")
+  message(FATAL_ERROR "cosim_add_scenario_tests did not register 3 tests with the label balance")
 endif()
+foreach(label_test "baseline:cosim\\.lqr_cart_balances\\.vs_baseline" "monte_carlo:cosim\\.lqr_cart_rigs_vary")
+  string(REPLACE ":" ";" pair "${label_test}")
+  list(GET pair 0 label)
+  list(GET pair 1 test)
+  run("ctest -N -L ${label}" ${env} ctest --test-dir "${tree}" -N -L "^${label}$")
+  if(NOT run_output MATCHES "${test}" OR NOT run_output MATCHES "Total Tests: 1")
+    message(FATAL_ERROR "cosim_add_scenario_tests: the label ${label} does not select ${test} alone")
+  endif()
+endforeach()
 run("ctest" ${env} ctest --test-dir "${tree}" --output-on-failure -j 2)
+
+# The comparison with the release build: the same source, no difference.
+set(compared "${tree}/cosim/lqr_cart_balances.vs_baseline/lqr_cart_balances.compare.junit.xml")
+if(NOT EXISTS "${compared}")
+  message(FATAL_ERROR "no JUnit report of the baseline comparison at ${compared}")
+endif()
+file(READ "${compared}" xml)
+if(NOT xml MATCHES "compare" OR NOT xml MATCHES "failures=\"0\"")
+  message(FATAL_ERROR "${compared}: expected the comparison's testcases, none failed:\n${xml}")
+endif()
 
 set(junit "${tree}/cosim/lqr_cart_balances/lqr_cart_balances.junit.xml")
 if(NOT EXISTS "${junit}")

@@ -11,5 +11,11 @@ enable_testing()
 add_avr_firmware(lqr_cart SOURCES firmware/lqr_cart/lqr_cart.c NO_ARDUINO_CORE
                  OUTPUT_DIR "${CMAKE_BINARY_DIR}/firmware")
 
+# The last release of the sketch, here the same source built again: each
+# single-run scenario is also compared against it (cosim.<stem>.vs_baseline).
+add_avr_firmware(lqr_cart_release SOURCES firmware/lqr_cart/lqr_cart.c NO_ARDUINO_CORE
+                 OUTPUT_DIR "${CMAKE_BINARY_DIR}/firmware")
+
 cosim_add_scenario_tests(scenarios LABELS balance lqr_cart TIMEOUT 120
-                         FIRMWARE_DIR "${CMAKE_BINARY_DIR}/firmware")
+                         FIRMWARE_DIR "${CMAKE_BINARY_DIR}/firmware"
+                         BASELINE_FIRMWARE "${CMAKE_BINARY_DIR}/firmware/lqr_cart_release.elf")
