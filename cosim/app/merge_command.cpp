@@ -133,6 +133,7 @@ int Merge(const MergeOptions& options) {
           }
           report.csv_path = to;
         }
+        report.sweep_value = plans[index].sweep_value;  // the plan's, as `cosim run` reports it
         reports[index] = std::move(report);
       }
     }

@@ -146,6 +146,11 @@ int RunScenario(const RunOptions& options) {
     LoadOptions load = DefaultLoadOptions();
     load.firmware_override = options.firmware;
     scenario = LoadScenario(options.scenario, load);
+    if (options.seed && scenario.sweep && scenario.sweep->kind == SweepKind::kSeed) {
+      // The sweep gives every run its seed: one from the command line would be lost.
+      throw InputError("--seed: expected none for " + options.scenario + ", whose sweep varies the seed, got " +
+                       std::to_string(*options.seed));
+    }
     if (options.seed) scenario.seed = *options.seed;
     if (options.duration_s) scenario.duration_s = *options.duration_s;
   } catch (const std::exception& e) {
@@ -308,6 +313,7 @@ int RunScenario(const RunOptions& options) {
     if (!single) std::printf("%srun             %s\n", i == 0 ? "" : "\n", plan.label.c_str());
     PrintSummary(plan.scenario, result);
     set.runs.push_back(MakeRunReport(plan.scenario, result, plan.label));
+    set.runs.back().sweep_value = plan.sweep_value;
     PrintMetrics(set.runs.back().metrics);
     PrintExpectations(set.runs.back().results);
     PrintUncheckedEndStops(set.runs.back());

@@ -51,7 +51,7 @@ std::vector<PlannedRun> PlanRuns(const Scenario& scenario, const std::string& fi
   if (mc_only_run != 0) throw std::invalid_argument(scenario.source_file.string() + ": expected a `monte_carlo` section for --mc-run, got none");
   for (SweepPoint& p : ExpandSweep(scenario)) {
     std::string stem = p.label.empty() ? file_stem : file_stem + "-" + p.label;
-    plans.push_back(PlannedRun{std::move(p.scenario), std::move(p.label), std::move(stem)});
+    plans.push_back(PlannedRun{std::move(p.scenario), std::move(p.label), std::move(stem), std::move(p.value_text)});
   }
   return plans;
 }

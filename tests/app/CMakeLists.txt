@@ -458,3 +458,48 @@ add_test(NAME cli.bad_shard_exits_2
          COMMAND ${CMAKE_COMMAND} -DCOSIM=$<TARGET_FILE:cosim> -DSCENARIO=${_scenarios}/examples/monte_carlo.yaml
                  -DOUT=${_out}/bad_shard -DEXPECT_RC=2 "-DARGS=--shard\\;5/4"
                  "-DEXPECT_OUTPUT=--shard: expected K/N with 1 <= K <= N, got `5/4`" -P ${_check})
+
+# Sweeps over what is not a number: firmware files, seeds, serial text.
+set(_sweep_runs "${CMAKE_CURRENT_SOURCE_DIR}/check_sweep_runs.cmake")
+if(TARGET pendulum_firmware_kp27)
+  # Two builds that differ in the angle kp give different runs; a build of the
+  # same program (the kp written out) gives the default build's run exactly.
+  add_test(NAME cli.sweep_firmware_builds
+           COMMAND ${CMAKE_COMMAND} -DCOSIM=$<TARGET_FILE:cosim> -DSCENARIO=${_data}/firmware_build_sweep.yaml
+                   -DOUT=${_out}/sweep_firmware_builds "-DARGS=--jobs\\;2" -DSAME_METRICS=0,1 -DDIFFERENT_METRICS=0,2
+                   "-DEXPECT_IN_JSON=\"label\": \"3-firmware=pendulum_firmware_kp27\"" -P ${_sweep_runs})
+  set_tests_properties(cli.sweep_firmware_builds PROPERTIES TIMEOUT 600)
+endif()
+# The sonar's and encoder's noise differ per seed; the same seed again is the same CSV.
+add_test(NAME cli.sweep_seeds
+         COMMAND ${CMAKE_COMMAND} -DCOSIM=$<TARGET_FILE:cosim> -DSCENARIO=${_data}/seed_sweep.yaml
+                 -DOUT=${_out}/sweep_seeds "-DARGS=--jobs\\;2" -DDIFFERENT_METRICS=0,1 -DSAME_CSV=0,2
+                 "-DEXPECT_IN_JSON=\"sweep_value\": \"2\"" -P ${_sweep_runs})
+set_tests_properties(cli.sweep_seeds PROPERTIES TIMEOUT 600)
+# The example's position kd, sent over serial: each value a different run.
+add_test(NAME cli.sweep_serial_gain
+         COMMAND ${CMAKE_COMMAND} -DCOSIM=$<TARGET_FILE:cosim> -DSCENARIO=${_scenarios}/examples/serial_gain_sweep.yaml
+                 -DOUT=${_out}/sweep_serial_gain "-DARGS=--jobs\\;2" "-DDIFFERENT_METRICS=0,1\\;1,2"
+                 "-DEXPECT_IN_JSON=\"sweep_value\": \"0.1\"" -P ${_sweep_runs})
+set_tests_properties(cli.sweep_serial_gain PROPERTIES TIMEOUT 600)
+# A seed sweep sharded and merged reports what it reports whole.
+add_test(NAME cli.sweep_seeds_shards_merge_equal_whole
+         COMMAND ${CMAKE_COMMAND} -DCOSIM=$<TARGET_FILE:cosim> -DSCENARIO=${_data}/model_seed_sweep.yaml
+                 -DOUT=${_out}/sweep_seed_shards "-DEXPECT_IN_JSON=\"sweep_value\": \"8\""
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/check_sweep_shards.cmake)
+# Misuse: exit 2, one line naming the file and what is wrong.
+add_test(NAME cli.sweep_unswept_placeholder_exits_2
+         COMMAND ${CMAKE_COMMAND} -DCOSIM=$<TARGET_FILE:cosim> -DSCENARIO=${_data}/unswept_placeholder.yaml
+                 -DOUT=${_out}/unswept_placeholder -DEXPECT_RC=2
+                 "-DEXPECT_OUTPUT=unswept_placeholder.yaml:7:31: expected no `\${value}` in `steps[0].serial_write`"
+                 -DEXPECT_NO_FILE=${_out}/unswept_placeholder/unswept_placeholder.json -P ${_check})
+add_test(NAME cli.sweep_missing_firmware_exits_2
+         COMMAND ${CMAKE_COMMAND} -DCOSIM=$<TARGET_FILE:cosim> -DSCENARIO=${_data}/missing_swept_firmware.yaml
+                 -DOUT=${_out}/missing_swept_firmware -DEXPECT_RC=2
+                 "-DEXPECT_OUTPUT=expected an existing firmware file (ELF or HEX) relative to the scenario for `sweep.values[1]`, got `no_such_build.elf` (no file ${_data}/no_such_build.elf)"
+                 -DEXPECT_NO_FILE=${_out}/missing_swept_firmware/missing_swept_firmware.json -P ${_check})
+add_test(NAME cli.sweep_seeds_refuse_seed_option
+         COMMAND ${CMAKE_COMMAND} -DCOSIM=$<TARGET_FILE:cosim> -DSCENARIO=${_data}/model_seed_sweep.yaml
+                 -DOUT=${_out}/seed_option -DEXPECT_RC=2 "-DARGS=--seed\\;3"
+                 "-DEXPECT_OUTPUT=--seed: expected none for ${_data}/model_seed_sweep.yaml, whose sweep varies the seed, got 3"
+                 -P ${_check})

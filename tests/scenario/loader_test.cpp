@@ -127,7 +127,8 @@ sweep: {parameter: model.setpoint, values: [10 cm, 20 cm, 25 cm, 30 cm]}
   EXPECT_DOUBLE_EQ(s.model.position_units_per_m, 1.0);
   ASSERT_TRUE(s.sweep);
   EXPECT_EQ(s.sweep->parameter, "model.setpoint_m");
-  EXPECT_DOUBLE_EQ(s.sweep->values[3], 0.3);
+  EXPECT_DOUBLE_EQ(*s.sweep->values[3].number, 0.3);
+  EXPECT_EQ(s.sweep->values[3].text, "30 cm");
 }
 
 // --- one test per class of bad input, exact messages ---------------------
@@ -391,7 +392,7 @@ sweep:
 )");
   ASSERT_TRUE(s.sweep);
   EXPECT_EQ(s.sweep->parameter, "plant.cart_pendulum.pole_mass_kg");
-  EXPECT_DOUBLE_EQ(s.sweep->values[0], 0.03);
+  EXPECT_DOUBLE_EQ(*s.sweep->values[0].number, 0.03);
   ASSERT_EQ(s.sweep->trends.size(), 2u);
   EXPECT_EQ(s.sweep->trends[0].name, "max_cart_travel increases with the swept value");
   EXPECT_TRUE(s.sweep->trends[0].increasing);
@@ -403,7 +404,7 @@ sweep:
 TEST_F(LoaderTest, BadSweeps) {
   const std::string head = "name: m\ncontroller: model\nduration: 5 s\nmodel: {gains: {kp_angle: 1}}\n";
   EXPECT_EQ(ErrorOf(head + "sweep: {parameter: plant.colour, values: [1, 2]}\n"),
-            "s.yaml:5:20: expected a parameter name (" + KnownSweepParameterNames() +
+            "s.yaml:5:20: expected a parameter name (" + KnownSweepParameterNames() + ", " + std::string(kSweptTextNames) +
                 ") for `sweep.parameter`, got `plant.colour`");
   EXPECT_EQ(ErrorOf(head + "sweep: {parameter: model.setpoint, values: [10 cm]}\n"),
             "s.yaml:5:44: expected at least 2 values for `sweep.values`, got 1");

@@ -38,7 +38,7 @@ TEST(StepParameter, EachRunGetsItsOwnForce) {
   Scenario s;
   s.steps.push_back({TimedStep::Anchor::kAt, 1.0, HoldStep{}});
   s.steps.push_back({TimedStep::Anchor::kAt, 2.0, DisturbStep{1.0, 0.1, ForcePoint::kPendulumTip}});
-  s.sweep = Sweep{"steps[1].disturb.force_n", {0.05, 0.07}, {}, {}};
+  s.sweep = Sweep{"steps[1].disturb.force_n", SweepKind::kNumber, {{"50 mN", 0.05}, {"70 mN", 0.07}}, {}, {}};
   const auto points = ExpandSweep(s);
   ASSERT_EQ(points.size(), 2u);
   EXPECT_DOUBLE_EQ(std::get<DisturbStep>(points[1].scenario.steps[1].action).force_n, 0.07);
@@ -88,7 +88,7 @@ TEST_F(SweepLimitLoaderTest, BadStepSweeps) {
 }
 
 Sweep PushSweep() {
-  Sweep sweep{"steps[4].disturb.force_n", {0.02, 0.04, 0.06, 0.08}, {}, {}};
+  Sweep sweep{"steps[4].disturb.force_n", SweepKind::kNumber, {{"20 mN", 0.02}, {"40 mN", 0.04}, {"60 mN", 0.06}, {"80 mN", 0.08}}, {}, {}};
   sweep.limits.push_back({"largest push", "completed", 0.03, 0.05, "N", 9});
   return sweep;
 }

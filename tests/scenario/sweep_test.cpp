@@ -7,6 +7,13 @@
 namespace cosim {
 namespace {
 
+// A numeric sweep's values, as the loader gives them (the text is not used).
+std::vector<SweepValue> Numbers(std::initializer_list<double> numbers) {
+  std::vector<SweepValue> values;
+  for (const double n : numbers) values.push_back(SweepValue{std::to_string(n), n});
+  return values;
+}
+
 Scenario ModelScenario() {
   Scenario s;
   s.name = "s";
@@ -22,7 +29,7 @@ TEST(SweepTest, NoSweepIsOneUnlabelledRun) {
 
 TEST(SweepTest, EachValueGoesWhereItsParameterLives) {
   Scenario s = ModelScenario();
-  s.sweep = Sweep{"model.setpoint_m", {0.1, 0.25}, {}};
+  s.sweep = Sweep{"model.setpoint_m", SweepKind::kNumber, Numbers({0.1, 0.25}), {}};
   const auto points = ExpandSweep(s);
   ASSERT_EQ(points.size(), 2u);
   EXPECT_DOUBLE_EQ(points[0].scenario.model.setpoint_m, 0.1);
@@ -46,7 +53,7 @@ TEST(SweepTest, EachValueGoesWhereItsParameterLives) {
 // value listed twice, still give one label each.
 TEST(SweepTest, LabelsAreUniqueAndExact) {
   Scenario s = ModelScenario();
-  s.sweep = Sweep{"model.gains.kp_angle", {204.26, 204.30, 204.26, 0.1, 1e-7, 3e20}, {}};
+  s.sweep = Sweep{"model.gains.kp_angle", SweepKind::kNumber, Numbers({204.26, 204.30, 204.26, 0.1, 1e-7, 3e20}), {}};
   const auto points = ExpandSweep(s);
   ASSERT_EQ(points.size(), 6u);
   EXPECT_EQ(points[0].label, "1-kp_angle=204.26");
@@ -58,14 +65,14 @@ TEST(SweepTest, LabelsAreUniqueAndExact) {
   // Shortest round trip: the text reads back as exactly the value.
   EXPECT_EQ(std::stod(points[1].label.substr(points[1].label.find('=') + 1)), 204.30);
 
-  s.sweep->values.assign(12, 0.5);
+  s.sweep->values.assign(12, SweepValue{"0.5", 0.5});
   const auto twelve = ExpandSweep(s);
   EXPECT_EQ(twelve[0].label, "01-kp_angle=0.5") << "padded: the files list in sweep order";
   EXPECT_EQ(twelve[11].label, "12-kp_angle=0.5");
 }
 
 TEST(SweepTest, TrendsMustBeStrict) {
-  const Sweep sweep{"model.setpoint_m", {0.1, 0.2, 0.3}, {{"grows", "max_cart_travel", true, 7}}};
+  const Sweep sweep{"model.setpoint_m", SweepKind::kNumber, Numbers({0.1, 0.2, 0.3}), {{"grows", "max_cart_travel", true, 7}}};
   auto metrics = [](double a, double b, double c) {
     return std::vector<std::vector<MetricValue>>{{{"max_cart_travel_m", a}}, {{"max_cart_travel_m", b}},
                                                  {{"max_cart_travel_m", c}}};

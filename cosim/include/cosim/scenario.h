@@ -8,6 +8,7 @@
 #include <map>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <variant>
 #include <vector>
 
@@ -67,6 +68,9 @@ struct DisturbStep {
 struct SerialWriteStep {
   std::string text;  // bytes sent to UART0 at its byte rate
 };
+// In a serial_write step's text: where a sweep over `steps[K].serial_write`
+// puts each run's value (the loader refuses it anywhere nothing sweeps).
+inline constexpr std::string_view kSweptValuePlaceholder = "${value}";
 struct WaitSerialStep {
   std::string pattern;  // ECMAScript regex matched against each received line
   double timeout_s = 1.0;
@@ -247,11 +251,29 @@ struct SweepLimit {
   int source_line = 0;
 };
 
+// What a sweep varies: a number where a parameter lives, the text a
+// serial_write step's `${value}` stands for (gains a firmware takes over
+// UART), the run's seed, or its firmware file.
+enum class SweepKind { kNumber, kSerialText, kSeed, kFirmware };
+
+// One value of a sweep. `text` is what the run gets: the serial text
+// verbatim, the seed's decimal digits, the firmware file's resolved path (for
+// a number, the YAML as written). `number` is set for numbers (in the unit the
+// stored name ends with) and for serial text that reads as a plain number:
+// only those can have trends and limits. A seed names a noise sequence, not a
+// magnitude, so it has none.
+struct SweepValue {
+  std::string text;
+  std::optional<double> number;
+};
+
 struct Sweep {
   // The stored name of what varies (scenario_parameters.h's ResolvedParameter::stored),
-  // e.g. "model.setpoint_m", "plant.cart_pendulum.pole_mass_kg", "steps[3].disturb.force_n".
+  // e.g. "model.setpoint_m", "plant.cart_pendulum.pole_mass_kg", "steps[3].disturb.force_n";
+  // "steps[3].serial_write", "seed" or "firmware" for the other kinds.
   std::string parameter;
-  std::vector<double> values;  // in the unit the stored name ends with
+  SweepKind kind = SweepKind::kNumber;
+  std::vector<SweepValue> values;
   std::vector<SweepTrend> trends;
   std::vector<SweepLimit> limits;
 };

@@ -75,6 +75,12 @@ MonteCarloParameter ReadParameter(const YamlContext& ctx, const YAML::Node& node
   p.source_line = node.Mark().line + 1;
   const YAML::Node param = map.Require("parameter", "the dotted name of what to vary, e.g. plant.cart_mass");
   p.yaml_name = ReadString(ctx, param, map.Field("parameter"));
+  if (SweepKindOf(p.yaml_name) != SweepKind::kNumber) {
+    // A Monte Carlo draws numbers; the seed is its own (one per run).
+    ctx.Expected(param, "a numeric parameter for " + Backticked(map.Field("parameter")) +
+                            " (a Monte Carlo gives each run its own seed; firmware files and serial text are "
+                            "`sweep:`'s to vary)");
+  }
   const auto r = ResolveSweepParameter(p.yaml_name);
   if (!r) ctx.Expected(param, "a parameter name (" + KnownSweepParameterNames() + ") for " + Backticked(map.Field("parameter")));
   p.parameter = r->stored;

@@ -225,6 +225,9 @@ std::string JUnitXml(const RunSet& set) {
          "\" failures=\"" + std::to_string(Failures(r.results)) + "\" errors=\"" + std::to_string(fault ? 1 : 0) +
          "\" file=\"" + XmlEscape(r.scenario_file.string()) + "\">\n";
     x += "    <properties>\n" + VersionPropertiesXml();
+    if (!r.sweep_value.empty()) {  // only then, so a numeric sweep's report is as it was
+      x += "      <property name=\"sweep_value\" value=\"" + XmlEscape(r.sweep_value) + "\"/>\n";
+    }
     x += "      <property name=\"end_stop_hits\" value=\"" + std::to_string(r.end_stops.count) + "\"/>\n";
     if (!r.end_stops.first.empty()) {
       char first[32];
@@ -270,6 +273,7 @@ std::string JsonSummary(const RunSet& set) {
     j += i == 0 ? "\n" : ",\n";
     j += "    {\n";
     j += "      \"label\": " + JsonString(r.label) + ",\n";
+    if (!r.sweep_value.empty()) j += "      \"sweep_value\": " + JsonString(r.sweep_value) + ",\n";  // as in the JUnit
     j += "      \"controller\": " + JsonString(r.controller) + ",\n";
     j += "      \"outcome\": " + JsonString(std::string(OutcomeName(r.outcome))) + ",\n";
     j += "      \"outcome_detail\": " + JsonString(r.outcome_detail) + ",\n";

@@ -12,6 +12,7 @@
 #include "cosim/elf_symbols.h"
 #include "cosim/firmware_image.h"
 #include "cosim/mega_pins.h"
+#include "cosim/report_text.h"
 #include "cosim/rig_file.h"
 #include "cosim/utf8.h"
 #include "cosim/scenario_parameters.h"
@@ -64,12 +65,36 @@ std::string ExpandVariables(const YamlContext& ctx, const YAML::Node& node, cons
   return out;
 }
 
+// `written` as `firmware:` takes it: ${NAME} expanded, relative to the scenario.
+std::filesystem::path ResolveFirmwarePath(const YamlContext& ctx, const YAML::Node& node, const std::string& written,
+                                          const std::filesystem::path& source_file, const LoadOptions& options) {
+  std::filesystem::path path = ExpandVariables(ctx, node, written, options);
+  if (path.is_relative()) path = source_file.parent_path() / path;
+  return path.lexically_normal();
+}
+
+// A firmware file the scenario names (`field`: "" for `firmware:`, or e.g.
+// " for `sweep.values[1]`") must be an ATmega2560 ELF or HEX, found where
+// it says; the error names the text written and the file looked for.
+void CheckFirmwareAt(const YamlContext& ctx, const YAML::Node& node, const std::string& field,
+                     const std::string& written, const std::filesystem::path& path) {
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(path, ec)) {
+    ctx.Fail(node, "expected an existing firmware file (ELF or HEX) relative to the scenario" + field + ", got " +
+                       Backticked(written) + " (no file " + path.string() + ")");
+  }
+  try {
+    CheckFirmwareFile(path, "atmega2560");
+  } catch (const std::exception& e) {
+    ctx.Fail(node, "expected an ATmega2560 ELF or Intel HEX file" + field + ", got " + Backticked(written) + " (" +
+                       e.what() + ")");
+  }
+}
+
 std::filesystem::path ReadFirmware(const YamlContext& ctx, const YAML::Node& node,
                                    const std::filesystem::path& source_file, const LoadOptions& options) {
   const std::string written = detail::ReadString(ctx, node, "firmware");
-  std::filesystem::path path = ExpandVariables(ctx, node, written, options);
-  if (path.is_relative()) path = source_file.parent_path() / path;
-  path = path.lexically_normal();
+  const std::filesystem::path path = ResolveFirmwarePath(ctx, node, written, source_file, options);
   if (!options.firmware_override.empty()) {
     // The command line's file: its problems are its own, not the scenario line's.
     const std::filesystem::path given = options.firmware_override.lexically_normal();
@@ -85,18 +110,7 @@ std::filesystem::path ReadFirmware(const YamlContext& ctx, const YAML::Node& nod
     }
     return given;
   }
-  if (!options.check_firmware_file) return path;
-  std::error_code ec;
-  if (!std::filesystem::is_regular_file(path, ec)) {
-    ctx.Fail(node, "expected an existing firmware file (ELF or HEX) relative to the scenario, got " +
-                       Backticked(written) + " (no file " + path.string() + ")");
-  }
-  try {
-    CheckFirmwareFile(path, "atmega2560");
-  } catch (const std::exception& e) {
-    ctx.Fail(node, "expected an ATmega2560 ELF or Intel HEX file, got " + Backticked(written) + " (" + e.what() +
-                       ")");
-  }
+  if (options.check_firmware_file) CheckFirmwareAt(ctx, node, "", written, path);
   return path;
 }
 
@@ -527,7 +541,7 @@ void ReadSweepLimit(const YamlContext& ctx, const MapReader& map, int source_lin
   l.high = bound(1);
   if (!(l.low <= l.high)) ctx.Fail(range, "expected low <= high in " + Backticked(map.Field("up_to")) + ", got " + range[0].Scalar() + " > " + range[1].Scalar());
   for (std::size_t i = 1; i < sweep.values.size(); ++i) {
-    if (!(sweep.values[i] > sweep.values[i - 1])) {
+    if (!(*sweep.values[i].number > *sweep.values[i - 1].number)) {
       ctx.Fail(map.node(), "expected `sweep.values` in increasing order for a limit (" + Backticked("up_to") +
                                "), got `sweep.values[" + std::to_string(i) + "]` not above the one before");
     }
@@ -577,24 +591,163 @@ void CheckSweptStep(const YamlContext& ctx, const YAML::Node& param, const std::
   }
 }
 
-void ReadSweep(const YamlContext& ctx, const YAML::Node& node, const std::vector<TimedStep>& steps, Sweep& sweep) {
+// sweep.values: a list of at least two.
+YAML::Node RequireSweepValues(const YamlContext& ctx, const MapReader& map, const char* example) {
+  const YAML::Node values = map.Require("values", example);
+  detail::RequireList(ctx, values, "sweep.values");
+  if (values.size() < 2) ctx.Fail(values, "expected at least 2 values for `sweep.values`, got " + std::to_string(values.size()));
+  return values;
+}
+
+std::string ValueField(std::size_t i) { return "sweep.values[" + std::to_string(i) + "]"; }
+
+void ReadNumberValues(const YamlContext& ctx, const YAML::Node& values, const ResolvedParameter& r, Sweep& sweep) {
+  for (std::size_t i = 0; i < values.size(); ++i) {
+    const double number = detail::ReadParameterValue(ctx, values[i], ValueField(i), r.dimension, r.min, r.max,
+                                                     r.min_exclusive, r.integer, r.store_scale);
+    sweep.values.push_back(SweepValue{values[i].Scalar(), number});
+  }
+}
+
+// Whole numbers, as `seed:` takes them; the text is the seed's digits.
+void ReadSeedValues(const YamlContext& ctx, const YAML::Node& values, Sweep& sweep) {
+  for (std::size_t i = 0; i < values.size(); ++i) {
+    sweep.values.push_back(SweepValue{std::to_string(detail::ReadUnsigned(ctx, values[i], ValueField(i))), {}});
+  }
+}
+
+// Files found as `firmware:` finds its file; the text is the resolved path.
+void ReadFirmwareValues(const YamlContext& ctx, const YAML::Node& values, const std::filesystem::path& file,
+                        const LoadOptions& options, Sweep& sweep) {
+  for (std::size_t i = 0; i < values.size(); ++i) {
+    const std::string written = detail::ReadString(ctx, values[i], ValueField(i));
+    const std::filesystem::path path = ResolveFirmwarePath(ctx, values[i], written, file, options);
+    if (options.check_firmware_file) CheckFirmwareAt(ctx, values[i], " for " + Backticked(ValueField(i)), written, path);
+    sweep.values.push_back(SweepValue{path.string(), {}});
+  }
+}
+
+// The text as written, verbatim; a plain number also counts as one, so that
+// a gain sent over serial can have trends and limits.
+void ReadSerialValues(const YamlContext& ctx, const YAML::Node& values, Sweep& sweep) {
+  for (std::size_t i = 0; i < values.size(); ++i) {
+    if (!values[i].IsScalar()) ctx.Expected(values[i], "a text for " + Backticked(ValueField(i)));
+    const std::string& text = values[i].Scalar();
+    double number = 0.0;
+    const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), number);
+    const bool plain = !text.empty() && ec == std::errc{} && end == text.data() + text.size() && std::isfinite(number);
+    sweep.values.push_back(SweepValue{text, plain ? std::optional<double>(number) : std::nullopt});
+  }
+}
+
+// steps[K].serial_write names a serial_write step with a `${value}` to fill.
+void CheckSweptSerialStep(const YamlContext& ctx, const YAML::Node& param, std::size_t index,
+                          const std::vector<TimedStep>& steps) {
+  const std::string step = "steps[" + std::to_string(index) + "]";
+  if (index >= steps.size()) {
+    ctx.Fail(param, "expected a step index below " + std::to_string(steps.size()) + " (the scenario's steps) in " +
+                        Backticked("sweep.parameter") + ", got " + param.Scalar());
+  }
+  const auto* serial = std::get_if<SerialWriteStep>(&steps[index].action);
+  if (serial == nullptr) {
+    ctx.Fail(param, "expected " + Backticked(step) + " to be a serial_write step for " +
+                        Backticked("sweep.parameter") + ", got another action");
+  }
+  if (serial->text.find(kSweptValuePlaceholder) == std::string::npos) {
+    ctx.Fail(param, "expected a `${value}` in " + Backticked(step + ".serial_write") + " for the sweep to fill, got " +
+                        JsonString(serial->text));
+  }
+}
+
+// Trends and limits order the runs by their values: every value must be a number.
+void RequireNumberValues(const YamlContext& ctx, const YAML::Node& expect, const YAML::Node& values, const Sweep& sweep) {
+  for (std::size_t i = 0; i < sweep.values.size(); ++i) {
+    if (sweep.values[i].number) continue;
+    ctx.Fail(expect, "expected numeric `sweep.values` for the sweep's trends and limits (`expect`), got " +
+                         Backticked(ValueField(i)) + " " + Backticked(values[i].Scalar()) +
+                         (sweep.kind == SweepKind::kSeed ? " (a seed is no magnitude)" : ""));
+  }
+}
+
+void ReadSweep(const YamlContext& ctx, const YAML::Node& node, const Scenario& s, const LoadOptions& options,
+               Sweep& sweep) {
   const MapReader map(ctx, node, "sweep", {"parameter", "values", "expect"});
   const YAML::Node param = map.Require("parameter", "the dotted name of what to vary, e.g. model.setpoint");
   const std::string name = detail::ReadString(ctx, param, "sweep.parameter");
-  const auto resolved = ResolveSweepParameter(name);
-  if (!resolved) ctx.Expected(param, "a parameter name (" + KnownSweepParameterNames() + ") for `sweep.parameter`");
-  sweep.parameter = resolved->stored;
-  CheckSweptStep(ctx, param, sweep.parameter, steps);
-  const YAML::Node values = map.Require("values", "a list of values, e.g. [10 cm, 20 cm]");
-  detail::RequireList(ctx, values, "sweep.values");
-  if (values.size() < 2) ctx.Fail(values, "expected at least 2 values for `sweep.values`, got " + std::to_string(values.size()));
-  for (std::size_t i = 0; i < values.size(); ++i) {
-    sweep.values.push_back(detail::ReadParameterValue(ctx, values[i], "sweep.values[" + std::to_string(i) + "]",
-                                                      resolved->dimension, resolved->min, resolved->max,
-                                                      resolved->min_exclusive, resolved->integer,
-                                                      resolved->store_scale));
+  sweep.kind = SweepKindOf(name);
+  // What trends and limits read their bounds as: serial text's numbers are plain.
+  std::optional<ResolvedParameter> resolved =
+      ResolvedParameter{name, Dimension::kDimensionless, -kInf, kInf, false};
+  YAML::Node values;
+  switch (sweep.kind) {
+    case SweepKind::kNumber:
+      resolved = ResolveSweepParameter(name);
+      if (!resolved) {
+        ctx.Expected(param, "a parameter name (" + KnownSweepParameterNames() + ", " + std::string(kSweptTextNames) +
+                                ") for `sweep.parameter`");
+      }
+      sweep.parameter = resolved->stored;
+      CheckSweptStep(ctx, param, sweep.parameter, s.steps);
+      values = RequireSweepValues(ctx, map, "a list of values, e.g. [10 cm, 20 cm]");
+      ReadNumberValues(ctx, values, *resolved, sweep);
+      break;
+    case SweepKind::kSerialText: {
+      const std::size_t index = *ParseSerialStepParameter(name);
+      sweep.parameter = "steps[" + std::to_string(index) + "].serial_write";
+      CheckSweptSerialStep(ctx, param, index, s.steps);
+      values = RequireSweepValues(ctx, map, "a list of texts, e.g. [20, 25, \"30.5\"]");
+      ReadSerialValues(ctx, values, sweep);
+      break;
+    }
+    case SweepKind::kSeed:
+      sweep.parameter = name;
+      values = RequireSweepValues(ctx, map, "a list of seeds, e.g. [1, 2, 3]");
+      ReadSeedValues(ctx, values, sweep);
+      break;
+    case SweepKind::kFirmware:
+      sweep.parameter = name;
+      if (s.controller == Scenario::Controller::kModel) {
+        ctx.Fail(param, "expected a firmware scenario for `sweep.parameter: firmware`, got `controller: model` "
+                        "(it runs no firmware)");
+      }
+      if (!options.firmware_override.empty()) {
+        throw InputError("--firmware: expected none with `sweep: {parameter: firmware}` (the sweep names each "
+                         "run's file), got `" + options.firmware_override.string() + "`");
+      }
+      values = RequireSweepValues(ctx, map, "a list of firmware files, e.g. [a.elf, b.hex]");
+      ReadFirmwareValues(ctx, values, s.source_file, options, sweep);
+      break;
   }
-  if (map.Has("expect")) ReadSweepExpectations(ctx, map.Get("expect"), *resolved, sweep);
+  if (!map.Has("expect")) return;
+  RequireNumberValues(ctx, map.Get("expect"), values, sweep);
+  ReadSweepExpectations(ctx, map.Get("expect"), *resolved, sweep);
+}
+
+// A `${value}` in a serial_write step is a sweep's to fill: elsewhere the
+// firmware would get those eight characters as they are. (The step's text is
+// quoted as JSON quotes it, so that its newline keeps the message one line.)
+void CheckSerialPlaceholders(const YamlContext& ctx, const YAML::Node& steps, const Scenario& s) {
+  const bool serial_sweep = s.sweep && s.sweep->kind == SweepKind::kSerialText;
+  const auto swept = serial_sweep ? ParseSerialStepParameter(s.sweep->parameter) : std::nullopt;
+  for (std::size_t i = 0; i < s.steps.size(); ++i) {
+    const auto* serial = std::get_if<SerialWriteStep>(&s.steps[i].action);
+    if (serial == nullptr || serial->text.find(kSweptValuePlaceholder) == std::string::npos || swept == i) continue;
+    const std::string field = "steps[" + std::to_string(i) + "].serial_write";
+    ctx.Fail(steps[i]["serial_write"], "expected no `${value}` in " + Backticked(field) +
+                                           " (only a sweep fills it in: `sweep: {parameter: \"" + field +
+                                           "\", values: [...]}`), got " + JsonString(serial->text));
+  }
+}
+
+// The firmware a sweep names has the symbols the recording and the encoder
+// check read, as `firmware:` must.
+void CheckSweptFirmwareSymbols(const YamlContext& ctx, const MapReader& top, const Scenario& s) {
+  if (!s.sweep || s.sweep->kind != SweepKind::kFirmware) return;
+  for (const SweepValue& value : s.sweep->values) {
+    Scenario run = s;
+    run.firmware = value.text;
+    CheckSymbols(ctx, top, run);
+  }
 }
 
 Scenario ReadScenario(const YAML::Node& root, const std::filesystem::path& file, const LoadOptions& options) {
@@ -690,7 +843,7 @@ Scenario ReadScenario(const YAML::Node& root, const std::filesystem::path& file,
   if (top.Has("expect")) detail::ReadExpectations(ctx, top.Get("expect"), facts, s.expectations);
   if (top.Has("sweep")) {
     s.sweep.emplace();
-    ReadSweep(ctx, top.Get("sweep"), s.steps, *s.sweep);
+    ReadSweep(ctx, top.Get("sweep"), s, options, *s.sweep);
     // The runs of a sweep run side by side: one file cannot keep them all.
     if (!s.eeprom.keep_file.empty()) {
       ctx.Fail(top.Get("eeprom")["keep"], "expected no `eeprom.keep` in a scenario with `sweep` (its runs would "
@@ -705,7 +858,11 @@ Scenario ReadScenario(const YAML::Node& root, const std::filesystem::path& file,
       ctx.Fail(top.Get("eeprom")["keep"], "expected no `eeprom.keep` in a scenario with `monte_carlo`, got one");
     }
   }
-  if (options.check_firmware_file) CheckSymbols(ctx, top, s);
+  CheckSerialPlaceholders(ctx, top.Get("steps"), s);
+  if (options.check_firmware_file) {
+    CheckSymbols(ctx, top, s);
+    CheckSweptFirmwareSymbols(ctx, top, s);
+  }
   return s;
 }
 

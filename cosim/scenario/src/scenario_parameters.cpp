@@ -203,20 +203,41 @@ std::optional<ResolvedParameter> ResolveParameter(std::string_view name) {
   return std::nullopt;
 }
 
-std::optional<StepParameter> ParseStepParameter(std::string_view name) {
+namespace {
+// "steps[12]..." -> 12, with `name` left at what follows the `]`.
+std::optional<std::size_t> TakeStepIndex(std::string_view& name) {
   constexpr std::string_view kPrefix = "steps[";
   if (!name.starts_with(kPrefix)) return std::nullopt;
   name.remove_prefix(kPrefix.size());
   std::size_t index = 0;
   const auto [end, ec] = std::from_chars(name.data(), name.data() + name.size(), index);
-  if (ec != std::errc{} || end == name.data()) return std::nullopt;
-  name.remove_prefix(std::size_t(end - name.data()));
-  constexpr std::string_view kDisturb = "].disturb.";
-  if (!name.starts_with(kDisturb)) return std::nullopt;
+  if (ec != std::errc{} || end == name.data() || end == name.data() + name.size() || *end != ']') return std::nullopt;
+  name.remove_prefix(std::size_t(end - name.data()) + 1);
+  return index;
+}
+}  // namespace
+
+std::optional<StepParameter> ParseStepParameter(std::string_view name) {
+  const auto index = TakeStepIndex(name);
+  constexpr std::string_view kDisturb = ".disturb.";
+  if (!index || !name.starts_with(kDisturb)) return std::nullopt;
   name.remove_prefix(kDisturb.size());
-  if (name == "force" || name == "force_n") return StepParameter{index, "force_n"};
-  if (name == "duration" || name == "duration_s") return StepParameter{index, "duration_s"};
+  if (name == "force" || name == "force_n") return StepParameter{*index, "force_n"};
+  if (name == "duration" || name == "duration_s") return StepParameter{*index, "duration_s"};
   return std::nullopt;
+}
+
+std::optional<std::size_t> ParseSerialStepParameter(std::string_view name) {
+  const auto index = TakeStepIndex(name);
+  if (!index || name != ".serial_write") return std::nullopt;
+  return index;
+}
+
+SweepKind SweepKindOf(std::string_view name) {
+  if (name == "seed") return SweepKind::kSeed;
+  if (name == "firmware") return SweepKind::kFirmware;
+  if (ParseSerialStepParameter(name)) return SweepKind::kSerialText;
+  return SweepKind::kNumber;
 }
 
 std::optional<ResolvedParameter> ResolveSweepParameter(std::string_view name) {

@@ -4,6 +4,7 @@
 #include "cosim/scenario_parameters.h"
 
 #include <algorithm>
+#include <cctype>
 #include <charconv>
 #include <cmath>
 #include <cstdio>
@@ -90,20 +91,83 @@ double ParameterValue(const Scenario& s, const std::string& name) {
   throw std::invalid_argument("sweep: cannot read parameter '" + name + "'");
 }
 
+namespace {
+
+// A value's text as part of a file name: what a shell or a file system might
+// read otherwise (a space, a slash, a newline) becomes '_'; the run's index
+// keeps two values that map alike apart.
+std::string FilenameSafe(std::string_view text) {
+  constexpr std::size_t kMaxChars = 40;
+  std::string out;
+  for (const char c : text.substr(0, kMaxChars)) {
+    const bool safe = std::isalnum(static_cast<unsigned char>(c)) != 0 || c == '.' || c == '-' || c == '+' || c == '_';
+    out += safe ? c : '_';
+  }
+  return out;
+}
+
+// The value as the run's label writes it: a number's shortest exact text, a
+// firmware file's stem, a seed's digits, serial text made filename-safe.
+std::string LabelValue(const Sweep& sweep, const SweepValue& value) {
+  switch (sweep.kind) {
+    case SweepKind::kNumber: return RoundTrip(*value.number);
+    case SweepKind::kSeed: return value.text;
+    case SweepKind::kFirmware: return FilenameSafe(std::filesystem::path(value.text).stem().string());
+    case SweepKind::kSerialText: break;
+  }
+  return FilenameSafe(value.text);
+}
+
+std::uint64_t SeedOf(const std::string& text) {
+  std::uint64_t seed = 0;
+  const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), seed);
+  if (ec != std::errc{} || end != text.data() + text.size()) throw std::invalid_argument("sweep: no seed '" + text + "'");
+  return seed;
+}
+
+// Every `${value}` of the swept serial_write step becomes the value's text.
+void FillSerialTemplate(Scenario& s, const std::string& parameter, const std::string& text) {
+  const auto index = ParseSerialStepParameter(parameter);
+  auto* serial = index && *index < s.steps.size() ? std::get_if<SerialWriteStep>(&s.steps[*index].action) : nullptr;
+  if (serial == nullptr) throw std::invalid_argument("sweep: '" + parameter + "' names no serial_write step");
+  std::string filled;
+  for (std::size_t i = 0; i < serial->text.size();) {
+    if (serial->text.compare(i, kSweptValuePlaceholder.size(), kSweptValuePlaceholder) == 0) {
+      filled += text;
+      i += kSweptValuePlaceholder.size();
+    } else {
+      filled += serial->text[i++];
+    }
+  }
+  serial->text = std::move(filled);
+}
+
+}  // namespace
+
+void ApplySweepValue(Scenario& s, const Sweep& sweep, const SweepValue& value) {
+  switch (sweep.kind) {
+    case SweepKind::kNumber: return ApplyParameter(s, sweep.parameter, *value.number);
+    case SweepKind::kSeed: s.seed = SeedOf(value.text); return;
+    case SweepKind::kFirmware: s.firmware = value.text; return;
+    case SweepKind::kSerialText: return FillSerialTemplate(s, sweep.parameter, value.text);
+  }
+}
+
 std::vector<SweepPoint> ExpandSweep(const Scenario& scenario) {
-  if (!scenario.sweep) return {SweepPoint{scenario, ""}};
+  if (!scenario.sweep) return {SweepPoint{scenario, "", ""}};
   std::vector<SweepPoint> points;
-  const std::vector<double>& values = scenario.sweep->values;
+  const Sweep& sweep = *scenario.sweep;
   // The index makes a label unique even for a value listed twice; padded so
   // that the files list in sweep order.
-  const int width = int(std::to_string(values.size()).size());
-  for (std::size_t i = 0; i < values.size(); ++i) {
-    const double value = values[i];
+  const int width = int(std::to_string(sweep.values.size()).size());
+  for (std::size_t i = 0; i < sweep.values.size(); ++i) {
+    const SweepValue& value = sweep.values[i];
     std::string index = std::to_string(i + 1);
     index.insert(0, std::size_t(width) - index.size(), '0');
-    SweepPoint p{scenario, index + "-" + LastPart(scenario.sweep->parameter) + "=" + RoundTrip(value)};
+    SweepPoint p{scenario, index + "-" + LastPart(sweep.parameter) + "=" + LabelValue(sweep, value),
+                 sweep.kind == SweepKind::kNumber ? "" : value.text};
     p.scenario.sweep.reset();
-    ApplyParameter(p.scenario, scenario.sweep->parameter, value);
+    ApplySweepValue(p.scenario, sweep, value);
     points.push_back(std::move(p));
   }
   return points;
@@ -123,6 +187,11 @@ std::string SummaryMetricName(const std::string& metric) {
   }
   return {};
 }
+
+namespace {
+// The loader lets only sweeps whose every value is a number have trends and limits.
+double NumberOf(const SweepValue& value) { return value.number.value_or(std::nan("")); }
+}  // namespace
 
 std::vector<ExpectationResult> EvaluateTrends(const Sweep& sweep,
                                               const std::vector<std::vector<MetricValue>>& metrics_per_run) {
@@ -151,7 +220,7 @@ std::vector<ExpectationResult> EvaluateTrends(const Sweep& sweep,
       if (!ok) r.passed = false;
     }
     r.message = trend.metric + " " + list + " " + r.unit + " for " + LastPart(sweep.parameter) + " = ";
-    for (std::size_t i = 0; i < sweep.values.size(); ++i) r.message += (i == 0 ? "" : ", ") + Number(sweep.values[i]);
+    for (std::size_t i = 0; i < sweep.values.size(); ++i) r.message += (i == 0 ? "" : ", ") + Number(NumberOf(sweep.values[i]));
     r.message += std::string(", expected strictly ") + (trend.increasing ? "increasing" : "decreasing");
     results.push_back(std::move(r));
   }
@@ -172,17 +241,17 @@ std::vector<ExpectationResult> EvaluateLimits(const Sweep& sweep, const std::vec
                                  limit.unit + " for " + LastPart(sweep.parameter);
     if (first_other == 0) {
       r.passed = false;
-      r.message = "outcome " + outcome_per_run.front() + " already at the first value " + Number(sweep.values[0]) +
+      r.message = "outcome " + outcome_per_run.front() + " already at the first value " + Number(NumberOf(sweep.values[0])) +
                   " " + limit.unit + expected;
     } else if (first_other == n) {
       r.passed = false;
-      r.message = "outcome " + limit.outcome + " at every value up to " + Number(sweep.values[n - 1]) + " " +
+      r.message = "outcome " + limit.outcome + " at every value up to " + Number(NumberOf(sweep.values[n - 1])) + " " +
                   limit.unit + " (the limit lies beyond the sweep)" + expected;
     } else {
-      const double last = sweep.values[first_other - 1];
+      const double last = NumberOf(sweep.values[first_other - 1]);
       r.passed = last >= limit.low && last <= limit.high;
       r.message = "outcome " + limit.outcome + " up to " + Number(last) + " " + limit.unit + " (" +
-                  Number(sweep.values[first_other]) + " " + limit.unit + ": " + outcome_per_run[first_other] + ")" +
+                  Number(NumberOf(sweep.values[first_other])) + " " + limit.unit + ": " + outcome_per_run[first_other] + ")" +
                   expected;
     }
     results.push_back(std::move(r));

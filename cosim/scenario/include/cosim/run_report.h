@@ -21,6 +21,9 @@ struct RunReport {
   std::string scenario_name;
   std::filesystem::path scenario_file;
   std::string label;  // "" or, in a sweep, "model.setpoint_m=0.2"
+  // A sweep's value as the run got it (SweepPoint::value_text): serial text,
+  // a seed, a firmware file; "" for a number (the label has it exactly).
+  std::string sweep_value;
   std::string controller;  // "firmware" or "model"
   Outcome outcome = Outcome::kCompleted;
   std::string outcome_detail;

@@ -7,6 +7,7 @@
 #include <string>
 #include <string_view>
 
+#include "cosim/scenario.h"
 #include "cosim/units.h"
 
 namespace cosim {
@@ -87,6 +88,14 @@ struct StepParameter {
 // Parses a stored name (ParseStepParameter("steps[3].disturb.force_n")) or a
 // YAML one (with "force"/"duration"); nullopt for any other name.
 std::optional<StepParameter> ParseStepParameter(std::string_view name);
+// A serial_write step's text, by its index: "steps[K].serial_write" -> K
+// (its `${value}` is what a sweep fills in); nullopt for any other name.
+std::optional<std::size_t> ParseSerialStepParameter(std::string_view name);
+// What a sweep parameter's name varies: "seed", "firmware",
+// "steps[K].serial_write", or (any other name) a number.
+SweepKind SweepKindOf(std::string_view name);
+// The names of the kinds other than numbers, for a sweep's messages.
+inline constexpr std::string_view kSweptTextNames = "steps[<index>].serial_write, seed, firmware";
 // ResolveParameter, and the step parameters above.
 std::optional<ResolvedParameter> ResolveSweepParameter(std::string_view dotted_yaml_name);
 // KnownParameterNames and the step parameters, for a sweep's messages.

@@ -14,14 +14,24 @@ struct SweepPoint {
   Scenario scenario;  // the sweep removed, its value applied
   // "2-setpoint_m=0.25": the 1-based index (zero-padded to the count's
   // digits), the stored name's last part and the value's shortest exact text;
-  // unique within the sweep. "" without a sweep.
+  // unique within the sweep. "" without a sweep. For the other kinds the value
+  // is a firmware file's stem, a seed's digits, or serial text with anything
+  // but letters, digits and . - + _ made '_': "1-firmware=pendulum_firmware_kp27",
+  // "2-seed=7", "3-serial_write=30.5".
   std::string label;
+  // The value's text as the reports show it (SweepValue::text), for the kinds
+  // other than numbers; "" for a number, whose label is exact already.
+  std::string value_text;
 };
 
 // One point per value, in the order listed; a scenario without a sweep is
 // one point with an empty label. Throws std::invalid_argument for a stored
 // parameter name it cannot apply (the loader only produces ones it can).
 std::vector<SweepPoint> ExpandSweep(const Scenario& scenario);
+
+// Gives a run of the sweep its value: ApplyParameter for a number; the seed,
+// the firmware file, or the swept serial_write step's `${value}`s for the others.
+void ApplySweepValue(Scenario& scenario, const Sweep& sweep, const SweepValue& value);
 
 // Sets a parameter by its stored name (ResolvedParameter::stored), before the
 // run: "plant.<engine name>", "sensors.<engine name>", "model.setpoint_m",
