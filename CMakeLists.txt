@@ -26,7 +26,16 @@ if(COSIM_BUILD_BENCH)
   add_simavr_variant(stock PATCH_DIR "${CMAKE_SOURCE_DIR}/patches/none")
 endif()
 
-add_compile_options($<$<COMPILE_LANGUAGE:CXX>:-Wall> $<$<COMPILE_LANGUAGE:CXX>:-Wextra>)
+# One set of warnings for every C++ target (plant's, since the start); the ci
+# preset makes them errors. simavr and the AVR firmware have their own flags.
+option(COSIM_WARNINGS_AS_ERRORS "Treat compiler warnings in our C++ sources as errors" OFF)
+add_compile_options("$<$<COMPILE_LANGUAGE:CXX>:-Wall;-Wextra;-Wpedantic;-Wshadow;-Wconversion;-Wno-sign-conversion>")
+# GCC 12 reports -Wrestrict and -Wmaybe-uninitialized inside libstdc++'s own
+# std::string code when it is inlined into ours (GCC bug 105329, fixed in 13).
+add_compile_options("$<$<AND:$<COMPILE_LANGUAGE:CXX>,$<CXX_COMPILER_ID:GNU>,$<VERSION_LESS:$<CXX_COMPILER_VERSION>,13>>:-Wno-restrict;-Wno-maybe-uninitialized>")
+if(COSIM_WARNINGS_AS_ERRORS)
+  add_compile_options("$<$<COMPILE_LANGUAGE:CXX>:-Werror>")
+endif()
 
 add_subdirectory(firmware)
 add_subdirectory(plant)

@@ -20,7 +20,6 @@ target_include_directories(cosim_plant PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/includ
 target_link_libraries(cosim_plant PUBLIC Eigen3::Eigen Boost::headers)
 target_compile_features(cosim_plant PUBLIC cxx_std_20)
 if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
-  target_compile_options(cosim_plant PRIVATE -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion)
   # The plant never reads errno: sqrt becomes one instruction instead of a
   # check and a libm call for negative arguments. Results are unchanged.
   target_compile_options(cosim_plant PRIVATE -fno-math-errno)

@@ -374,7 +374,10 @@ int RunScenario(const RunOptions& options) {
               code);
   if (options.baseline_dir.empty()) return code;
   std::printf("\n");
-  CompareRequest compare{options.baseline_dir, out_dir, scenario.compare};
+  CompareRequest compare;
+  compare.baseline_dir = options.baseline_dir;
+  compare.run_dir = out_dir;
+  compare.config = scenario.compare;
   compare.plot = options.plot || scenario.recording.plot;
   const int compared = CompareAndReport(compare);
   return compared == kExitInvalidInput ? compared : std::max(code, compared);

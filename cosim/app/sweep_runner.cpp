@@ -40,7 +40,10 @@ std::vector<PlannedRun> PlanRuns(const Scenario& scenario, const std::string& fi
       points = ExpandMonteCarlo(scenario);
     }
     for (MonteCarloPoint& p : points) {
-      PlannedRun plan{std::move(p.scenario), p.label, file_stem + "-" + p.label};
+      PlannedRun plan;
+      plan.scenario = std::move(p.scenario);
+      plan.label = p.label;
+      plan.file_stem = file_stem + "-" + p.label;
       plan.mc_run = p.run_number;
       plan.mc_seed = p.seed;
       plan.mc_values = std::move(p.values);
@@ -50,8 +53,12 @@ std::vector<PlannedRun> PlanRuns(const Scenario& scenario, const std::string& fi
   }
   if (mc_only_run != 0) throw std::invalid_argument(scenario.source_file.string() + ": expected a `monte_carlo` section for --mc-run, got none");
   for (SweepPoint& p : ExpandSweep(scenario)) {
-    std::string stem = p.label.empty() ? file_stem : file_stem + "-" + p.label;
-    plans.push_back(PlannedRun{std::move(p.scenario), std::move(p.label), std::move(stem), std::move(p.value_text)});
+    PlannedRun plan;
+    plan.file_stem = p.label.empty() ? file_stem : file_stem + "-" + p.label;
+    plan.scenario = std::move(p.scenario);
+    plan.label = std::move(p.label);
+    plan.sweep_value = std::move(p.value_text);
+    plans.push_back(std::move(plan));
   }
   return plans;
 }

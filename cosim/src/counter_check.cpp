@@ -11,7 +11,6 @@ std::int64_t FloorDiv(std::int64_t a, std::int64_t b) noexcept {
   const std::int64_t q = a / b;
   return (a % b != 0 && (a < 0) != (b < 0)) ? q - 1 : q;
 }
-std::int64_t CeilDiv(std::int64_t a, std::int64_t b) noexcept { return -FloorDiv(-a, b); }
 
 std::string Seconds(Cycles c, double f_cpu_hz) {
   char text[32];

@@ -21,7 +21,7 @@ void CycleHistogram::Add(std::uint64_t cycles) noexcept {
   if (count_ == 0 || cycles > max_) max_ = cycles;
   ++count_;
   sum_ += cycles;
-  sum_squares_ += static_cast<unsigned __int128>(cycles) * cycles;
+  sum_squares_ += static_cast<Uint128>(cycles) * cycles;
 }
 
 std::uint64_t CycleHistogram::Quantile(double fraction) const {
@@ -58,7 +58,7 @@ CycleStats CycleHistogram::Summary() const {
   s.mean_cycles = static_cast<double>(sum_) / n;
   // n^2 * variance = n * sum(x^2) - sum(x)^2, exact in integers (a
   // floating-point E[x^2] - E[x]^2 cancels away the jitter of a long period).
-  const unsigned __int128 n2_variance = static_cast<unsigned __int128>(count_) * sum_squares_ - sum_ * sum_;
+  const Uint128 n2_variance = static_cast<Uint128>(count_) * sum_squares_ - sum_ * sum_;
   s.stddev_cycles = std::sqrt(static_cast<double>(n2_variance)) / n;
   s.p99_cycles = Quantile(0.99);
   return s;

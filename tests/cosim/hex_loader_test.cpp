@@ -169,7 +169,9 @@ TEST(IntelHex, HexRunsLikeItsElf) {
     EXPECT_EQ(std::memcmp(elf.raw()->data, hex.raw()->data, elf.raw()->ramend + 1), 0) << fixture << ": SRAM";
     EXPECT_EQ(elf_uart.text(), hex_uart.text()) << fixture;
     ASSERT_EQ(elf_uart.bytes().size(), hex_uart.bytes().size());
-    if (std::string(fixture) == "hello") EXPECT_GT(elf_uart.bytes().size(), 5u) << "it prints its banner";
+    if (std::string(fixture) == "hello") {
+      EXPECT_GT(elf_uart.bytes().size(), 5u) << "it prints its banner";
+    }
     for (std::size_t i = 0; i < elf_uart.bytes().size(); ++i) {
       EXPECT_EQ(elf_uart.bytes()[i].cycle.count, hex_uart.bytes()[i].cycle.count) << fixture << " byte " << i;
     }

@@ -79,7 +79,9 @@ TEST(MotorDriver, TellsOncePerQuantumWithAChangeAndAnswersForItAfterwards) {
   ASSERT_LE(heard.ends.size(), 21u);
   for (std::size_t i = 0; i < heard.ends.size(); ++i) {
     EXPECT_EQ(heard.ends[i].count % kQuantum.count, 0u);
-    if (i > 0) EXPECT_GT(heard.ends[i], heard.ends[i - 1]);
+    if (i > 0) {
+      EXPECT_GT(heard.ends[i], heard.ends[i - 1]);
+    }
   }
   // The quantum of the last change, now over: a fraction of it high; the
   // quanta around it whole.

@@ -125,7 +125,7 @@ INSTANTIATE_TEST_SUITE_P(DriveModes, PeriodAverage,
                          ::testing::Values(DriveCase{'E', '4'}, DriveCase{'E', '1'}, DriveCase{'D', '4'},
                                            DriveCase{'D', '1'}, DriveCase{'J', '4'}, DriveCase{'J', '1'},
                                            DriveCase{'A', '4'}, DriveCase{'A', '1'}),
-                         [](const ::testing::TestParamInfo<DriveCase>& info) { return Name(info.param); });
+                         [](const ::testing::TestParamInfo<DriveCase>& param_info) { return Name(param_info.param); });
 
 double SaturatedTime(const RunResult& r) {
   double total_s = 0.0;

@@ -58,7 +58,7 @@ TEST(SerialFrames, ByteTimeIsFrameBitsOverActualBaud) {
 
     for (int n = 1; n < kBurstBytes; ++n) {
       const std::int64_t gap = std::int64_t(burst[n].cycle - burst[n - 1].cycle);
-      EXPECT_NEAR(gap, frame_cycles, kStampJitterCycles) << f.name << ", byte " << n;
+      EXPECT_NEAR(double(gap), double(frame_cycles), double(kStampJitterCycles)) << f.name << ", byte " << n;
     }
     const double mean = double(burst.back().cycle - first.cycle) / (kBurstBytes - 1);
     EXPECT_NEAR(mean, double(frame_cycles), double(kStampJitterCycles) / (kBurstBytes - 1))

@@ -28,9 +28,9 @@ TEST(TimerFlags, WritingOneClearsThatFlagOnly) {
   std::smatch m;
   const std::string text = uart.text();
   ASSERT_TRUE(std::regex_search(text, m, std::regex("TIFR1 ([0-9A-F]{2}) ([0-9A-F]{2}) ([0-9A-F]{2})\r\n"))) << text;
-  const unsigned before = std::stoul(m[1].str(), nullptr, 16);
-  const unsigned after_tov1 = std::stoul(m[2].str(), nullptr, 16);
-  const unsigned after_ocf1a = std::stoul(m[3].str(), nullptr, 16);
+  const unsigned before = unsigned(std::stoul(m[1].str(), nullptr, 16));
+  const unsigned after_tov1 = unsigned(std::stoul(m[2].str(), nullptr, 16));
+  const unsigned after_ocf1a = unsigned(std::stoul(m[3].str(), nullptr, 16));
 
   // a full count from 0 to MAX passes all three compare values
   EXPECT_EQ(before & (kTov1 | kOcf1a | kOcf1b | kOcf1c), kTov1 | kOcf1a | kOcf1b | kOcf1c);

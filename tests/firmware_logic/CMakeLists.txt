@@ -16,6 +16,5 @@ add_executable(firmware_logic_tests
   "${_fw_dir}/src/quadrature.cpp"
   "${_fw_dir}/src/sonar.cpp")
 target_include_directories(firmware_logic_tests PRIVATE "${_fw_dir}")
-target_compile_options(firmware_logic_tests PRIVATE -Wall -Wextra -Wconversion -Wshadow)
 target_link_libraries(firmware_logic_tests PRIVATE GTest::gtest_main)
 gtest_discover_tests(firmware_logic_tests)

@@ -50,7 +50,9 @@ TEST(EngineEndStops, AFirmwareRammingTheStopsHitsBothAndTheVerdictSaysWhen) {
     far |= hit.far_stop;
     near |= !hit.far_stop;
     EXPECT_GT(hit.impact_speed_m_per_s, 0.0);
-    if (i > 0) EXPECT_GE(hit.t_s, r.end_stops.first[i - 1].t_s) << "in time order";
+    if (i > 0) {
+      EXPECT_GE(hit.t_s, r.end_stops.first[i - 1].t_s) << "in time order";
+    }
     // The sample after the hit finds the cart at (or leaving) that stop.
     const auto after = std::find_if(r.samples.begin(), r.samples.end(),
                                     [&](const Sample& x) { return x[kColTime_s] >= hit.t_s; });

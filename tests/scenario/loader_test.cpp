@@ -24,8 +24,6 @@ using LoaderTest = test::ScenarioDirTest;
 
 constexpr const char* kHead = "name: t\nfirmware: fw/hello.elf\nduration: 10 s\n";
 
-std::string KnownParameterNamesForTest() { return KnownParameterNames(); }
-
 TEST_F(LoaderTest, MinimalFirmwareScenarioTakesDefaults) {
   const Scenario s = Load(kHead);
   EXPECT_EQ(s.name, "t");

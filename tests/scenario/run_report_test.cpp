@@ -41,7 +41,7 @@ TEST(RunReportTest, JUnitNamesTheFailedExpectation) {
   RunSet set{"step", "scenarios/step.yaml",
              {Report({Result("stays up", true, "outcome completed", 10),
                       Result("overshoot < 1 %", false, "overshoot 8.65 %, expected < 1 %", 11)})},
-             {}};
+             {}, std::nullopt};
   const std::string xml = JUnitXml(set);
   EXPECT_NE(xml.find("<testsuites name=\"cosim\" tests=\"2\" failures=\"1\" errors=\"0\">"), std::string::npos) << xml;
   EXPECT_NE(xml.find("<testcase classname=\"step\" name=\"stays up\"/>"), std::string::npos) << xml;
@@ -54,7 +54,7 @@ TEST(RunReportTest, JUnitNamesTheFailedExpectation) {
 }
 
 TEST(RunReportTest, ABrokenRunIsAnErrorAndExit3) {
-  RunSet set{"step", "scenarios/step.yaml", {Report({Result("stays up", false, "outcome crashed", 10)}, Outcome::kCrashed)}, {}};
+  RunSet set{"step", "scenarios/step.yaml", {Report({Result("stays up", false, "outcome crashed", 10)}, Outcome::kCrashed)}, {}, std::nullopt};
   set.runs[0].outcome_detail = "PC outside the code";
   const std::string xml = JUnitXml(set);
   EXPECT_NE(xml.find("<testcase classname=\"step\" name=\"run\">\n      <error type=\"crashed\" message=\"PC outside the code\"/>"),
@@ -64,7 +64,7 @@ TEST(RunReportTest, ABrokenRunIsAnErrorAndExit3) {
 }
 
 TEST(RunReportTest, SweepTrendsAreTheirOwnSuite) {
-  RunSet set{"sweep", "s.yaml", {Report({}), Report({})}, {Result("grows", false, "not increasing", 4)}};
+  RunSet set{"sweep", "s.yaml", {Report({}), Report({})}, {Result("grows", false, "not increasing", 4)}, std::nullopt};
   set.runs[0].label = "setpoint_m=0.1";
   set.runs[1].label = "setpoint_m=0.2";
   const std::string xml = JUnitXml(set);
@@ -74,7 +74,7 @@ TEST(RunReportTest, SweepTrendsAreTheirOwnSuite) {
 }
 
 TEST(RunReportTest, JsonHasTheMetricsAndNeverIsNull) {
-  RunSet set{"step", "scenarios/step.yaml", {Report({Result("stays up", true, "ok", 10)})}, {}};
+  RunSet set{"step", "scenarios/step.yaml", {Report({Result("stays up", true, "ok", 10)})}, {}, std::nullopt};
   const std::string json = JsonSummary(set);
   EXPECT_NE(json.find("\"overshoot_percent\": 8.65"), std::string::npos) << json;
   EXPECT_NE(json.find("\"settling_time_s\": null"), std::string::npos) << json;
@@ -86,7 +86,7 @@ TEST(RunReportTest, JsonHasTheMetricsAndNeverIsNull) {
 // in a message) is not the user's to fix, so the reports replace what is no
 // UTF-8 and stay valid JSON and XML.
 TEST(RunReportTest, ReportsAreUtf8WhateverTheFirmwareSent) {
-  RunSet set{"step", "scenarios/step.yaml", {Report({Result("serial", false, "got `ok\xFF\xC3`, caf\xC3\xA9", 10)})}, {}};
+  RunSet set{"step", "scenarios/step.yaml", {Report({Result("serial", false, "got `ok\xFF\xC3`, caf\xC3\xA9", 10)})}, {}, std::nullopt};
   const std::string json = JsonSummary(set);
   const std::string xml = JUnitXml(set);
   EXPECT_NE(json.find("got `ok\xEF\xBF\xBD\xEF\xBF\xBD`, caf\xC3\xA9"), std::string::npos) << json;
@@ -97,7 +97,7 @@ TEST(RunReportTest, ReportsAreUtf8WhateverTheFirmwareSent) {
 
 // Issue 16: both reports name the build that wrote them, as --version does.
 TEST(RunReportTest, ReportsNameTheBuild) {
-  RunSet set{"step", "scenarios/step.yaml", {Report({Result("stays up", true, "", 3)})}, {}};
+  RunSet set{"step", "scenarios/step.yaml", {Report({Result("stays up", true, "", 3)})}, {}, std::nullopt};
   const BuildVersion& v = CosimBuildVersion();
   EXPECT_EQ(v.project, COSIM_TEST_PROJECT_VERSION);
   EXPECT_TRUE(std::regex_match(std::string(v.git_commit), std::regex("[0-9a-f]{12}|unknown"))) << v.git_commit;

@@ -53,7 +53,7 @@ TEST_P(ScenarioFileTest, Validates) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Scenarios, ScenarioFileTest, ::testing::ValuesIn(ScenarioFiles()),
-                         [](const ::testing::TestParamInfo<fs::path>& info) { return TestName(info.param); });
+                         [](const ::testing::TestParamInfo<fs::path>& param_info) { return TestName(param_info.param); });
 
 TEST(ScenarioFiles, ThePaperSetIsThere) {
   const auto files = ScenarioFiles();

@@ -112,7 +112,9 @@ TEST(VerdictBuilder, LiveEqualsTheKeptRecording) {
     EXPECT_EQ(a[i].message, b[i].message) << a[i].name;
     EXPECT_EQ(a[i].passed, b[i].passed) << a[i].name;
     EXPECT_EQ(a[i].measured.has_value(), b[i].measured.has_value()) << a[i].name;
-    if (a[i].measured && b[i].measured && !std::isnan(*a[i].measured)) EXPECT_EQ(*a[i].measured, *b[i].measured);
+    if (a[i].measured && b[i].measured && !std::isnan(*a[i].measured)) {
+      EXPECT_EQ(*a[i].measured, *b[i].measured);
+    }
   }
   const auto ma = SummaryMetrics(sc, kept), mb = SummaryMetrics(sc, streamed);
   ASSERT_EQ(ma.size(), 13u);

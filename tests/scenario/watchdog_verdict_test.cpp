@@ -46,7 +46,7 @@ TEST(WatchdogVerdict, AnUnexpectedResetBreaksTheRun) {
   const Scenario s = WithExpectations({});
   EXPECT_TRUE(IsFirmwareFault(Outcome::kWatchdogReset));
   EXPECT_EQ(ExitCode(s, WatchdogReset()), 3);
-  const RunSet set{s.name, s.source_file, {MakeRunReport(s, WatchdogReset())}, {}};
+  const RunSet set{s.name, s.source_file, {MakeRunReport(s, WatchdogReset())}, {}, std::nullopt};
   EXPECT_EQ(CombinedExitCode(set), 3);
   EXPECT_NE(JUnitXml(set).find("<error type=\"watchdog_reset\" message=\"the watchdog reset the MCU\"/>"),
             std::string::npos)
@@ -64,7 +64,7 @@ TEST(WatchdogVerdict, AnExpectedResetIsJudgedByTheExpectations) {
   ASSERT_EQ(report.results.size(), 1u);
   EXPECT_TRUE(report.results[0].passed) << report.results[0].message;
   EXPECT_EQ(report.exit_code, 0);
-  const RunSet set{s.name, s.source_file, {report}, {}};
+  const RunSet set{s.name, s.source_file, {report}, {}, std::nullopt};
   EXPECT_EQ(JUnitXml(set).find("<error"), std::string::npos) << JUnitXml(set);
 
   // Expected, but another expectation fails: 1, not 3.

@@ -48,8 +48,10 @@ class CycleHistogram {
   std::uint64_t min_ = 0;
   std::uint64_t max_ = 0;
   // Sums in integers: a double sum of 10^6 samples would lose the last cycle.
-  unsigned __int128 sum_ = 0;
-  unsigned __int128 sum_squares_ = 0;
+  // GCC's and clang's 128-bit integer (__extension__: no -Wpedantic warning).
+  __extension__ typedef unsigned __int128 Uint128;
+  Uint128 sum_ = 0;
+  Uint128 sum_squares_ = 0;
 };
 
 }  // namespace cosim

@@ -52,7 +52,7 @@ class WiringUsage {
     bool input;  // the rig drives it (encoder, echo)
     // What the run showed.
     bool ddr_ever_set = false;
-    std::optional<std::uint64_t> ddr_first_set_cycle;
+    std::optional<std::uint64_t> ddr_first_set_cycle = std::nullopt;
     bool pull_up_seen = false;  // the pin went high with its DDR bit clear
     bool interrupt_enabled = false;
     avr_irq_t* pin_irq = nullptr;

@@ -8,7 +8,6 @@
 namespace cosim::detail {
 namespace {
 
-std::string Backticked(std::string_view s) { return "`" + std::string(s) + "`"; }
 
 std::filesystem::path Resolve(const std::string& written, const std::filesystem::path& source_file) {
   std::filesystem::path path = written;

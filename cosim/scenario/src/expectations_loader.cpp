@@ -8,7 +8,6 @@
 namespace cosim::detail {
 namespace {
 
-std::string Backticked(std::string_view s) { return "`" + std::string(s) + "`"; }
 
 const std::vector<std::string_view> kKinds = {
     "signal", "metric", "serial_seen", "serial_not_seen", "no_encoder_loss", "no_watchdog_reset", "outcome",

@@ -15,7 +15,6 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 // Every run is planned (a Scenario each) before any runs: a bound on memory.
 constexpr std::uint64_t kMaxRuns = 100'000;
 
-std::string Backticked(std::string_view s) { return "`" + std::string(s) + "`"; }
 
 bool IsPercent(const YAML::Node& node) { return node.IsScalar() && node.Scalar().find('%') != std::string::npos; }
 

@@ -29,13 +29,13 @@ ScenarioError::ScenarioError(const std::string& file, int line, int column, cons
 
 namespace {
 
+using detail::Backticked;
 using detail::MapReader;
 using detail::YamlContext;
 
 constexpr double kMegaCpuHz = 16'000'000.0;  // the Arduino Mega's crystal
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
-std::string Backticked(std::string_view s) { return "`" + std::string(s) + "`"; }
 
 // ${NAME} -> variables[NAME] or the environment; the first undefined is an error.
 std::string ExpandVariables(const YamlContext& ctx, const YAML::Node& node, const std::string& text,

@@ -13,7 +13,6 @@ namespace {
 constexpr double kPi = 3.14159265358979323846;
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
-std::string Backticked(std::string_view s) { return "`" + std::string(s) + "`"; }
 
 const std::vector<std::string_view> kActions = {"hold",       "release", "disturb", "serial_write", "wait_serial",
                                                 "wait_until", "set",     "fault",   "pin"};

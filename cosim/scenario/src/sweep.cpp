@@ -39,16 +39,16 @@ void ApplyParameter(Scenario& s, const std::string& name, double value) {
     if (!name.starts_with(prefix)) return std::nullopt;
     return name.substr(prefix.size());
   };
-  if (auto rest = strip("plant.")) {
-    s.plant_overrides[*rest] = value;
-  } else if (auto rest = strip("sensors.")) {
-    s.sensor_overrides[*rest] = value;
+  if (auto plant_field = strip("plant.")) {
+    s.plant_overrides[*plant_field] = value;
+  } else if (auto sensor_field = strip("sensors.")) {
+    s.sensor_overrides[*sensor_field] = value;
   } else if (name == "model.setpoint_m") {
     s.model.setpoint_m = value;
   } else if (name == "model.force_limit_n") {
     s.model.force_limit_n = value;
-  } else if (auto rest = strip("model.gains.")) {
-    s.model.gains[*rest] = value;
+  } else if (auto gain_name = strip("model.gains.")) {
+    s.model.gains[*gain_name] = value;
   } else if (name == "initial.cart_position_m") {
     s.initial.cart_position_m = value;
   } else if (name == "initial.cart_velocity_m_per_s") {

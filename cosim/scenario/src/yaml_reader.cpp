@@ -6,9 +6,10 @@
 #include "cosim/scenario_parameters.h"
 
 namespace cosim::detail {
-namespace {
 
 std::string Backticked(std::string_view s) { return "`" + std::string(s) + "`"; }
+
+namespace {
 
 template <typename List>
 std::string JoinKeys(const List& keys) {

@@ -18,6 +18,9 @@
 
 namespace cosim::detail {
 
+// "`name`": how the loader's messages quote a key or value.
+std::string Backticked(std::string_view s);
+
 // "a map", "a list", "nothing", "`10 cm`".
 std::string Describe(const YAML::Node& node);
 

@@ -42,7 +42,7 @@ class ElfMcu {
     made->custom.data = setup.custom_data;
     if (avr_init(made.get()) != 0) throw std::runtime_error("simavr failed to initialise the atmega2560");
     avr_.reset(made.release());
-    if (setup.log_level >= 0) avr_->log = std::uint8_t(setup.log_level);
+    if (setup.log_level >= 0) avr_->log = std::uint8_t(setup.log_level & 0x0F);  // a 4-bit field
     firmware_.image.frequency = atmega2560::kFcpuHz;
     avr_load_firmware(avr_.get(), &firmware_.image);
     avr_->frequency = atmega2560::kFcpuHz;
