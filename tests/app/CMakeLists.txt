@@ -440,6 +440,12 @@ add_test(NAME cli.monte_carlo_shards_merge_equal_whole
          COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/check_mc_shards.sh $<TARGET_FILE:cosim>
                  ${_scenarios}/examples/monte_carlo.yaml ${_out}/mc_shards)
 set_tests_properties(cli.monte_carlo_shards_merge_equal_whole PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)
+# The same with the paper firmware: its reports carry the ELF's sizes and the
+# sensors' notes, which the shard files must keep for the merge.
+add_test(NAME cli.firmware_monte_carlo_shards_merge_equal_whole
+         COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/check_mc_shards.sh $<TARGET_FILE:cosim>
+                 ${_data}/firmware_monte_carlo.yaml ${_out}/mc_shards_firmware)
+set_tests_properties(cli.firmware_monte_carlo_shards_merge_equal_whole PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)
 # The README's Slurm recipe, with a stand-in sbatch that runs the array here.
 add_test(NAME cli.slurm_array_merge_equals_whole
          COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/check_slurm_array.sh $<TARGET_FILE:cosim>

@@ -280,6 +280,7 @@ TEST(MonteCarloTest, ShardFileKeepsReportsExactly) {
   r.end_stops_checked = true;
   r.csv_path = "out/mc-mc07.csv";
   r.exit_code = 1;
+  r.flash_bytes = 15522;  // a firmware run's sizes go into the merged JSON too
   ShardFile s;
   s.scenario_file = "dir/mc.yaml";
   s.scenario_hash = 0xFEDCBA9876543210ull;
@@ -303,6 +304,8 @@ TEST(MonteCarloTest, ShardFileKeepsReportsExactly) {
   EXPECT_EQ(back.runs[0].simulated_s, r.simulated_s);
   EXPECT_EQ(back.runs[0].metrics[0].value, 2.0 / 3.0);
   EXPECT_EQ(back.runs[0].end_stops.first[0].impact_speed_m_per_s, 0.012345678901234567);
+  EXPECT_EQ(back.runs[0].flash_bytes, r.flash_bytes);
+  EXPECT_EQ(back.runs[0].ram_bytes, std::nullopt);
   RunSet a, b;
   a.scenario_name = b.scenario_name = "mc";
   a.runs = {r};

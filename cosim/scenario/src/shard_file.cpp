@@ -8,6 +8,7 @@
 #include <fstream>
 #include <iterator>
 #include <limits>
+#include <optional>
 
 #include "cosim/atomic_file.h"
 #include "cosim/input_error.h"
@@ -58,6 +59,8 @@ std::string Strings(const std::vector<std::string>& list) {
   return j + "]";
 }
 
+std::string OptionalWhole(const std::optional<std::uint64_t>& n) { return n ? std::to_string(*n) : "null"; }
+
 std::string Report(const RunReport& r) {
   std::string j = "{\"scenario_name\": " + Str(r.scenario_name) + ", \"scenario_file\": " +
                   Str(r.scenario_file.string()) + ", \"label\": " + Str(r.label) + ", \"controller\": " +
@@ -77,7 +80,8 @@ std::string Report(const RunReport& r) {
          Num(h.impact_speed_m_per_s) + "]";
   }
   j += "]}, \"end_stops_checked\": " + std::string(r.end_stops_checked ? "true" : "false") + ", \"csv\": " +
-       Str(r.csv_path.string()) + ", \"exit_code\": " + std::to_string(r.exit_code) + "}";
+       Str(r.csv_path.string()) + ", \"exit_code\": " + std::to_string(r.exit_code) +
+       ", \"flash_bytes\": " + OptionalWhole(r.flash_bytes) + ", \"ram_bytes\": " + OptionalWhole(r.ram_bytes) + "}";
   return j;
 }
 
@@ -116,6 +120,10 @@ struct Reader {
     const auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), n);
     if (ec != std::errc{} || end != s.data() + s.size()) Fail(v, "a whole number, got `" + s + "`");
     return n;
+  }
+  std::optional<std::uint64_t> OptionalWhole(const YAML::Node& v) const {
+    if (v.IsNull()) return std::nullopt;
+    return Whole(v);
   }
   bool Bool(const YAML::Node& v) const {
     if (!v.IsScalar() || (v.Scalar() != "true" && v.Scalar() != "false")) Fail(v, "true or false");
@@ -170,6 +178,8 @@ struct Reader {
     r.csv_path = String(m, "csv");
     const YAML::Node code = Field(m, "exit_code");
     r.exit_code = int(Whole(code));
+    r.flash_bytes = OptionalWhole(Field(m, "flash_bytes"));
+    r.ram_bytes = OptionalWhole(Field(m, "ram_bytes"));
     return r;
   }
 };
