@@ -139,9 +139,9 @@ class PlannedPwmDrive {
   }
 
  private:
-  static constexpr long kHighCycles = 13'056;     // duty 0.4
-  static constexpr long kEdgeOffsetCycles = 37;   // where the period starts inside its first quantum
-  static constexpr long kPlanAheadQuanta = 100;   // EngineOptions::plan_ahead_quanta
+  static constexpr long kHighCycles = 13'056;    // duty 0.4
+  static constexpr long kEdgeOffsetCycles = 37;  // where the period starts inside its first quantum
+  static constexpr long kPlanAheadQuanta = 100;  // EngineOptions::plan_ahead_quanta
 
   static plant::PlantParams Params() {
     plant::PlantParams params = plant::Table1();
@@ -168,9 +168,9 @@ class PlannedPwmDrive {
   cosim::EdgePredictor predictor_;
   long plan_quanta_ = kPlanAheadQuanta;  // shortened after a cut, as the engine does
   long period_ = 0;
-  long q_ = 1;                           // the latest wake, a quantum boundary
-  long plan_start_ = 1, plan_end_ = 1;   // in quanta; the first wake plans
-  long edge_ = 0;                        // the next edge
+  long q_ = 1;                          // the latest wake, a quantum boundary
+  long plan_start_ = 1, plan_end_ = 1;  // in quanta; the first wake plans
+  long edge_ = 0;                       // the next edge
   long total_edges_ = 0;
 };
 
@@ -182,10 +182,9 @@ constexpr cosim::Cycles kPastSetup{16'000'000 / 10};
 void BM_PlannedQuanta_PaperPwm(benchmark::State& state) {
   PlannedPwmDrive drive;
   for (auto _ : state) drive.RunPeriod();
-  state.counters["per_10us_quantum"] =
-      benchmark::Counter(double(PlannedPwmDrive::kPeriodCycles / PlannedPwmDrive::kQuantumCycles) *
-                             double(state.iterations()),
-                         benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+  state.counters["per_10us_quantum"] = benchmark::Counter(
+      double(PlannedPwmDrive::kPeriodCycles / PlannedPwmDrive::kQuantumCycles) * double(state.iterations()),
+      benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
 }
 BENCHMARK(BM_PlannedQuanta_PaperPwm);
 
@@ -201,8 +200,8 @@ void BM_Emulator_PaperFirmware(benchmark::State& state) {
   }
   state.counters["emulated_MHz"] =
       benchmark::Counter(16'000.0 * double(state.iterations()) / 1e6, benchmark::Counter::kIsRate);
-  state.counters["per_10us_quantum"] = benchmark::Counter(100.0 * double(state.iterations()),
-                                                          benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+  state.counters["per_10us_quantum"] =
+      benchmark::Counter(100.0 * double(state.iterations()), benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
 }
 BENCHMARK(BM_Emulator_PaperFirmware);
 

@@ -34,7 +34,8 @@ void BM_PaperFirmware(benchmark::State& state, Attach attach) {
     std::unique_ptr<VariableChangeTimer> changes;
     if (attach != Attach::kBare) profiler = std::make_unique<IsrProfiler>(avr, &symbols);
     if (attach == Attach::kFunctionEntry) {
-      entries = std::make_unique<FunctionEntryTimer>(avr, symbols.Find("_Z14serialEventRunv")->address, "serialEventRun");
+      entries =
+          std::make_unique<FunctionEntryTimer>(avr, symbols.Find("_Z14serialEventRunv")->address, "serialEventRun");
     }
     if (attach == Attach::kVariableChange) {
       changes = std::make_unique<VariableChangeTimer>(avr, SramVariable::FromSymbol(symbols, "angle_compute_count"));
@@ -43,7 +44,8 @@ void BM_PaperFirmware(benchmark::State& state, Attach attach) {
     avr.RunUntil(FromSeconds(kSimulated_s, avr.f_cpu_hz()));
     benchmark::DoNotOptimize(avr.cycle());
   }
-  state.counters["emulated_MHz"] = benchmark::Counter(kSimulated_s * 16.0, benchmark::Counter::kIsIterationInvariantRate);
+  state.counters["emulated_MHz"] =
+      benchmark::Counter(kSimulated_s * 16.0, benchmark::Counter::kIsIterationInvariantRate);
 }
 BENCHMARK_CAPTURE(BM_PaperFirmware, bare, Attach::kBare)->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_PaperFirmware, isr_profiler, Attach::kIsrProfiler)->Unit(benchmark::kMillisecond);

@@ -24,6 +24,7 @@
 // its firmware runs the code paths it runs in the cosim (InputStub), the
 // third adds a per-quantum load to the bare MCU, the last changes the plant's
 // RK4 step.
+#include <time.h>
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -32,15 +33,14 @@
 #include <exception>
 #include <memory>
 #include <string>
-#include <time.h>
 
 #include "cosim/avr.h"
 #include "cosim/engine.h"
 #include "cosim/scenario.h"
+#include "pc_sampler.h"
 #include "plant/encoder.h"
 #include "plant/plant.h"
 #include "plant/plant_params.h"
-#include "pc_sampler.h"
 
 extern "C" {
 #include <simavr/sim_cycle_timers.h>
@@ -62,13 +62,13 @@ struct Options {
   double slice_ms = 10.0;
   int repeats = 1;
   bool sequential = false;
-  bool held = false;                   // the hand never lets go
-  bool bare_echo = false;              // diagnostic: the bare MCU gets sonar echoes (InputStub)
-  bool bare_walk = false;              // diagnostic: ... and an encoder random walk
-  double max_substep_us = 0.0;         // diagnostic: the plant's RK4 step (0: the preset's 10 us)
-  bool sample = false;                 // with --only: a statistical profile of the run (PcSampler)
-  std::string bare_load;               // diagnostic: "timer", "advance" or "plant" on the bare MCU (QuantumLoad)
-  std::uint32_t quantum_cycles = 160;  // the scenario default; larger ones show the per-quantum cost
+  bool held = false;                    // the hand never lets go
+  bool bare_echo = false;               // diagnostic: the bare MCU gets sonar echoes (InputStub)
+  bool bare_walk = false;               // diagnostic: ... and an encoder random walk
+  double max_substep_us = 0.0;          // diagnostic: the plant's RK4 step (0: the preset's 10 us)
+  bool sample = false;                  // with --only: a statistical profile of the run (PcSampler)
+  std::string bare_load;                // diagnostic: "timer", "advance" or "plant" on the bare MCU (QuantumLoad)
+  std::uint32_t quantum_cycles = 160;   // the scenario default; larger ones show the per-quantum cost
   std::uint32_t plan_ahead_quanta = 0;  // diagnostic: EngineOptions::plan_ahead_quanta (0: its default)
   std::string only;
   bool single = false;  // one instruction per avr_run in both cases
@@ -129,7 +129,10 @@ cosim::EngineOptions RunOptions(const Options& o) {
 class InputStub {
  public:
   InputStub(cosim::Avr& avr, bool walk)
-      : avr_(avr.raw()), trig_(avr.PinIrq('A', 2)), echo_(avr.PinIrq('A', 3)), a_(avr.PinIrq('E', 4)),
+      : avr_(avr.raw()),
+        trig_(avr.PinIrq('A', 2)),
+        echo_(avr.PinIrq('A', 3)),
+        a_(avr.PinIrq('E', 4)),
         b_(avr.PinIrq('E', 5)) {
     avr_raise_irq(echo_, 0);
     avr_irq_register_notify(trig_, &InputStub::OnTrig, this);
@@ -234,8 +237,8 @@ cosim::AvrOptions BareOptions(bool single) {
 // The bare MCU, advanced from inside the engine's run.
 class BareAlongside final : public cosim::EngineHook {
  public:
-  BareAlongside(std::uint64_t slice_cycles, bool echo, bool walk, const std::string& load,
-                std::uint32_t quantum_cycles, bool single)
+  BareAlongside(std::uint64_t slice_cycles, bool echo, bool walk, const std::string& load, std::uint32_t quantum_cycles,
+                bool single)
       : bare_(ENGINE_SPEED_ELF, BareOptions(single)), slice_cycles_(slice_cycles) {
     if (echo || walk) inputs_ = std::make_unique<InputStub>(bare_, walk);
     if (!load.empty()) load_ = std::make_unique<QuantumLoad>(bare_, quantum_cycles, load);
@@ -355,7 +358,8 @@ int main(int argc, char** argv) {
       o.sequential = true;
     } else {
       std::fprintf(stderr,
-                   "usage: %s [--seconds S] [--slice-ms MS] [--quantum CYCLES] [--plan-ahead QUANTA] [--held] [--bare-echo] [--bare-walk]\n"
+                   "usage: %s [--seconds S] [--slice-ms MS] [--quantum CYCLES] [--plan-ahead QUANTA] [--held] "
+                   "[--bare-echo] [--bare-walk]\n"
                    "          [--bare-load timer|advance|plant] [--max-substep-us US] [--sequential [--repeats N]]\n"
                    "          [--only bare|engine [--sample]] [--single]\n",
                    argv[0]);

@@ -63,8 +63,8 @@ void ReportEncoder(Table& table) {
   table.Add("encoder", "count error, 9801 edges at 1000 edges/s", slow ? Format("%+.0f", double(*slow)) : "no answer");
   // Coarse steps up to the first loss, then 1000 edges/s steps below it.
   long last_exact = 0, first_loss = 0;
-  for (long rate : {1000L, 2000L, 5000L, 10000L, 15000L, 20000L, 25000L, 30000L, 35000L, 40000L, 45000L, 50000L,
-                    60000L, 70000L, 80000L, 100000L}) {
+  for (long rate : {1000L, 2000L, 5000L, 10000L, 15000L, 20000L, 25000L, 30000L, 35000L, 40000L, 45000L, 50000L, 60000L,
+                    70000L, 80000L, 100000L}) {
     const auto error = bench.CountError(EdgesFor(rate), rate);
     if (error && *error == 0) {
       last_exact = rate;

@@ -20,7 +20,8 @@ void ReportFixtureLogs(Table& table) {
     Mcu mcu(name);
     const bool alive = mcu.RunUntil(kFcpuHz);
     if (!alive) {
-      table.Add("simavr log", name + " CPU state after 1 s", "stopped (state " + std::to_string(mcu.raw()->state) + ")");
+      table.Add("simavr log", name + " CPU state after 1 s",
+                "stopped (state " + std::to_string(mcu.raw()->state) + ")");
     }
     AddLogSummary(table, mcu, "1 s idle");
   }

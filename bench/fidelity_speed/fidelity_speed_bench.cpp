@@ -64,10 +64,11 @@ void BM_BusySketch10SimulatedSeconds(benchmark::State& state) {
     const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     // per CPU second: the machine is shared, wall time depends on its load
     mhz = double(sketch.cycle()) / cpu_s / 1e6;
-    std::printf("fidelity_speed %s: %.1f simulated s in %.2f s CPU (%.2f s wall) = %.1f emulated MHz, "
-                "%llu encoder edges, %llu UART bytes\n",
-                FIDELITY_SPEED_VARIANT, double(sketch.cycle()) / kFcpuHz, cpu_s, wall_s, mhz,
-                static_cast<unsigned long long>(sketch.edges()), static_cast<unsigned long long>(sketch.uart_bytes()));
+    std::printf(
+        "fidelity_speed %s: %.1f simulated s in %.2f s CPU (%.2f s wall) = %.1f emulated MHz, "
+        "%llu encoder edges, %llu UART bytes\n",
+        FIDELITY_SPEED_VARIANT, double(sketch.cycle()) / kFcpuHz, cpu_s, wall_s, mhz,
+        static_cast<unsigned long long>(sketch.edges()), static_cast<unsigned long long>(sketch.uart_bytes()));
     std::fflush(stdout);
   }
   state.counters["emulated_MHz"] = mhz;

@@ -19,7 +19,8 @@ void AddAcrossRunChecks(const Scenario& scenario, const std::vector<PlannedRun>&
   }
   if (scenario.sweep) {
     set.trends = EvaluateTrends(*scenario.sweep, metrics_per_run);
-    for (ExpectationResult& limit : EvaluateLimits(*scenario.sweep, outcome_per_run)) set.trends.push_back(std::move(limit));
+    for (ExpectationResult& limit : EvaluateLimits(*scenario.sweep, outcome_per_run))
+      set.trends.push_back(std::move(limit));
   }
   if (scenario.monte_carlo) {
     MonteCarloReport mc;
@@ -27,9 +28,11 @@ void AddAcrossRunChecks(const Scenario& scenario, const std::vector<PlannedRun>&
     mc.only_run = mc_only_run;
     mc.scenario_seed = scenario.seed;
     mc.command = "cosim run " + scenario_arg;
-    for (const PlannedRun& plan : plans) mc.runs.push_back(MonteCarloRunInfo{plan.mc_run, plan.label, plan.mc_seed, plan.mc_values});
+    for (const PlannedRun& plan : plans)
+      mc.runs.push_back(MonteCarloRunInfo{plan.mc_run, plan.label, plan.mc_seed, plan.mc_values});
     // One run says nothing about rates or quantiles: --mc-run reproduces a run, the full set checks.
-    if (mc_only_run == 0) mc.checks = EvaluateMonteCarlo(*scenario.monte_carlo, mc.runs, outcome_per_run, metrics_per_run);
+    if (mc_only_run == 0)
+      mc.checks = EvaluateMonteCarlo(*scenario.monte_carlo, mc.runs, outcome_per_run, metrics_per_run);
     set.monte_carlo = std::move(mc);
   }
 }

@@ -38,9 +38,12 @@ std::string Number(double v) {
 
 const char* PointName(ForcePoint p) {
   switch (p) {
-    case ForcePoint::kCart: return "cart";
-    case ForcePoint::kPendulumTip: return "tip";
-    case ForcePoint::kPendulumCom: return "com";
+    case ForcePoint::kCart:
+      return "cart";
+    case ForcePoint::kPendulumTip:
+      return "tip";
+    case ForcePoint::kPendulumCom:
+      return "com";
   }
   return "cart";
 }
@@ -78,8 +81,8 @@ void WriteAnimationSpec(const std::filesystem::path& path, const std::string& ti
          ", \"csv\": " + Quoted(std::filesystem::absolute(r.csv_path).lexically_relative(dir).string()) +
          ",\n     \"pole_length_m\": " + Number(p.cart_pendulum.pole_length_m) +
          ", \"pivot_to_com_m\": " + Number(p.cart_pendulum.pivot_to_com_m) +
-         ", \"track_min_m\": " + Number(p.track.min_cart_pos_m) + ", \"track_max_m\": " + Number(p.track.max_cart_pos_m) +
-         ",\n     \"pushes\": " + PushesJson(s) + "}";
+         ", \"track_min_m\": " + Number(p.track.min_cart_pos_m) +
+         ", \"track_max_m\": " + Number(p.track.max_cart_pos_m) + ",\n     \"pushes\": " + PushesJson(s) + "}";
     first = false;
   }
   j += "\n  ]\n}\n";
@@ -101,7 +104,8 @@ AnimationResult MakeAnimation(const std::filesystem::path& out_dir, const std::s
   }
   const auto script = FindToolScript("COSIM_ANIMATE_SCRIPT", "animate_run.py");
   if (script.empty()) {
-    result.message = "no animation script found (set COSIM_ANIMATE_SCRIPT to tools/plot/animate_run.py); no animation written";
+    result.message =
+        "no animation script found (set COSIM_ANIMATE_SCRIPT to tools/plot/animate_run.py); no animation written";
     return result;
   }
   const std::string python = FindMatplotlibPython();
@@ -125,8 +129,8 @@ AnimationResult MakeAnimation(const std::filesystem::path& out_dir, const std::s
                              Number(settings.fps), "--speed", Number(settings.speed)},
                             false);
   if (code != 0) {
-    result.message = "the animation script " + script.string() + " failed (exit " + std::to_string(code) +
-                     "); no animation written";
+    result.message =
+        "the animation script " + script.string() + " failed (exit " + std::to_string(code) + "); no animation written";
     return result;
   }
   result.written = movie;

@@ -14,8 +14,10 @@ int CompareAndReport(const CompareRequest& request) {
   try {
     comparison = CompareRuns(request.baseline_dir, request.run_dir, request.config);
     const std::filesystem::path base = request.run_dir / (comparison.b.stem + ".compare");
-    const std::filesystem::path json = request.json.empty() ? std::filesystem::path(base.string() + ".json") : request.json;
-    const std::filesystem::path junit = request.junit.empty() ? std::filesystem::path(base.string() + ".junit.xml") : request.junit;
+    const std::filesystem::path json =
+        request.json.empty() ? std::filesystem::path(base.string() + ".json") : request.json;
+    const std::filesystem::path junit =
+        request.junit.empty() ? std::filesystem::path(base.string() + ".junit.xml") : request.junit;
     std::fputs(ComparisonText(comparison).c_str(), stdout);
     WriteComparisonReports(comparison, json, junit);
     std::printf("junit           %s\njson            %s\n", junit.string().c_str(), json.string().c_str());

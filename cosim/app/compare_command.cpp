@@ -48,8 +48,9 @@ int Compare(const CompareOptions& options) {
 void AddCompareCommand(CLI::App& app, CommandResult& result) {
   auto options = std::make_shared<CompareOptions>();
   CLI::App* compare = app.add_subcommand(
-      "compare", "compare two runs' output directories (A the baseline): signals, serial log, outcome, metrics, "
-                 "ISR profile, firmware size");
+      "compare",
+      "compare two runs' output directories (A the baseline): signals, serial log, outcome, metrics, "
+      "ISR profile, firmware size");
   compare->add_option("run_a", options->run_a, "baseline run's output directory")->required()->check(Utf8Path());
   compare->add_option("run_b", options->run_b, "the run to check against it")->required()->check(Utf8Path());
   compare->add_option("--scenario", options->scenario, "take the tolerances from this scenario's `compare:` section")

@@ -156,8 +156,8 @@ void DebugSession::Report(RunResult& result) {
   if (serial_tcp_) {
     const auto& input = serial_tcp_->server().input_log();
     const bridge::SerialTcpStats s = serial_tcp_->server().stats();
-    std::printf("serial tcp      %" PRIu64 " clients, %" PRIu64 " bytes from them, %" PRIu64
-                " bytes to them, %" PRIu64 " dropped (slow client)\n",
+    std::printf("serial tcp      %" PRIu64 " clients, %" PRIu64 " bytes from them, %" PRIu64 " bytes to them, %" PRIu64
+                " dropped (slow client)\n",
                 s.clients_accepted, s.bytes_from_clients, s.bytes_to_clients, s.bytes_dropped);
     MergeSerialInput(result, engine_.serial(), input, f_cpu_hz);
     // Every byte with both its cycles: --serial-replay repeats the run from it.

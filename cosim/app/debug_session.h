@@ -23,8 +23,8 @@ class ProfileHook;
 
 struct DebugOptions {
   bool profile = false;
-  std::string profile_loop;  // --profile-loop SYMBOL: loop timing from a function's entries or a variable's changes
-  std::string serial_tcp;  // "[HOST:]PORT"; empty: no TCP serial
+  std::string profile_loop;   // --profile-loop SYMBOL: loop timing from a function's entries or a variable's changes
+  std::string serial_tcp;     // "[HOST:]PORT"; empty: no TCP serial
   std::string serial_replay;  // an earlier run's <stem>.serial_tcp.log to send again
   std::optional<std::uint16_t> gdb_port;
   bool any() const noexcept {

@@ -43,7 +43,7 @@ RigDescription Describe(const std::string& subject) {
 int RunDescribe(const DescribeOptions& options) {
   try {
     const RigDescription d = Describe(options.subject);
-    const std::string text = options.json                  ? DescriptionJson(d)
+    const std::string text = options.json                   ? DescriptionJson(d)
                              : !options.as_rig_file.empty() ? DescriptionRigFile(d, options.as_rig_file)
                                                             : DescriptionText(d);
     std::fwrite(text.data(), 1, text.size(), stdout);

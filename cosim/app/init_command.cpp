@@ -52,7 +52,9 @@ void AddInitCommand(CLI::App& app, CommandResult& result) {
   auto dir = std::make_shared<std::string>();
   CLI::App* init = app.add_subcommand(
       "init", "write a starter scenario, a rig file placeholder and a CI snippet into a firmware repository");
-  init->add_option("dir", *dir, "the repository's directory (files go under DIR/cosim/)")->required()->check(Utf8Path());
+  init->add_option("dir", *dir, "the repository's directory (files go under DIR/cosim/)")
+      ->required()
+      ->check(Utf8Path());
   init->callback([dir, &result] { result.exit_code = Init(*dir); });
 }
 

@@ -16,7 +16,7 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
-constexpr std::size_t kTypedBytesMax = 4096;     // typed, not yet in the UART's feeder
+constexpr std::size_t kTypedBytesMax = 4096;  // typed, not yet in the UART's feeder
 constexpr std::size_t kConsoleBytesMax = 64 * 1024;
 constexpr double kMinSpeed = 0.01;
 constexpr auto kPauseWait = std::chrono::milliseconds(20);
@@ -43,9 +43,14 @@ std::string LogLabel(std::string label) {
   return label.empty() ? "-" : label;
 }
 
-constexpr SampleColumn kFrameColumns[] = {kColTime_s,   kColCartPosition_m,     kColTheta_deg,
-                                          kColForce_n,  kColDuty,               kColDisturbanceCart_n,
-                                          kColDisturbancePendulum_n, kColHeld};
+constexpr SampleColumn kFrameColumns[] = {kColTime_s,
+                                          kColCartPosition_m,
+                                          kColTheta_deg,
+                                          kColForce_n,
+                                          kColDuty,
+                                          kColDisturbanceCart_n,
+                                          kColDisturbancePendulum_n,
+                                          kColHeld};
 
 }  // namespace
 
@@ -78,8 +83,8 @@ live::LiveServerOptions ServerOptions(const std::string& spec) {
 
 }  // namespace
 
-LiveView::LiveView(const Scenario& scenario, const std::string& spec, double speed, bool paused,
-                   RecordingSink* inner, std::function<int()> stop_requested)
+LiveView::LiveView(const Scenario& scenario, const std::string& spec, double speed, bool paused, RecordingSink* inner,
+                   std::function<int()> stop_requested)
     : scenario_(scenario),
       inner_(inner),
       stop_requested_(std::move(stop_requested)),
@@ -92,10 +97,10 @@ LiveView::LiveView(const Scenario& scenario, const std::string& spec, double spe
     throw std::invalid_argument(e.what());  // e.g. the port is in use: the user's to fix
   }
   const bridge::Endpoint endpoint = bridge::ParseEndpoint(spec);
-  std::fprintf(stderr, "live: http://%s:%u/%s\n", endpoint.host.find(':') != std::string::npos
-                                                     ? ("[" + endpoint.host + "]").c_str()
-                                                     : endpoint.host.c_str(),
-               unsigned(server_->port()), paused ? " (paused: press resume there to start)" : "");
+  std::fprintf(
+      stderr, "live: http://%s:%u/%s\n",
+      endpoint.host.find(':') != std::string::npos ? ("[" + endpoint.host + "]").c_str() : endpoint.host.c_str(),
+      unsigned(server_->port()), paused ? " (paused: press resume there to start)" : "");
   frame_.assign(std::size(kFrameColumns), 0.0);
 }
 
@@ -110,8 +115,7 @@ void LiveView::Attach(Engine& engine) {
                       ",\"track_min_m\":" + Number(params.track.min_cart_pos_m) +
                       ",\"track_max_m\":" + Number(params.track.max_cart_pos_m) +
                       ",\"pole_length_m\":" + Number(params.cart_pendulum.pole_length_m) +
-                      ",\"speed\":" + Number(speed_) + ",\"paused\":" + (paused_ ? "true" : "false") +
-                      ",\"buttons\":[";
+                      ",\"speed\":" + Number(speed_) + ",\"paused\":" + (paused_ ? "true" : "false") + ",\"buttons\":[";
   for (std::size_t i = 0; i < buttons_.size(); ++i) {
     const LiveButton& b = buttons_[i];
     hello += std::string(i ? "," : "") + "{\"label\":" + live::JsonString(b.label) +
@@ -145,7 +149,7 @@ void LiveView::OnSaturationSpan(const SaturationSpan& span) {
 
 void LiveView::SendState() {
   server_->Broadcast(std::string("{\"type\":\"state\",\"paused\":") + (paused_ ? "true" : "false") +
-                    ",\"speed\":" + Number(speed_) + "}");
+                     ",\"speed\":" + Number(speed_) + "}");
 }
 
 void LiveView::Handle(Engine& engine, const std::string& message) {
@@ -163,9 +167,8 @@ void LiveView::Handle(Engine& engine, const std::string& message) {
     const Cycles at = engine.EarliestInjectable();
     engine.InjectDisturbance(button.push, at);
     pushes_.push_back({at, button.push, LogLabel(button.label)});
-    server_->Broadcast("{\"type\":\"push\",\"label\":" + live::JsonString(button.label) +
-                      ",\"t\":" + Number(ToSeconds(at, f_cpu_hz_), "%.9f") + ",\"cycle\":" + std::to_string(at.count) +
-                      "}");
+    server_->Broadcast("{\"type\":\"push\",\"label\":" + live::JsonString(button.label) + ",\"t\":" +
+                       Number(ToSeconds(at, f_cpu_hz_), "%.9f") + ",\"cycle\":" + std::to_string(at.count) + "}");
   } else if (verb == "pause" || verb == "resume") {
     paused_ = verb == "pause";
     pace_started_ = false;
@@ -212,7 +215,8 @@ void LiveView::OnYield(Engine& engine, Cycles now) {
 std::string LiveView::FrameJson() const {
   static constexpr const char* kNames[] = {"t", "x", "theta", "force", "duty", "dist_cart", "dist_pendulum", "held"};
   std::string json = "{\"type\":\"frame\"";
-  for (std::size_t i = 0; i < std::size(kNames); ++i) json += std::string(",\"") + kNames[i] + "\":" + Number(frame_[i]);
+  for (std::size_t i = 0; i < std::size(kNames); ++i)
+    json += std::string(",\"") + kNames[i] + "\":" + Number(frame_[i]);
   json += "}";
   return json;
 }
@@ -240,7 +244,7 @@ void LiveView::OnFinish(Engine&, RunResult& result) {
   if (!console_.empty()) server_->PublishConsole(console_);
   console_.clear();
   server_->Broadcast("{\"type\":\"end\",\"outcome\":" + live::JsonString(OutcomeName(result.outcome)) +
-                    ",\"t\":" + Number(result.simulated_s) + "}");
+                     ",\"t\":" + Number(result.simulated_s) + "}");
   server_->Close();
 }
 

@@ -72,8 +72,8 @@ class LiveView final : public EngineHook, public RecordingSink {
   std::vector<LiveButton> buttons_;
   std::unique_ptr<live::LiveServer> server_;
   std::unique_ptr<bridge::UartFeeder> feeder_;
-  std::string typed_;        // bytes typed but not yet taken by the feeder (bounded)
-  std::string console_;      // firmware output since the last yield (bounded)
+  std::string typed_;    // bytes typed but not yet taken by the feeder (bounded)
+  std::string console_;  // firmware output since the last yield (bounded)
   std::vector<live::PushRecord> pushes_;
   std::vector<double> frame_;  // the newest sample's columns the page draws
   bool have_frame_ = false;

@@ -35,7 +35,8 @@ PlotResult MakePlot(const PlotRequest& request) {
   if (code == 0) {
     result.written = true;
   } else {
-    result.message = "the plot script " + script.string() + " failed (exit " + std::to_string(code) + "); no figure written";
+    result.message =
+        "the plot script " + script.string() + " failed (exit " + std::to_string(code) + "); no figure written";
   }
   return result;
 }

@@ -1,8 +1,8 @@
 #include "profile_hook.h"
 
+#include <cxxabi.h>
 #include <algorithm>
 #include <cstdlib>
-#include <cxxabi.h>
 #include <map>
 #include <stdexcept>
 
@@ -17,11 +17,11 @@ namespace {
 // datasheet Table 14-1 and section 15: INT0..3 on PD0..3, INT4..7 on PE4..7,
 // PCINT0..7 on PB0..7, PCINT8 on PE0, PCINT9..15 on PJ0..6, PCINT16..23 on PK0..7).
 std::optional<int> PinChangeVector(const PinRef& pin) {
-  if (pin.port == 'D' && pin.bit <= 3) return 1 + pin.bit;  // INT0..3
-  if (pin.port == 'E' && pin.bit >= 4) return 1 + pin.bit;  // INT4..7
-  if (pin.port == 'B') return 9;                            // PCINT0
+  if (pin.port == 'D' && pin.bit <= 3) return 1 + pin.bit;                                // INT0..3
+  if (pin.port == 'E' && pin.bit >= 4) return 1 + pin.bit;                                // INT4..7
+  if (pin.port == 'B') return 9;                                                          // PCINT0
   if ((pin.port == 'E' && pin.bit == 0) || (pin.port == 'J' && pin.bit <= 6)) return 10;  // PCINT1
-  if (pin.port == 'K') return 11;                           // PCINT2
+  if (pin.port == 'K') return 11;                                                         // PCINT2
   return std::nullopt;
 }
 
@@ -81,8 +81,11 @@ ProfileHook::ProfileHook(Engine& engine, const std::string& loop_symbol)
   const std::string firmware = engine.scenario().firmware.string();
   const bool hex = engine.symbols().all().empty();
   if (hex && !loop_symbol.empty()) {
-    throw std::invalid_argument("--profile-loop " + loop_symbol + " needs the firmware as an ELF (names are ELF "
-                                "symbols), got a HEX: " + firmware + " (without --profile-loop the loop is found "
+    throw std::invalid_argument("--profile-loop " + loop_symbol +
+                                " needs the firmware as an ELF (names are ELF "
+                                "symbols), got a HEX: " +
+                                firmware +
+                                " (without --profile-loop the loop is found "
                                 "from the timer ISRs or the TRIG pin)");
   }
   if (loop_symbol.empty()) {
@@ -94,16 +97,18 @@ ProfileHook::ProfileHook(Engine& engine, const std::string& loop_symbol)
     } else if (const auto data = engine.symbols().Find(loop_symbol); data && !data->is_function) {
       changes_.emplace(engine.avr(), SramVariable::FromSymbol(engine.symbols(), loop_symbol));
     } else {
-      throw std::invalid_argument("--profile-loop: the firmware has no function or variable '" + loop_symbol +
-                                  "' (" + firmware + ")");
+      throw std::invalid_argument("--profile-loop: the firmware has no function or variable '" + loop_symbol + "' (" +
+                                  firmware + ")");
     }
   }
   // The counter the engine checks, with the same size rules (counter_check.h).
-  const EncoderCounterVariable counter = ResolveEncoderCounter(
-      engine.symbols(), engine.scenario().recording.encoder_counter_symbol, engine.scenario().recording.encoder_counter);
+  const EncoderCounterVariable counter =
+      ResolveEncoderCounter(engine.symbols(), engine.scenario().recording.encoder_counter_symbol,
+                            engine.scenario().recording.encoder_counter);
   if (counter.variable) {
     const auto symbol = engine.symbols().Find(counter.variable->name);
-    const std::uint32_t bytes = counter.wrap_bits > 0 ? std::uint32_t(counter.wrap_bits / 8) : std::min(symbol->size_bytes, 8u);
+    const std::uint32_t bytes =
+        counter.wrap_bits > 0 ? std::uint32_t(counter.wrap_bits / 8) : std::min(symbol->size_bytes, 8u);
     counter_.emplace(counter.variable->name, std::uint16_t(counter.variable->sram_address), std::uint8_t(bytes));
     counter_wrap_bits_ = counter.wrap_bits;
     counter_at_reset_ = counter_->ReadSigned(engine.avr().raw());

@@ -17,20 +17,21 @@
 #include "animation_invoker.h"
 #include "baseline_compare.h"
 #include "command.h"
-#include "debug_session.h"
-#include "live_session.h"
 #include "cosim/counter_check.h"
 #include "cosim/engine.h"
 #include "cosim/mil_runner.h"
 #include "cosim/run_notes.h"
 #include "cosim/run_report.h"
 #include "cosim/scenario_loader.h"
+#include "cosim/shard_file.h"
 #include "cosim/sweep.h"
 #include "cosim/units.h"
+#include "debug_session.h"
+#include "live_session.h"
 #include "load_defaults.h"
 #include "mc_histograms.h"
 #include "plot_invoker.h"
-#include "cosim/shard_file.h"
+#include "run_set_outputs.h"
 #include "shard_option.h"
 #include "stale_outputs.h"
 #include "stop_signals.h"
@@ -54,16 +55,16 @@ struct RunOptions {
   bool plot = false;       // <out>/<stem>.png
   bool animate = false;    // <out>/<stem>.mp4 (or .gif)
   AnimationSettings animation;
-  unsigned jobs = 0;       // parallel runs of a sweep; 0: one per core
-  DebugOptions debug;      // --profile, --serial-tcp, --gdb (debug_session.h)
+  unsigned jobs = 0;              // parallel runs of a sweep; 0: one per core
+  DebugOptions debug;             // --profile, --serial-tcp, --gdb (debug_session.h)
   std::string firmware;           // replaces the scenario's `firmware:`
   std::string baseline_dir;       // compare the run against this run's outputs (baseline_compare.h)
   std::string baseline_firmware;  // run this build first into <out>/baseline, then compare
   bool compared = false;          // one of --baseline-firmware's two runs
-  bool live = false;       // --live [[HOST:]PORT] (live_session.h)
-  bool live_paused = false;  // --live-paused: wait for a page's resume
+  bool live = false;              // --live [[HOST:]PORT] (live_session.h)
+  bool live_paused = false;       // --live-paused: wait for a page's resume
   std::string live_endpoint;
-  std::string push_replay;  // an earlier live run's <stem>.pushes.log
+  std::string push_replay;   // an earlier live run's <stem>.pushes.log
   std::uint32_t mc_run = 0;  // --mc-run N: only that Monte Carlo run
   ShardSpec shard;           // --shard K/N (shard_option.h)
 };
@@ -111,7 +112,8 @@ void PrintSummary(const Scenario& s, const RunResult& r) {
   std::printf("encoder         %" PRIu64 " edges sent, count sent %" PRId64 " (x4, the rig's frame)",
               r.encoder_edges_sent, r.encoder_count_sent);
   if (r.encoder_count_firmware && r.encoder_check.convention_mismatch) {
-    std::printf(", firmware counter %" PRId64 ": no x1/x2/x4 +/- convention fits it (scale/sign mismatch, not lost edges)",
+    std::printf(", firmware counter %" PRId64
+                ": no x1/x2/x4 +/- convention fits it (scale/sign mismatch, not lost edges)",
                 *r.encoder_count_firmware);
   } else if (r.encoder_count_firmware) {
     std::printf(", firmware counter %" PRId64 " in its own convention (%s); %" PRIu64 " of %" PRIu64
@@ -126,7 +128,8 @@ void PrintSummary(const Scenario& s, const RunResult& r) {
   std::printf("\n");
   if (!r.needs_elf.empty()) {
     std::printf("needs the ELF   (the firmware is a HEX)");
-    for (std::size_t i = 0; i < r.needs_elf.size(); ++i) std::printf("%s%s", i == 0 ? " " : "; ", r.needs_elf[i].c_str());
+    for (std::size_t i = 0; i < r.needs_elf.size(); ++i)
+      std::printf("%s%s", i == 0 ? " " : "; ", r.needs_elf[i].c_str());
     std::printf("\n");
   }
   std::printf("sonar           %" PRIu64 " echoes, %" PRIu64 " triggers ignored while busy, %" PRIu64
@@ -140,12 +143,13 @@ void PrintSummary(const Scenario& s, const RunResult& r) {
   }
 }
 
-int RunScenario(const RunOptions& options) {
-  Scenario scenario;
+// The scenario with the command line's overrides, or nullopt after the one
+// line that says why not.
+std::optional<Scenario> LoadForRun(const RunOptions& options) {
   try {
     LoadOptions load = DefaultLoadOptions();
     load.firmware_override = options.firmware;
-    scenario = LoadScenario(options.scenario, load);
+    Scenario scenario = LoadScenario(options.scenario, load);
     if (options.seed && scenario.sweep && scenario.sweep->kind == SweepKind::kSeed) {
       // The sweep gives every run its seed: one from the command line would be lost.
       throw InputError("--seed: expected none for " + options.scenario + ", whose sweep varies the seed, got " +
@@ -153,67 +157,121 @@ int RunScenario(const RunOptions& options) {
     }
     if (options.seed) scenario.seed = *options.seed;
     if (options.duration_s) scenario.duration_s = *options.duration_s;
+    return scenario;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "cosim: %s\n", e.what());
-    return kExitInvalidInput;
+    return std::nullopt;
   }
+}
 
-  const std::string stem = std::filesystem::path(options.scenario).stem().string();
-  const std::filesystem::path out_dir = OutDir(options);
+// Why the options cannot run this scenario (before its runs are planned), or "".
+std::string RefusedForScenario(const RunOptions& options, const Scenario& scenario) {
   if (scenario.controller == Scenario::Controller::kModel && !(options.firmware + options.baseline_firmware).empty()) {
-    std::fprintf(stderr, "cosim: --firmware and --baseline-firmware need a firmware scenario; %s runs the model controller\n",
-                 options.scenario.c_str());
-    return kExitInvalidInput;
+    return "--firmware and --baseline-firmware need a firmware scenario; " + options.scenario +
+           " runs the model controller";
   }
   if ((scenario.sweep || scenario.monte_carlo) && (options.compared || !options.baseline_dir.empty())) {
-    std::fprintf(stderr, "cosim: --baseline and --baseline-firmware compare one run, not a sweep or Monte Carlo (%s)\n", options.scenario.c_str());
-    return kExitInvalidInput;
+    return "--baseline and --baseline-firmware compare one run, not a sweep or Monte Carlo (" + options.scenario + ")";
   }
-  std::vector<PlannedRun> plans;
-  std::size_t total_runs = 0;
-  std::vector<std::size_t> shard_indices;
-  try {
-    plans = PlanRuns(scenario, stem, options.mc_run);
-    total_runs = plans.size();
-    shard_indices = TakeShard(options.shard, plans);
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "cosim: %s\n", e.what());
-    return kExitInvalidInput;
-  }
-  const bool single = plans.size() == 1;
+  return {};
+}
+
+// Why the options cannot make these `runs` runs of the scenario, or "".
+std::string RefusedForRuns(const RunOptions& options, const Scenario& scenario, std::size_t runs) {
+  const bool single = runs == 1;
+  const bool model = scenario.controller == Scenario::Controller::kModel;
   if (!single && options.debug.any()) {
-    std::fprintf(stderr, "cosim: --profile, --serial-tcp and --gdb debug one run, not a sweep of %zu\n", plans.size());
-    return kExitInvalidInput;
+    return "--profile, --serial-tcp and --gdb debug one run, not a sweep of " + std::to_string(runs);
   }
-  if (scenario.controller == Scenario::Controller::kModel && options.debug.any()) {
-    std::fprintf(stderr, "cosim: --profile, --serial-tcp and --gdb debug firmware; %s runs the model controller\n",
-                 options.scenario.c_str());
-    return kExitInvalidInput;
+  if (model && options.debug.any()) {
+    return "--profile, --serial-tcp and --gdb debug firmware; " + options.scenario + " runs the model controller";
   }
-
-  if ((options.live || !options.push_replay.empty()) &&
-      (!single || scenario.controller == Scenario::Controller::kModel)) {
-    std::fprintf(stderr, "cosim: --live and --push-replay run one firmware scenario, not %s\n",
-                 single ? "the model controller" : (std::to_string(plans.size()) + " runs of a sweep or Monte Carlo").c_str());
-    return kExitInvalidInput;
+  if ((options.live || !options.push_replay.empty()) && (!single || model)) {
+    return "--live and --push-replay run one firmware scenario, not " +
+           (single ? std::string("the model controller") : std::to_string(runs) + " runs of a sweep or Monte Carlo");
   }
-  if (options.live_paused && !options.live) {
-    std::fprintf(stderr, "cosim: --live-paused needs --live\n");
-    return kExitInvalidInput;
-  }
+  if (options.live_paused && !options.live) return "--live-paused needs --live";
   if (options.live && (!options.debug.serial_tcp.empty() || !options.debug.serial_replay.empty())) {
-    std::fprintf(stderr, "cosim: --live's console and --serial-tcp/--serial-replay both feed UART0: use one\n");
-    return kExitInvalidInput;
+    return "--live's console and --serial-tcp/--serial-replay both feed UART0: use one";
   }
+  return {};
+}
 
-  try {
-    RemoveStaleOutputs(out_dir, stem, scenario.sweep.has_value() || scenario.monte_carlo.has_value());
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "cosim: %s\n", e.what());
-    return kExitInvalidInput;
+// What every run of this command shares: its options and the engine's.
+struct RunContext {
+  const RunOptions& options;
+  EngineOptions engine_options;
+  std::filesystem::path out_dir;
+};
+
+RunResult RunModelPlan(const RunContext& context, const PlannedRun& plan, VerdictBuilder& verdict) {
+  MilOptions mil;
+  if (plan.scenario.recording.csv) mil.out_dir = context.out_dir;
+  mil.file_stem = plan.file_stem;
+  mil.stop_on_fall = context.options.stop_on_fall;
+  mil.keep_samples = false;
+  mil.stop_requested = &StopSignal;
+  mil.sink = &verdict;
+  return RunModelInTheLoop(plan.scenario, mil);
+}
+
+RunResult RunFirmwarePlan(const RunContext& context, const PlannedRun& plan, VerdictBuilder& verdict) {
+  const RunOptions& options = context.options;
+  EngineOptions run_options = context.engine_options;
+  run_options.file_stem = plan.file_stem;
+  // A debug session rewrites the serial log from every byte (its TCP or
+  // replayed input merged in): the port must keep them. No run keeps
+  // its samples: the verdict reads them as they are made.
+  run_options.keep_samples = false;
+  run_options.keep_serial = options.debug.any() || options.live;
+  run_options.sink = &verdict;
+  Scenario scenario_to_run = plan.scenario;
+  std::unique_ptr<LiveView> live;
+  if (options.live) {
+    // The view paces the run itself (its speed control), and a person
+    // watching or pausing is not a run that hangs.
+    live = std::make_unique<LiveView>(plan.scenario,
+                                      options.live_endpoint.empty() ? kDefaultLivePort : options.live_endpoint,
+                                      options.realtime ? 1.0 : 0.0, options.live_paused, &verdict, &StopSignal);
+    run_options.sink = live.get();
+    run_options.realtime = false;
+    scenario_to_run.wall_clock_limit_s = std::numeric_limits<double>::infinity();
   }
-  CatchStopSignals();
+  Engine engine(scenario_to_run, run_options);
+  if (live) live->Attach(engine);
+  std::unique_ptr<PushReplay> push_replay;
+  if (!options.push_replay.empty()) {
+    push_replay = std::make_unique<PushReplay>(options.push_replay);
+    engine.AddHook(push_replay.get());
+  }
+  DebugSession debug(engine, options.debug, run_options);
+  RunResult result = engine.Run();
+  debug.Report(result);
+  const std::filesystem::path out_base =
+      run_options.out_dir.empty() ? std::filesystem::path() : run_options.out_dir / run_options.file_stem;
+  if (live) live->Report(engine, result, out_base);
+  if (push_replay) {
+    std::printf("push replay     %zu pushes given again from %s\n", push_replay->size(), options.push_replay.c_str());
+  }
+  return result;
+}
 
+// One run's progress on stderr: on a terminal one line updated in place, in
+// a log a line every 10 s.
+struct ProgressLine {
+  bool tty = ::isatty(STDERR_FILENO) != 0;
+  bool printed = false;
+  double last_logged_s = -1e9;
+  void operator()(const Progress& p) {
+    if (!tty && p.wall_s - last_logged_s < 10.0) return;
+    last_logged_s = p.wall_s;
+    PrintProgress(p, tty);
+    printed = true;
+  }
+};
+
+EngineOptions EngineOptionsFor(const RunOptions& options, const std::filesystem::path& out_dir, const std::string& stem,
+                               ProgressLine* progress) {
   EngineOptions engine_options;
   engine_options.stop_requested = &StopSignal;
   engine_options.out_dir = out_dir;
@@ -221,80 +279,15 @@ int RunScenario(const RunOptions& options) {
   engine_options.vcd = options.vcd;
   engine_options.realtime = options.realtime;
   engine_options.stop_on_fall = options.stop_on_fall;
-  const bool tty = ::isatty(STDERR_FILENO) != 0;
-  bool printed_progress = false;
-  // Progress is for one run; a sweep's parallel runs report when done.
-  if (!options.quiet && single) {
-    engine_options.on_progress = [tty, &printed_progress, last_logged_s = -1e9](const Progress& p) mutable {
-      // On a terminal one line updated in place; in a log a line every 10 s.
-      if (!tty && p.wall_s - last_logged_s < 10.0) return;
-      last_logged_s = p.wall_s;
-      PrintProgress(p, tty);
-      printed_progress = true;
-    };
+  if (!options.quiet && progress) {
+    engine_options.on_progress = [progress](const Progress& p) { (*progress)(p); };
   }
+  return engine_options;
+}
 
-  // The verdict reads each run as it records (no samples kept: memory does
-  // not grow with the duration).
-  const RunFunction run_one = [&](const PlannedRun& plan) -> RunResult {
-    auto verdict = std::make_shared<VerdictBuilder>(plan.scenario);
-    RunResult result;
-    if (const int signal_number = StopSignal()) {  // a sweep's runs not yet started when it came
-      result.outcome = Outcome::kInterrupted;
-      result.stop_signal = signal_number;
-      result.detail = "not started: stopped by signal " + std::to_string(signal_number);
-    } else if (plan.scenario.controller == Scenario::Controller::kModel) {
-      MilOptions mil;
-      if (plan.scenario.recording.csv) mil.out_dir = out_dir;
-      mil.file_stem = plan.file_stem;
-      mil.stop_on_fall = options.stop_on_fall;
-      mil.keep_samples = false;
-      mil.stop_requested = &StopSignal;
-      mil.sink = verdict.get();
-      result = RunModelInTheLoop(plan.scenario, mil);
-    } else {
-      EngineOptions run_options = engine_options;
-      run_options.file_stem = plan.file_stem;
-      // A debug session rewrites the serial log from every byte (its TCP or
-      // replayed input merged in): the port must keep them. No run keeps
-      // its samples: the verdict reads them as they are made.
-      run_options.keep_samples = false;
-      run_options.keep_serial = options.debug.any() || options.live;
-      run_options.sink = verdict.get();
-      Scenario scenario_to_run = plan.scenario;
-      std::unique_ptr<LiveView> live;
-      if (options.live) {
-        // The view paces the run itself (its speed control), and a person
-        // watching or pausing is not a run that hangs.
-        live = std::make_unique<LiveView>(plan.scenario, options.live_endpoint.empty() ? kDefaultLivePort : options.live_endpoint,
-                                          options.realtime ? 1.0 : 0.0, options.live_paused, verdict.get(),
-                                          &StopSignal);
-        run_options.sink = live.get();
-        run_options.realtime = false;
-        scenario_to_run.wall_clock_limit_s = std::numeric_limits<double>::infinity();
-      }
-      Engine engine(scenario_to_run, run_options);
-      if (live) live->Attach(engine);
-      std::unique_ptr<PushReplay> push_replay;
-      if (!options.push_replay.empty()) {
-        push_replay = std::make_unique<PushReplay>(options.push_replay);
-        engine.AddHook(push_replay.get());
-      }
-      DebugSession debug(engine, options.debug, run_options);
-      result = engine.Run();
-      debug.Report(result);
-      const std::filesystem::path out_base = run_options.out_dir.empty() ? std::filesystem::path()
-                                                                         : run_options.out_dir / run_options.file_stem;
-      if (live) live->Report(engine, result, out_base);
-      if (push_replay) std::printf("push replay     %zu pushes given again from %s\n", push_replay->size(),
-                                   options.push_replay.c_str());
-    }
-    result.live_sink = std::move(verdict);
-    return result;
-  };
-  const std::vector<RunOutcome> outcomes = RunAll(plans, options.jobs, run_one);
-  if (printed_progress && tty) std::fprintf(stderr, "\n");
-
+// Prints the runs that could not be made; their exit code (a firmware fault
+// first), or kExitOk when every run was made.
+int RunErrors(const std::vector<PlannedRun>& plans, const std::vector<RunOutcome>& outcomes) {
   int error_exit = kExitOk;
   for (std::size_t i = 0; i < outcomes.size(); ++i) {
     if (outcomes[i].error.empty()) continue;
@@ -302,11 +295,34 @@ int RunScenario(const RunOptions& options) {
                  outcomes[i].error.c_str());
     if (error_exit != kExitFirmwareFault) error_exit = outcomes[i].error_exit_code;
   }
-  if (error_exit != kExitOk) return error_exit;
+  return error_exit;
+}
 
+// One planned run; the verdict reads it as it records (no samples kept:
+// memory does not grow with the duration).
+RunResult RunPlan(const RunContext& context, const PlannedRun& plan) {
+  auto verdict = std::make_shared<VerdictBuilder>(plan.scenario);
+  RunResult result;
+  if (const int signal_number = StopSignal()) {  // a sweep's runs not yet started when it came
+    result.outcome = Outcome::kInterrupted;
+    result.stop_signal = signal_number;
+    result.detail = "not started: stopped by signal " + std::to_string(signal_number);
+  } else if (plan.scenario.controller == Scenario::Controller::kModel) {
+    result = RunModelPlan(context, plan, *verdict);
+  } else {
+    result = RunFirmwarePlan(context, plan, *verdict);
+  }
+  result.live_sink = std::move(verdict);
+  return result;
+}
+
+// Prints each run's summary and gathers its report.
+RunSet ReportRuns(const Scenario& scenario, const std::vector<PlannedRun>& plans,
+                  const std::vector<RunOutcome>& outcomes) {
   RunSet set;
   set.scenario_name = scenario.name;
   set.scenario_file = scenario.source_file;
+  const bool single = plans.size() == 1;
   for (std::size_t i = 0; i < outcomes.size(); ++i) {
     const PlannedRun& plan = plans[i];
     const RunResult& result = outcomes[i].result;
@@ -318,60 +334,44 @@ int RunScenario(const RunOptions& options) {
     PrintExpectations(set.runs.back().results);
     PrintUncheckedEndStops(set.runs.back());
   }
-  if (options.shard.sharded()) {  // the checks across runs and the reports are `cosim merge`'s
-    return WriteShard(options.shard, options.scenario, options.seed, options.duration_s, total_runs, shard_indices,
-                      out_dir / ShardFileName(stem, options.shard.index, options.shard.count), set);
-  }
-  AddAcrossRunChecks(scenario, plans, options.scenario, options.mc_run, set);
-  PrintAcrossRunChecks(set);
+  return set;
+}
 
-  const std::filesystem::path junit = options.junit_path.empty() ? out_dir / (stem + ".junit.xml") : std::filesystem::path(options.junit_path);
-  const std::filesystem::path json = options.json_path.empty() ? out_dir / (stem + ".json") : std::filesystem::path(options.json_path);
-  try {
-    WriteJUnit(junit, set);
-    WriteJsonSummary(json, set);
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "cosim: %s\n", e.what());
-    return kExitInvalidInput;
-  }
-  std::printf("%sjunit           %s\njson            %s\n", single ? "" : "\n", junit.string().c_str(),
-              json.string().c_str());
-
-  // A Monte Carlo's figure is a histogram per metric, not its runs overlaid.
+// --plot and --animate: a Monte Carlo's figure is a histogram per metric,
+// anything else its runs' CSVs overlaid.
+void DrawFigures(const RunOptions& options, const Scenario& scenario, const std::vector<PlannedRun>& plans,
+                 const std::vector<RunOutcome>& outcomes, const std::filesystem::path& json,
+                 const std::filesystem::path& out_dir, const std::string& stem) {
+  // A signal during one figure leaves out the next.
+  const auto running = [] { return StopSignal() == 0; };
   const bool histograms = scenario.monte_carlo.has_value() && options.mc_run == 0;
-  if (histograms && (options.plot || scenario.recording.plot) && StopSignal() == 0) {
-    DrawMonteCarloHistograms(json, out_dir / stem);
-  }
-  if (!histograms && (options.plot || scenario.recording.plot) && StopSignal() == 0) {
-    PlotRequest request;
-    request.png = out_dir / (stem + ".png");
-    request.title = scenario.name;
+  const bool plot = options.plot || scenario.recording.plot;
+  if (histograms && plot && running()) DrawMonteCarloHistograms(json, out_dir / stem);
+  if (!histograms && plot && running()) {
+    std::vector<std::filesystem::path> csvs;
+    std::vector<std::string> labels;
     for (std::size_t i = 0; i < plans.size(); ++i) {
-      if (outcomes[i].result.csv_path.empty()) continue;
-      request.csvs.push_back(outcomes[i].result.csv_path);
-      request.labels.push_back(plans[i].label);
+      csvs.push_back(outcomes[i].result.csv_path);
+      labels.push_back(plans[i].label);
     }
-    const PlotResult plotted = request.csvs.empty() ? PlotResult{false, "no CSV recorded (recording.csv: false); no figure written"}
-                                                    : MakePlot(request);
-    if (plotted.written) {
-      std::printf("figure          %s\n", request.png.string().c_str());
-    } else {
-      std::fprintf(stderr, "cosim: --plot: %s\n", plotted.message.c_str());
-    }
+    DrawRunsFigure(out_dir, stem, scenario.name, csvs, labels);
   }
-  if ((options.animate || scenario.recording.animation) && StopSignal() == 0) {
+  if ((options.animate || scenario.recording.animation) && running()) {
     const AnimationResult animated = MakeAnimation(out_dir, stem, scenario.name, plans, outcomes, options.animation);
     if (!animated.written.empty()) std::printf("animation       %s\n", animated.written.string().c_str());
     if (!animated.message.empty()) std::fprintf(stderr, "cosim: --animate: %s\n", animated.message.c_str());
   }
+}
+
+// The exit code of the whole command, printed: the runs' verdict and, with
+// --baseline, the comparison's.
+int FinalVerdict(const RunOptions& options, const Scenario& scenario, const RunSet& set,
+                 const std::filesystem::path& out_dir) {
   if (const int signal_number = StopSignal()) {
     std::printf("verdict         interrupted by signal %d (exit %d)\n", signal_number, 128 + signal_number);
     return 128 + signal_number;
   }
-  const int code = CombinedExitCode(set);
-  std::printf("verdict         %s (exit %d)\n",
-              code == kExitOk ? "all expectations hold" : code == kExitExpectationFailed ? "an expectation failed" : "the run broke",
-              code);
+  const int code = PrintVerdict(set);
   if (options.baseline_dir.empty()) return code;
   std::printf("\n");
   CompareRequest compare;
@@ -381,6 +381,57 @@ int RunScenario(const RunOptions& options) {
   compare.plot = options.plot || scenario.recording.plot;
   const int compared = CompareAndReport(compare);
   return compared == kExitInvalidInput ? compared : std::max(code, compared);
+}
+
+int RunScenario(const RunOptions& options) {
+  const std::optional<Scenario> loaded = LoadForRun(options);
+  if (!loaded) return kExitInvalidInput;
+  const Scenario& scenario = *loaded;
+  if (const std::string refused = RefusedForScenario(options, scenario); !refused.empty()) {
+    std::fprintf(stderr, "cosim: %s\n", refused.c_str());
+    return kExitInvalidInput;
+  }
+  const std::string stem = std::filesystem::path(options.scenario).stem().string();
+  const std::filesystem::path out_dir = OutDir(options);
+  std::vector<PlannedRun> plans;
+  std::size_t total_runs = 0;
+  std::vector<std::size_t> shard_indices;
+  try {
+    plans = PlanRuns(scenario, stem, options.mc_run);
+    total_runs = plans.size();
+    shard_indices = TakeShard(options.shard, plans);
+    if (const std::string refused = RefusedForRuns(options, scenario, plans.size()); !refused.empty()) {
+      throw InputError(refused);
+    }
+    RemoveStaleOutputs(out_dir, stem, scenario.sweep.has_value() || scenario.monte_carlo.has_value());
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "cosim: %s\n", e.what());
+    return kExitInvalidInput;
+  }
+  CatchStopSignals();
+
+  const bool single = plans.size() == 1;
+  ProgressLine progress;
+  // Progress is for one run; a sweep's parallel runs report when done.
+  const RunContext context{options, EngineOptionsFor(options, out_dir, stem, single ? &progress : nullptr), out_dir};
+  const std::vector<RunOutcome> outcomes =
+      RunAll(plans, options.jobs, [&context](const PlannedRun& plan) { return RunPlan(context, plan); });
+  if (progress.printed && progress.tty) std::fprintf(stderr, "\n");
+  if (const int error_exit = RunErrors(plans, outcomes); error_exit != kExitOk) return error_exit;
+
+  RunSet set = ReportRuns(scenario, plans, outcomes);
+  if (options.shard.sharded()) {  // the checks across runs and the reports are `cosim merge`'s
+    return WriteShard(options.shard, options.scenario, options.seed, options.duration_s, total_runs, shard_indices,
+                      out_dir / ShardFileName(stem, options.shard.index, options.shard.count), set);
+  }
+  AddAcrossRunChecks(scenario, plans, options.scenario, options.mc_run, set);
+  PrintAcrossRunChecks(set);
+  const ReportPaths reports = ReportPathsFor(out_dir, stem, options.junit_path, options.json_path);
+  if (!WriteReports(reports, set)) return kExitInvalidInput;
+  std::printf("%sjunit           %s\njson            %s\n", single ? "" : "\n", reports.junit.string().c_str(),
+              reports.json.string().c_str());
+  DrawFigures(options, scenario, plans, outcomes, reports.json, out_dir, stem);
+  return FinalVerdict(options, scenario, set, out_dir);
 }
 
 // --baseline-firmware: the same scenario and seed with the baseline build
@@ -419,38 +470,34 @@ CLI::Validator PositiveAtMost(double most, const std::string& most_text) {
       "NUMBER>0");
 }
 
-}  // namespace
+// CLI11 alone would wrap -1 and clamp 2^64 to 2^64 - 1.
+CLI::Validator SeedValidator() {
+  return CLI::Validator(
+      [](std::string& value) -> std::string {
+        return ParseWholeNumber(value) ? std::string()
+                                       : "expected " + std::string(kWholeNumberRange) + ", got `" + value + "`";
+      },
+      "SEED");
+}
 
-void AddRunCommand(CLI::App& app, CommandResult& result) {
-  auto options = std::make_shared<RunOptions>();
-  CLI::App* run = app.add_subcommand(
-      "run", "run a scenario (firmware in simavr against the plant in lockstep, or the model controller) and check it");
-  run->add_option("scenario", options->scenario, "scenario file (YAML)")
-      ->required()
-      ->check(CLI::ExistingFile)
-      ->check(Utf8Path());
-  run->add_option("--out", options->out_dir, "directory for the CSV, VCD and serial log (default cosim-out/<name>)")
-      ->check(Utf8Path());
-  run->add_option("--seed", options->seed, "random seed (overrides the scenario's)")
-      ->check(CLI::Validator(
-          [](std::string& value) -> std::string {
-            // CLI11 alone would wrap -1 and clamp 2^64 to 2^64 - 1.
-            return ParseWholeNumber(value) ? std::string()
-                                           : "expected " + std::string(kWholeNumberRange) + ", got `" + value + "`";
-          },
-          "SEED"));
-  run->add_option("--duration", options->duration_s, "simulated seconds (overrides the scenario's)")
-      ->check(CLI::Validator(
-          [](std::string& value) -> std::string {
-            double seconds = 0.0;
-            const bool number = CLI::detail::lexical_cast(value, seconds);
-            if (!number || !(seconds > 0.0)) return "expected a number of seconds > 0, got `" + value + "`";
-            if (!(seconds <= kMaxDuration_s)) {  // the scenario's `duration` has the same cap
-              return "expected at most " + std::to_string(int(kMaxDuration_s)) + " s (24 h), got `" + value + "`";
-            }
-            return std::string();
-          },
-          "SECONDS>0"));
+// The scenario's `duration` has the same cap.
+CLI::Validator DurationValidator() {
+  return CLI::Validator(
+      [](std::string& value) -> std::string {
+        double seconds = 0.0;
+        const bool number = CLI::detail::lexical_cast(value, seconds);
+        if (!number || !(seconds > 0.0)) return "expected a number of seconds > 0, got `" + value + "`";
+        if (!(seconds <= kMaxDuration_s)) {
+          return "expected at most " + std::to_string(int(kMaxDuration_s)) + " s (24 h), got `" + value + "`";
+        }
+        return std::string();
+      },
+      "SECONDS>0");
+}
+
+// What a run writes beside its CSV, and how it says so.
+void AddOutputOptions(CLI::App* run, RunOptions& o) {
+  RunOptions* options = &o;
   run->add_flag("--vcd", options->vcd, "also write a VCD of the wired pins (GTKWave)");
   run->add_flag("--realtime", options->realtime, "pace simulated time to the wall clock");
   run->add_flag("--stop-on-fall", options->stop_on_fall, "end the run when the pendulum falls");
@@ -464,11 +511,11 @@ void AddRunCommand(CLI::App& app, CommandResult& result) {
       ->check(PositiveAtMost(1000.0, "1000"));
   run->add_option("--animate-fps", options->animation.fps, "frames per second of video (default 25)")
       ->check(PositiveAtMost(120.0, "120"));
-  run->add_option("--jobs", options->jobs, "parallel runs of a sweep (default: one per core)");
-  run->add_option("--mc-run", options->mc_run, "run only this Monte Carlo run (1-based), e.g. a worst run")
-      ->check(CLI::Range(1u, 100000u));
-  AddShardOption(run, options->shard);
-  AddDebugOptions(run, options->debug);
+}
+
+// --firmware and the comparisons against a baseline.
+void AddCompareOptions(CLI::App* run, RunOptions& o) {
+  RunOptions* options = &o;
   run->add_option("--firmware", options->firmware, "run this ELF or HEX instead of the scenario's firmware")
       ->check(Utf8Path());
   auto* baseline = run->add_option("--baseline", options->baseline_dir,
@@ -479,18 +526,52 @@ void AddRunCommand(CLI::App& app, CommandResult& result) {
                   "first run this build (same scenario and seed) into <out>/baseline, then compare against it")
       ->check(Utf8Path())
       ->excludes(baseline);
-  CLI::Option* live = run->add_option("--live", options->live_endpoint,
-                                      std::string("draw the run in a browser at http://[HOST:]PORT/ (default 127.0.0.1:") +
-                                          kDefaultLivePort + "): rig, charts, the UART console, push buttons, "
-                                          "pause and speed (--realtime starts it at 1x)")
-                          ->expected(0, 1);
+}
+
+// --live and its replay; returns --live (whether it was given is known only after parsing).
+CLI::Option* AddLiveOptions(CLI::App* run, RunOptions& o) {
+  RunOptions* options = &o;
+  CLI::Option* live =
+      run->add_option("--live", options->live_endpoint,
+                      std::string("draw the run in a browser at http://[HOST:]PORT/ (default 127.0.0.1:") +
+                          kDefaultLivePort +
+                          "): rig, charts, the UART console, push buttons, "
+                          "pause and speed (--realtime starts it at 1x)")
+          ->expected(0, 1);
   run->add_flag("--live-paused", options->live_paused, "with --live: start paused, until the page's resume");
   run->add_option("--push-replay", options->push_replay,
                   "give the run the pushes of an earlier --live run's <name>.pushes.log at their recorded cycles")
       ->check(CLI::ExistingFile);
+  return live;
+}
+
+}  // namespace
+
+void AddRunCommand(CLI::App& app, CommandResult& result) {
+  auto options = std::make_shared<RunOptions>();
+  CLI::App* run = app.add_subcommand(
+      "run", "run a scenario (firmware in simavr against the plant in lockstep, or the model controller) and check it");
+  run->add_option("scenario", options->scenario, "scenario file (YAML)")
+      ->required()
+      ->check(CLI::ExistingFile)
+      ->check(Utf8Path());
+  run->add_option("--out", options->out_dir, "directory for the CSV, VCD and serial log (default cosim-out/<name>)")
+      ->check(Utf8Path());
+  run->add_option("--seed", options->seed, "random seed (overrides the scenario's)")->check(SeedValidator());
+  run->add_option("--duration", options->duration_s, "simulated seconds (overrides the scenario's)")
+      ->check(DurationValidator());
+  AddOutputOptions(run, *options);
+  run->add_option("--jobs", options->jobs, "parallel runs of a sweep (default: one per core)");
+  run->add_option("--mc-run", options->mc_run, "run only this Monte Carlo run (1-based), e.g. a worst run")
+      ->check(CLI::Range(1u, 100000u));
+  AddShardOption(run, options->shard);
+  AddDebugOptions(run, options->debug);
+  AddCompareOptions(run, *options);
+  CLI::Option* live = AddLiveOptions(run, *options);
   run->callback([options, live, &result] {
     options->live = live->count() > 0;
-    result.exit_code = options->baseline_firmware.empty() ? RunScenario(*options) : RunAgainstBaselineFirmware(*options);
+    result.exit_code =
+        options->baseline_firmware.empty() ? RunScenario(*options) : RunAgainstBaselineFirmware(*options);
   });
 }
 

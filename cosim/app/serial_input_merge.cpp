@@ -15,7 +15,8 @@ void MergeSerialInput(RunResult& result, const SerialPort& port, const std::vect
   }
   std::stable_sort(to_firmware.begin(), to_firmware.end(),
                    [](const SerialByte& a, const SerialByte& b) { return a.cycle < b.cycle; });
-  if (!result.serial_log_path.empty()) WriteSerialLog(result.serial_log_path, port.from_firmware(), to_firmware, f_cpu_hz);
+  if (!result.serial_log_path.empty())
+    WriteSerialLog(result.serial_log_path, port.from_firmware(), to_firmware, f_cpu_hz);
   result.serial_to_firmware = std::move(to_firmware);
 }
 

@@ -10,8 +10,8 @@ namespace {
 
 // Every file `cosim run` writes ends so (see engine.cpp, debug_session.cpp, run_command.cpp).
 constexpr std::array<std::string_view, 11> kOutputEndings = {
-    ".csv", ".vcd", ".serial.log", ".serial_tcp.log", ".profile.json", ".json", ".junit.xml", ".png", ".mp4", ".gif",
-    ".partial",
+    ".csv", ".vcd", ".serial.log", ".serial_tcp.log", ".profile.json", ".json", ".junit.xml",
+    ".png", ".mp4", ".gif",        ".partial",
 };
 
 bool EndsWith(std::string_view s, std::string_view end) {

@@ -51,7 +51,9 @@ std::vector<PlannedRun> PlanRuns(const Scenario& scenario, const std::string& fi
     }
     return plans;
   }
-  if (mc_only_run != 0) throw std::invalid_argument(scenario.source_file.string() + ": expected a `monte_carlo` section for --mc-run, got none");
+  if (mc_only_run != 0)
+    throw std::invalid_argument(scenario.source_file.string() +
+                                ": expected a `monte_carlo` section for --mc-run, got none");
   for (SweepPoint& p : ExpandSweep(scenario)) {
     PlannedRun plan;
     plan.file_stem = p.label.empty() ? file_stem : file_stem + "-" + p.label;

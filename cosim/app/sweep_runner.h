@@ -12,9 +12,9 @@
 namespace cosim::app {
 
 struct PlannedRun {
-  Scenario scenario;      // the sweep's value applied
-  std::string label;      // "" or "2-setpoint_m=0.25" (sweep.h: unique)
-  std::string file_stem;  // "<stem>" or "<stem>-2-setpoint_m=0.25": its CSV, VCD, serial log
+  Scenario scenario;        // the sweep's value applied
+  std::string label;        // "" or "2-setpoint_m=0.25" (sweep.h: unique)
+  std::string file_stem;    // "<stem>" or "<stem>-2-setpoint_m=0.25": its CSV, VCD, serial log
   std::string sweep_value;  // SweepPoint::value_text: "" but for serial text, seeds and firmware
   // A Monte Carlo run (monte_carlo.h): its number (1-based), seed and draws; 0 otherwise.
   std::uint32_t mc_run = 0;

@@ -58,8 +58,9 @@ std::string RunMessage(const std::filesystem::path& csv, const std::filesystem::
     std::istringstream fields(line);
     for (std::string f; std::getline(fields, f, ',');) header.push_back(f);
   }
-  const char* wanted[] = {"time_s", "cart_position_m", "theta_deg", "force_n", "duty",
-                          "disturbance_cart_n", "disturbance_pendulum_n", "held"};
+  const char* wanted[] = {
+      "time_s", "cart_position_m", "theta_deg", "force_n", "duty", "disturbance_cart_n", "disturbance_pendulum_n",
+      "held"};
   const char* names[] = {"t", "x", "theta", "force", "duty", "dist_cart", "dist_pendulum", "held"};
   std::vector<int> column;
   for (const char* w : wanted) {
@@ -104,8 +105,8 @@ std::string RunMessage(const std::filesystem::path& csv, const std::filesystem::
       std::string text;
       std::getline(fields, text);
       if (!text.empty() && text[0] == ' ') text.erase(0, 1);
-      json += std::string(lines++ ? "," : "") + "{\"t\":" + Number(t) + ",\"text\":" +
-              live::JsonString((dir == ">fw" ? "> " : "") + text + "\n") + "}";
+      json += std::string(lines++ ? "," : "") + "{\"t\":" + Number(t) +
+              ",\"text\":" + live::JsonString((dir == ">fw" ? "> " : "") + text + "\n") + "}";
     }
   }
   json += "]}";
@@ -127,8 +128,9 @@ int View(const ViewOptions& options) {
     run = RunMessage(csv, serial, x_lo, x_hi, frames);
     // No scenario here: the track drawn is the cart's travel with a margin.
     hello = "{\"type\":\"hello\",\"mode\":\"view\",\"scenario\":" + live::JsonString(stem) +
-            ",\"track_min_m\":" + Number(std::min(x_lo, 0.0) - 0.05) + ",\"track_max_m\":" +
-            Number(std::max(x_hi, 0.0) + 0.05) + ",\"pole_length_m\":0.3,\"speed\":1,\"buttons\":[]}";
+            ",\"track_min_m\":" + Number(std::min(x_lo, 0.0) - 0.05) +
+            ",\"track_max_m\":" + Number(std::max(x_hi, 0.0) + 0.05) +
+            ",\"pole_length_m\":0.3,\"speed\":1,\"buttons\":[]}";
     live::LiveServerOptions server_options;
     server_options.option_name = "cosim view --port";
     try {

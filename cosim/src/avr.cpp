@@ -10,15 +10,15 @@
 #include "cosim/elf_image.h"
 #include "cosim/firmware_image.h"
 #include "cosim/input_error.h"
-#include "cosim/intel_hex.h"
 #include "cosim/instruction_batch.h"
+#include "cosim/intel_hex.h"
 #include "cosim/terminal_text.h"
 
 extern "C" {
+#include <simavr/avr_eeprom.h>
 #include <simavr/avr_ioport.h>
 #include <simavr/avr_uart.h>
 #include <simavr/sim_cycle_timers.h>
-#include <simavr/avr_eeprom.h>
 }
 
 namespace cosim {
@@ -63,7 +63,8 @@ Avr::Avr(const std::filesystem::path& firmware, const AvrOptions& options)
   avr_.reset(avr_make_mcu_by_name(options.mcu.c_str()));
   if (!avr_) throw InputError(firmware.string() + ": simavr has no MCU named '" + options.mcu + "'");
   avr_->custom.data = this;
-  if (avr_init(avr_.get()) != 0) throw std::runtime_error(firmware.string() + ": simavr failed to initialise " + options.mcu);
+  if (avr_init(avr_.get()) != 0)
+    throw std::runtime_error(firmware.string() + ": simavr failed to initialise " + options.mcu);
   avr_->frequency = options.f_cpu_hz;
   avr_->sleep = &NoSleep;
 

@@ -1,7 +1,7 @@
 #include "cosim/call_tracker.h"
 
-#include <cstdlib>
 #include <cxxabi.h>
+#include <cstdlib>
 
 #include "cosim/isr_profiler.h"
 
@@ -148,9 +148,8 @@ void CallTracker::Enter(int function, Cycles start) noexcept {
   // has charged the response, so the jump's start is the response's end).
   frame.isr_span_start = start;
   if (f.is_vector) {
-    frame.isr_span_start = Cycles{previous_start_.count >= kInterruptResponseCycles
-                                      ? previous_start_.count - kInterruptResponseCycles
-                                      : 0};
+    frame.isr_span_start = Cycles{
+        previous_start_.count >= kInterruptResponseCycles ? previous_start_.count - kInterruptResponseCycles : 0};
   }
   frame.isr_cycles_at_entry = isr_cycles_by_depth_[InnerIsrDepth(frame, f)];
   frame.timed = function == timed_function_;

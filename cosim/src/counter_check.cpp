@@ -45,13 +45,21 @@ EncoderCounterVariable ResolveEncoderCounter(const ElfSymbols& symbols, const st
   std::uint32_t bytes = symbol->size_bytes;
   if (!typed) {
     switch (bytes) {
-      case 1: variable = ResolveFirmwareVariable(symbols, name + ":i8"); break;
-      case 2: variable = ResolveFirmwareVariable(symbols, name + ":i16"); break;
-      case 4: variable = ResolveFirmwareVariable(symbols, name + ":i32"); break;
-      case 8: variable = ResolveFirmwareVariable(symbols, name + ":i64"); break;
+      case 1:
+        variable = ResolveFirmwareVariable(symbols, name + ":i8");
+        break;
+      case 2:
+        variable = ResolveFirmwareVariable(symbols, name + ":i16");
+        break;
+      case 4:
+        variable = ResolveFirmwareVariable(symbols, name + ":i32");
+        break;
+      case 8:
+        variable = ResolveFirmwareVariable(symbols, name + ":i64");
+        break;
       default:
-        out.unusable = "encoder counter `" + name + "` is " + std::to_string(bytes) +
-                       " bytes in the ELF: not an integer counter";
+        out.unusable =
+            "encoder counter `" + name + "` is " + std::to_string(bytes) + " bytes in the ELF: not an integer counter";
         return out;
     }
   } else {
@@ -60,7 +68,10 @@ EncoderCounterVariable ResolveEncoderCounter(const ElfSymbols& symbols, const st
       out.unusable = "encoder counter `" + spec + "`: a counter is an integer, not f32";
       return out;
     }
-    bytes = type == "i8" || type == "u8" ? 1 : type == "i16" || type == "u16" ? 2 : type == "i64" || type == "u64" ? 8 : 4;
+    bytes = type == "i8" || type == "u8"     ? 1
+            : type == "i16" || type == "u16" ? 2
+            : type == "i64" || type == "u64" ? 8
+                                             : 4;
   }
   if (declared.bytes && std::uint32_t(*declared.bytes) != bytes) {
     out.unusable = "encoder counter `" + name + "`: declared bytes: " + std::to_string(*declared.bytes) +
@@ -111,10 +122,10 @@ CounterCheck::CounterCheck(const EncoderCounterConvention& declared, std::int64_
     std::uint8_t up, down;
   };
   constexpr Kind kKinds[] = {
-      {4, 0xf, 0xf},                                                   // every edge
-      {2, 0xa, 0xa}, {2, 0x5, 0x5},                                    // both edges of A; of B
-      {1, 0x1, 0x1}, {1, 0x2, 0x2}, {1, 0x4, 0x4}, {1, 0x8, 0x8},      // one edge, both ways
-      {1, 0x2, 0x8}, {1, 0x8, 0x2}, {1, 0x1, 0x4}, {1, 0x4, 0x1},      // A rising, A falling, B rising, B falling
+      {4, 0xf, 0xf},                                               // every edge
+      {2, 0xa, 0xa}, {2, 0x5, 0x5},                                // both edges of A; of B
+      {1, 0x1, 0x1}, {1, 0x2, 0x2}, {1, 0x4, 0x4}, {1, 0x8, 0x8},  // one edge, both ways
+      {1, 0x2, 0x8}, {1, 0x8, 0x2}, {1, 0x1, 0x4}, {1, 0x4, 0x1},  // A rising, A falling, B rising, B falling
   };
   for (int sign : {+1, -1}) {
     for (const Kind& k : kKinds) {
@@ -359,8 +370,9 @@ CounterVerdict JudgeCounter(const EncoderCheck& c, std::uint64_t edges_sent, con
                 std::to_string(c.fit_last_sent);
     if (c.fit_last_sent != c.fit_first_sent) {
       char ratio[32];
-      std::snprintf(ratio, sizeof ratio, "%.3g",
-                    4.0 * double(c.fit_last_firmware - c.fit_first_firmware) / double(c.fit_last_sent - c.fit_first_sent));
+      std::snprintf(
+          ratio, sizeof ratio, "%.3g",
+          4.0 * double(c.fit_last_firmware - c.fit_first_firmware) / double(c.fit_last_sent - c.fit_first_sent));
       v.message += std::string(" (") + ratio + " counts per quadrature cycle)";
     }
     if (c.scale_declared || c.sign_declared || c.offset_declared) {

@@ -42,7 +42,8 @@ std::vector<std::uint8_t> ReadEepromFile(const std::filesystem::path& path, std:
 
 std::vector<std::uint8_t> InitialEeprom(const EepromConfig& config, const Avr& avr, const std::string& mcu) {
   switch (config.initial) {
-    case EepromConfig::Initial::kErased: break;
+    case EepromConfig::Initial::kErased:
+      break;
     case EepromConfig::Initial::kFirmware:
       if (avr.firmware_eeprom().empty()) {
         throw InputError(avr.firmware_path().string() +
@@ -50,7 +51,8 @@ std::vector<std::uint8_t> InitialEeprom(const EepromConfig& config, const Avr& a
                          "no HEX records at 0x810000)");
       }
       return avr.firmware_eeprom();
-    case EepromConfig::Initial::kFile: return ReadEepromFile(config.initial_file, avr.eeprom_bytes(), mcu);
+    case EepromConfig::Initial::kFile:
+      return ReadEepromFile(config.initial_file, avr.eeprom_bytes(), mcu);
   }
   return std::vector<std::uint8_t>(avr.eeprom_bytes(), 0xFF);
 }

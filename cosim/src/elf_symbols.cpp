@@ -1,7 +1,7 @@
 #include "cosim/elf_symbols.h"
 
-#include <fcntl.h>
 #include <cxxabi.h>
+#include <fcntl.h>
 #include <gelf.h>
 #include <libelf.h>
 #include <unistd.h>

@@ -44,8 +44,7 @@ bool EncoderIntegrity::Settled() const noexcept {
 void EncoderIntegrity::Check(Cycles now) noexcept {
   report_.firmware_count = counter_.ReadSigned(avr_);
   report_.last_check_settled = Settled();
-  const CounterCheck::Reading reading =
-      check_.Observe(now, report_.firmware_count, count_, report_.last_check_settled);
+  const CounterCheck::Reading reading = check_.Observe(now, report_.firmware_count, count_, report_.last_check_settled);
   report_.counter_written = check_state_.first_written.has_value();
   if (reading == CounterCheck::Reading::kNotChecked) return;
   ++report_.settled_checks;
@@ -53,9 +52,9 @@ void EncoderIntegrity::Check(Cycles now) noexcept {
     report_.expected_count = expected->first;
     report_.expected_count_max = expected->second;
     const std::int64_t value = check_.last_value();
-    report_.count_error = value < expected->first ? value - expected->first
+    report_.count_error = value < expected->first    ? value - expected->first
                           : value > expected->second ? value - expected->second
-                                                      : 0;
+                                                     : 0;
   }
   if (reading == CounterCheck::Reading::kConventionMismatch) {
     if (!report_.convention_mismatch) {

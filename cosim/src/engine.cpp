@@ -62,20 +62,98 @@ std::uint16_t StaticDataEnd(const ElfSymbols& symbols, std::uint32_t ramend) {
 
 std::string_view OutcomeName(Outcome outcome) noexcept {
   switch (outcome) {
-    case Outcome::kCompleted: return "completed";
-    case Outcome::kFell: return "fell";
-    case Outcome::kCrashed: return "crashed";
-    case Outcome::kHung: return "hung";
-    case Outcome::kWatchdogReset: return "watchdog_reset";
-    case Outcome::kWallClockLimit: return "wall_clock_limit";
-    case Outcome::kEmulatorError: return "emulator_error";
-    case Outcome::kInterrupted: return "interrupted";
+    case Outcome::kCompleted:
+      return "completed";
+    case Outcome::kFell:
+      return "fell";
+    case Outcome::kCrashed:
+      return "crashed";
+    case Outcome::kHung:
+      return "hung";
+    case Outcome::kWatchdogReset:
+      return "watchdog_reset";
+    case Outcome::kWallClockLimit:
+      return "wall_clock_limit";
+    case Outcome::kEmulatorError:
+      return "emulator_error";
+    case Outcome::kInterrupted:
+      return "interrupted";
   }
   return "unknown";
 }
 
-Engine::Engine(const Scenario& scenario, EngineOptions options)
-    : scenario_(scenario), options_(std::move(options)) {
+// The encoder's count at power-on, in the rig's x4 frame.
+std::int64_t Engine::PowerOnCount() const { return std::int64_t(std::llround(sensor_params_.encoder_power_on_count)); }
+
+// The plant and its sensor models, from the scenario's preset, overrides and seed.
+void Engine::MakePlant() {
+  plant_params_ = MakePlantParams(scenario_.plant_preset, scenario_.plant_overrides);
+  sensor_params_ = MakeSensorParams(scenario_.sensor_overrides);
+  nominal_supply_v_ = plant_params_.bridge.supply_voltage_v;
+  plant::State initial;
+  initial.cart_pos_m = scenario_.initial.cart_position_m;
+  initial.cart_vel_m_per_s = scenario_.initial.cart_velocity_m_per_s;
+  initial.theta_rad = WrapAngle(scenario_.initial.theta_rad);  // hanging is -pi: the encoder reads -1200
+  initial.theta_dot_rad_per_s = scenario_.initial.theta_rate_rad_per_s;
+  plant_ = std::make_unique<plant::Plant>(plant_params_, initial);
+  encoder_model_ = std::make_unique<plant::Encoder>(sensor_params_.encoder, plant::Rng(scenario_.seed, kEncoderStream));
+  sonar_model_ = std::make_unique<plant::Hcsr04Model>(sensor_params_.sonar, plant::Rng(scenario_.seed, kSonarStream));
+  count_offset_ = PowerOnCount() - encoder_model_->Count(initial.theta_rad);
+}
+
+// The parts on the MCU's pins, as the scenario wires them.
+void Engine::MakeParts() {
+  const std::int64_t power_on_count = PowerOnCount();
+  const Wiring& w = scenario_.wiring;
+  pins_ = std::make_unique<InputPins>(*avr_);
+  encoder_ = std::make_unique<QuadratureEncoder>(*avr_, *pins_,
+                                                 QuadratureEncoderConfig{w.encoder_a, w.encoder_b, power_on_count});
+  Hcsr04Config sonar_config{w.sonar_trig, w.sonar_echo, sensor_params_.sonar.min_trigger_high_s,
+                            sensor_params_.sonar.min_cycle_s, sensor_params_.sonar.lockout_s};
+  SonarEchoSource& echo_source = *this;
+  sonar_ = std::make_unique<Hcsr04>(*avr_, *pins_, echo_source, sonar_config);
+  motor_ = std::make_unique<MotorDriver>(
+      *avr_, MotorDriverConfig{w.motor_ena, w.motor_in1, w.motor_in2, w.ena_connected, w.ena_jumpered}, quantum_);
+  motor_->Listen(&Engine::OnBridgeChange, this);
+  wiring_usage_ = std::make_unique<WiringUsage>(*avr_, w);
+  serial_ = std::make_unique<SerialPort>(*avr_);
+  switches_ = std::make_unique<InputSwitches>(*avr_, *pins_, w, scenario_.steps, scenario_.seed);
+}
+
+// Firmware variables: the listed ones, then the encoder counter if the ELF has it.
+void Engine::ResolveFirmwareVariables() {
+  const std::int64_t power_on_count = PowerOnCount();
+  for (const std::string& spec : scenario_.recording.firmware_symbols) {
+    firmware_vars_.push_back(ResolveFirmwareVariable(symbols_, spec));
+  }
+  const EncoderCounterVariable counter =
+      ResolveEncoderCounter(symbols_, scenario_.recording.encoder_counter_symbol, scenario_.recording.encoder_counter);
+  result_.encoder_check.unavailable_reason = counter.unusable;
+  if (!result_.needs_elf.empty())
+    result_.encoder_check.unavailable_reason = "a HEX has no symbols: the counter needs the ELF";
+  if (counter.variable) {
+    for (std::size_t i = 0; i < firmware_vars_.size(); ++i) {
+      if (firmware_vars_[i].name == counter.variable->name) encoder_counter_index_ = int(i);
+    }
+    if (encoder_counter_index_ < 0) {
+      encoder_counter_index_ = int(firmware_vars_.size());
+      firmware_vars_.push_back(*counter.variable);
+    }
+    const FirmwareVariable& v = firmware_vars_[std::size_t(encoder_counter_index_)];
+    const double at_reset =
+        ReadFirmwareVariable(v, avr_->raw()->data, std::uint32_t(avr_->raw()->ramend) + 1).value_or(0.0);
+    counter_check_ = std::make_unique<CounterCheck>(scenario_.recording.encoder_counter, power_on_count,
+                                                    std::int64_t(at_reset), counter.wrap_bits, result_.encoder_check);
+    encoder_->RecordTurns();  // the check follows the count's path, turn by turn
+  }
+  if (firmware_vars_.size() > std::size_t(kMaxFirmwareColumns)) {
+    throw std::invalid_argument("at most " + std::to_string(kMaxFirmwareColumns) +
+                                " firmware variables can be recorded");
+  }
+  for (const FirmwareVariable& v : firmware_vars_) result_.firmware_columns.push_back("fw_" + v.name);
+}
+
+Engine::Engine(const Scenario& scenario, EngineOptions options) : scenario_(scenario), options_(std::move(options)) {
   if (scenario_.controller != Scenario::Controller::kFirmware) {
     throw std::invalid_argument(scenario_.source_file.string() +
                                 ": the lockstep engine runs firmware; 'controller: model' is the model runner's");
@@ -97,70 +175,15 @@ Engine::Engine(const Scenario& scenario, EngineOptions options)
   end_ = Cycles{SecondsToCycles(scenario_.duration_s, f_cpu_hz_)};
   sample_period_ = Cycles{std::max<std::uint64_t>(1, SecondsToCycles(scenario_.recording.sample_period_s, f_cpu_hz_))};
 
-  // The plant and its sensors.
-  plant_params_ = MakePlantParams(scenario_.plant_preset, scenario_.plant_overrides);
-  sensor_params_ = MakeSensorParams(scenario_.sensor_overrides);
-  nominal_supply_v_ = plant_params_.bridge.supply_voltage_v;
-  plant::State initial;
-  initial.cart_pos_m = scenario_.initial.cart_position_m;
-  initial.cart_vel_m_per_s = scenario_.initial.cart_velocity_m_per_s;
-  initial.theta_rad = WrapAngle(scenario_.initial.theta_rad);  // hanging is -pi: the encoder reads -1200
-  initial.theta_dot_rad_per_s = scenario_.initial.theta_rate_rad_per_s;
-  plant_ = std::make_unique<plant::Plant>(plant_params_, initial);
-  encoder_model_ = std::make_unique<plant::Encoder>(sensor_params_.encoder, plant::Rng(scenario_.seed, kEncoderStream));
-  sonar_model_ = std::make_unique<plant::Hcsr04Model>(sensor_params_.sonar, plant::Rng(scenario_.seed, kSonarStream));
-  const auto power_on_count = std::int64_t(std::llround(sensor_params_.encoder_power_on_count));
-  count_offset_ = power_on_count - encoder_model_->Count(initial.theta_rad);
-
-  // The parts.
-  const Wiring& w = scenario_.wiring;
-  pins_ = std::make_unique<InputPins>(*avr_);
-  encoder_ = std::make_unique<QuadratureEncoder>(*avr_, *pins_,
-                                                 QuadratureEncoderConfig{w.encoder_a, w.encoder_b, power_on_count});
-  Hcsr04Config sonar_config{w.sonar_trig, w.sonar_echo, sensor_params_.sonar.min_trigger_high_s,
-                            sensor_params_.sonar.min_cycle_s, sensor_params_.sonar.lockout_s};
-  SonarEchoSource& echo_source = *this;
-  sonar_ = std::make_unique<Hcsr04>(*avr_, *pins_, echo_source, sonar_config);
-  motor_ = std::make_unique<MotorDriver>(
-      *avr_, MotorDriverConfig{w.motor_ena, w.motor_in1, w.motor_in2, w.ena_connected, w.ena_jumpered}, quantum_);
-  motor_->Listen(&Engine::OnBridgeChange, this);
-  wiring_usage_ = std::make_unique<WiringUsage>(*avr_, w);
-  serial_ = std::make_unique<SerialPort>(*avr_);
-  switches_ = std::make_unique<InputSwitches>(*avr_, *pins_, w, scenario_.steps, scenario_.seed);
-
+  MakePlant();
+  MakeParts();
   FaultMonitorConfig monitor;
   monitor.hang_timeout_cycles = SecondsToCycles(scenario_.hang_timeout_s, f_cpu_hz_);
   monitor.code_end_byte = avr_->raw()->codeend;
   monitor.static_data_end = StaticDataEnd(symbols_, avr_->raw()->ramend);
   monitor_ = std::make_unique<FaultMonitor>(avr_->raw(), monitor);
 
-  // Firmware variables: the listed ones, then the encoder counter if the ELF has it.
-  for (const std::string& spec : scenario_.recording.firmware_symbols) {
-    firmware_vars_.push_back(ResolveFirmwareVariable(symbols_, spec));
-  }
-  const EncoderCounterVariable counter = ResolveEncoderCounter(
-      symbols_, scenario_.recording.encoder_counter_symbol, scenario_.recording.encoder_counter);
-  result_.encoder_check.unavailable_reason = counter.unusable;
-  if (!result_.needs_elf.empty()) result_.encoder_check.unavailable_reason = "a HEX has no symbols: the counter needs the ELF";
-  if (counter.variable) {
-    for (std::size_t i = 0; i < firmware_vars_.size(); ++i) {
-      if (firmware_vars_[i].name == counter.variable->name) encoder_counter_index_ = int(i);
-    }
-    if (encoder_counter_index_ < 0) {
-      encoder_counter_index_ = int(firmware_vars_.size());
-      firmware_vars_.push_back(*counter.variable);
-    }
-    const FirmwareVariable& v = firmware_vars_[std::size_t(encoder_counter_index_)];
-    const double at_reset = ReadFirmwareVariable(v, avr_->raw()->data, std::uint32_t(avr_->raw()->ramend) + 1).value_or(0.0);
-    counter_check_ = std::make_unique<CounterCheck>(scenario_.recording.encoder_counter, power_on_count,
-                                                    std::int64_t(at_reset), counter.wrap_bits, result_.encoder_check);
-    encoder_->RecordTurns();  // the check follows the count's path, turn by turn
-  }
-  if (firmware_vars_.size() > std::size_t(kMaxFirmwareColumns)) {
-    throw std::invalid_argument("at most " + std::to_string(kMaxFirmwareColumns) + " firmware variables can be recorded");
-  }
-  for (const FirmwareVariable& v : firmware_vars_) result_.firmware_columns.push_back("fw_" + v.name);
-
+  ResolveFirmwareVariables();
   PrepareSteps();
 }
 
@@ -174,11 +197,7 @@ Engine::~Engine() {
 // ---------------------------------------------------------------------------
 // The run loop.
 
-RunResult Engine::Run() {
-  if (ran_) throw std::logic_error("Engine::Run called twice");
-  ran_ = true;
-  avr_t* avr = avr_->raw();
-
+void Engine::AttachParts() {
   if (scenario_.wiring.rig_attached) {  // `wiring: none`: the MCU alone, the plant coasts
     encoder_->Attach();
     sonar_->Attach();
@@ -188,7 +207,11 @@ RunResult Engine::Run() {
   serial_->Attach();
   for (EngineHook* hook : hooks_) hook->OnAttach(*this);
   OpenRecording();
+}
 
+// The first wake (it plans) and the wake and sample timers.
+void Engine::StartTimers() {
+  avr_t* avr = avr_->raw();
   normal_run_ = avr->run;
   if (options_.plan_ahead_quanta == 0) throw std::invalid_argument("plan_ahead_quanta must be > 0");
   monitor_->ArmStackFloor(&Engine::OnStackAlarm, this);
@@ -201,85 +224,83 @@ RunResult Engine::Run() {
   if (!stop_ && next_sample_ < end_) {
     avr_cycle_timer_register(avr, next_sample_.count - avr->cycle, &Engine::OnSampleTimer, this);
   }
+}
 
-  // The GDB stub checks breakpoints between avr_runs: one instruction each.
-  const avr_cycle_count_t batch_cycles = options_.batch_instructions && avr->gdb == nullptr ? kMaxBatchCycles : 1;
-  const auto wall_start = std::chrono::steady_clock::now();
-  double last_progress_s = 0.0;
-  while (!stop_) {
-    yield_ = false;
-    while (!yield_) {
-      if (avr->run != normal_run_) {
-        HandleMcuReset();
-        if (stop_) break;
-        continue;
-      }
-      ++result_.simavr_runs;
-      const int state = RunBatch(avr, batch_cycles);
-      if (state == cpu_Running || state == cpu_Sleeping) continue;
-      if ((state == cpu_Stopped || state == cpu_Step || state == cpu_StepDone) && HaltedByHook()) continue;
-      const Cycles now{avr->cycle};
-      if (state == cpu_Done) {
-        Stop(Outcome::kHung, "asleep with interrupts disabled", SiteHere(now));
-      } else if (auto refused = RefusedAccessOf(*avr)) {
-        FirmwareSite site{now, refused->pc_byte_address, Describe(refused->pc_byte_address)};
-        Stop(Outcome::kCrashed, std::move(refused->detail), std::move(site));
-      } else {
-        std::string detail = "simavr stopped the CPU";
-        for (auto it = avr_->log().rbegin(); it != avr_->log().rend(); ++it) {
-          if (it->level <= LOG_ERROR && it->text.find("avr_sadly_crashed") == std::string::npos) {
-            detail = it->text;
-            break;
-          }
-        }
-        Stop(Outcome::kCrashed, detail, SiteHere(now));
-      }
-      break;
-    }
-    if (error_) break;
-    CheckEmulatorLog();
-    if (stop_) break;
-
-    const double wall_s =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count() - halted_wall_s_;
-    if (wall_s > scenario_.wall_clock_limit_s) {
-      Stop(Outcome::kWallClockLimit,
-           "the run took more than " + std::to_string(scenario_.wall_clock_limit_s) + " s of wall-clock time",
-           SiteHere(Cycles{avr->cycle}));
-      break;
-    }
-    ForwardSerial();
-    if (options_.stop_requested) {
-      if (const int signal_number = options_.stop_requested()) {
-        result_.stop_signal = signal_number;
-        Stop(Outcome::kInterrupted, "stopped by signal " + std::to_string(signal_number), std::nullopt);
+// The CPU left its run state: why, as the run's outcome.
+void Engine::StopOnCpuState(int state) {
+  avr_t* avr = avr_->raw();
+  const Cycles now{avr->cycle};
+  if (state == cpu_Done) {
+    Stop(Outcome::kHung, "asleep with interrupts disabled", SiteHere(now));
+  } else if (auto refused = RefusedAccessOf(*avr)) {
+    FirmwareSite site{now, refused->pc_byte_address, Describe(refused->pc_byte_address)};
+    Stop(Outcome::kCrashed, std::move(refused->detail), std::move(site));
+  } else {
+    std::string detail = "simavr stopped the CPU";
+    for (auto it = avr_->log().rbegin(); it != avr_->log().rend(); ++it) {
+      if (it->level <= LOG_ERROR && it->text.find("avr_sadly_crashed") == std::string::npos) {
+        detail = it->text;
         break;
       }
     }
-    if (options_.realtime) Pace(step_start_, wall_s);
-    wiring_usage_->Poll();
-    for (EngineHook* hook : hooks_) hook->OnYield(*this, step_start_);
-    if (options_.on_progress && wall_s - last_progress_s >= 1.0) {
-      last_progress_s = wall_s;
-      options_.on_progress({ToSeconds(step_start_, f_cpu_hz_), scenario_.duration_s, wall_s,
-                            last_sample_[kColTheta_deg], last_sample_[kColCartPosition_m]});
+    Stop(Outcome::kCrashed, detail, SiteHere(now));
+  }
+}
+
+// Runs the MCU until the engine asks for a yield (a wake, a sample, a stop).
+void Engine::RunToYield(avr_cycle_count_t batch_cycles) {
+  avr_t* avr = avr_->raw();
+  while (!yield_) {
+    if (avr->run != normal_run_) {
+      HandleMcuReset();
+      if (stop_) break;
+      continue;
+    }
+    ++result_.simavr_runs;
+    const int state = RunBatch(avr, batch_cycles);
+    if (state == cpu_Running || state == cpu_Sleeping) continue;
+    if ((state == cpu_Stopped || state == cpu_Step || state == cpu_StepDone) && HaltedByHook()) continue;
+    StopOnCpuState(state);
+    break;
+  }
+}
+
+// Between two slices: the emulator's log, the wall-clock limit, the serial
+// bridge, signals, pacing, hooks and progress; false when the run stops.
+bool Engine::BetweenSlices(std::chrono::steady_clock::time_point wall_start, double& last_progress_s) {
+  avr_t* avr = avr_->raw();
+  CheckEmulatorLog();
+  if (stop_) return false;
+  const double wall_s =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count() - halted_wall_s_;
+  if (wall_s > scenario_.wall_clock_limit_s) {
+    Stop(Outcome::kWallClockLimit,
+         "the run took more than " + std::to_string(scenario_.wall_clock_limit_s) + " s of wall-clock time",
+         SiteHere(Cycles{avr->cycle}));
+    return false;
+  }
+  ForwardSerial();
+  if (options_.stop_requested) {
+    if (const int signal_number = options_.stop_requested()) {
+      result_.stop_signal = signal_number;
+      Stop(Outcome::kInterrupted, "stopped by signal " + std::to_string(signal_number), std::nullopt);
+      return false;
     }
   }
-  avr_cycle_timer_cancel(avr, &Engine::OnWakeTimer, this);
-  avr_cycle_timer_cancel(avr, &Engine::OnSampleTimer, this);
-  if (error_) std::rethrow_exception(error_);
-  FeedSaturation(std::min(plan_end_, result_.simulated.count > 0 ? result_.simulated : Cycles{avr->cycle}));
-  EmitSaturation(saturation_.Close());
-
-  const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
-  result_.wall_s = wall_s;
-  if (result_.simulated.count == 0) result_.simulated = Cycles{avr->cycle};
-  result_.simulated_s = ToSeconds(result_.simulated, f_cpu_hz_);
-  result_.realtime_factor = wall_s > 0.0 ? result_.simulated_s / wall_s : 0.0;
-  if (result_.outcome == Outcome::kCompleted && result_.fell_at_s) {
-    result_.outcome = Outcome::kFell;
-    result_.detail = "the pendulum fell at t = " + std::to_string(*result_.fell_at_s) + " s";
+  if (options_.realtime) Pace(step_start_, wall_s);
+  wiring_usage_->Poll();
+  for (EngineHook* hook : hooks_) hook->OnYield(*this, step_start_);
+  if (options_.on_progress && wall_s - last_progress_s >= 1.0) {
+    last_progress_s = wall_s;
+    options_.on_progress({ToSeconds(step_start_, f_cpu_hz_), scenario_.duration_s, wall_s, last_sample_[kColTheta_deg],
+                          last_sample_[kColCartPosition_m]});
   }
+  return true;
+}
+
+// The plant's, encoder's and sonar's share of the result.
+void Engine::FillPartResults() {
+  avr_t* avr = avr_->raw();
   const plant::State final_state = plant_->state();
   result_.final_cart_position_m = final_state.cart_pos_m;
   result_.final_theta_deg = WrapAngle(final_state.theta_rad) * kRadToDeg;
@@ -300,6 +321,41 @@ RunResult Engine::Run() {
   if (const auto shortest = sonar_->shortest_trigger_interval()) {
     result_.sonar_shortest_trigger_interval_s = ToSeconds(*shortest, f_cpu_hz_);
   }
+}
+
+RunResult Engine::Run() {
+  if (ran_) throw std::logic_error("Engine::Run called twice");
+  ran_ = true;
+  avr_t* avr = avr_->raw();
+
+  AttachParts();
+  StartTimers();
+  // The GDB stub checks breakpoints between avr_runs: one instruction each.
+  const avr_cycle_count_t batch_cycles = options_.batch_instructions && avr->gdb == nullptr ? kMaxBatchCycles : 1;
+  const auto wall_start = std::chrono::steady_clock::now();
+  double last_progress_s = 0.0;
+  while (!stop_) {
+    yield_ = false;
+    RunToYield(batch_cycles);
+    if (error_) break;
+    if (!BetweenSlices(wall_start, last_progress_s)) break;
+  }
+  avr_cycle_timer_cancel(avr, &Engine::OnWakeTimer, this);
+  avr_cycle_timer_cancel(avr, &Engine::OnSampleTimer, this);
+  if (error_) std::rethrow_exception(error_);
+  FeedSaturation(std::min(plan_end_, result_.simulated.count > 0 ? result_.simulated : Cycles{avr->cycle}));
+  EmitSaturation(saturation_.Close());
+
+  const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+  result_.wall_s = wall_s;
+  if (result_.simulated.count == 0) result_.simulated = Cycles{avr->cycle};
+  result_.simulated_s = ToSeconds(result_.simulated, f_cpu_hz_);
+  result_.realtime_factor = wall_s > 0.0 ? result_.simulated_s / wall_s : 0.0;
+  if (result_.outcome == Outcome::kCompleted && result_.fell_at_s) {
+    result_.outcome = Outcome::kFell;
+    result_.detail = "the pendulum fell at t = " + std::to_string(*result_.fell_at_s) + " s";
+  }
+  FillPartResults();
   wiring_usage_->Poll();
   result_.wiring_warnings = wiring_usage_->Warnings();
   for (EngineHook* hook : hooks_) hook->OnFinish(*this, result_);
@@ -533,8 +589,8 @@ void Engine::FillPlantColumns(Sample& sample, Cycles now, bool period) {
   double abs_force_mean_n = std::fabs(a.force_n);
   double lo_n = a.force_n, hi_n = a.force_n;
   if (period && have_sample_ && now > last_sample_.cycle) {
-    mean = plant::MeanOver(last_integral_, o.integral, ToSeconds(now - last_sample_.cycle, f_cpu_hz_),
-                           abs_force_mean_n);
+    mean =
+        plant::MeanOver(last_integral_, o.integral, ToSeconds(now - last_sample_.cycle, f_cpu_hz_), abs_force_mean_n);
     const Cycles from = std::max(step_start_, last_sample_.cycle);
     plant_->ForceRangeOfPieces(PlanSeconds(from), PlanSeconds(now), window_lo_n_, window_hi_n_);
     // The stages estimate the force inside a sub-step; the true extremes
@@ -559,7 +615,8 @@ void Engine::FillPlantColumns(Sample& sample, Cycles now, bool period) {
   const avr_t* avr = avr_->raw();
   sample.firmware_count = int(firmware_vars_.size());
   for (std::size_t i = 0; i < firmware_vars_.size(); ++i) {
-    sample.firmware[i] = ReadFirmwareVariable(firmware_vars_[i], avr->data, std::uint32_t(avr->ramend) + 1).value_or(0.0);
+    sample.firmware[i] =
+        ReadFirmwareVariable(firmware_vars_[i], avr->data, std::uint32_t(avr->ramend) + 1).value_or(0.0);
   }
 }
 
@@ -747,7 +804,7 @@ void Engine::OpenRecording() {
     vcd_ = std::make_unique<VcdWriter>(std::filesystem::path(base.string() + ".vcd"), f_cpu_hz_);
     const Wiring& w = scenario_.wiring;
     std::vector<PinProbe::Signal> signals = {
-        {"encoder_a", w.encoder_a}, {"encoder_b", w.encoder_b}, {"sonar_trig", w.sonar_trig},
+        {"encoder_a", w.encoder_a},   {"encoder_b", w.encoder_b}, {"sonar_trig", w.sonar_trig},
         {"sonar_echo", w.sonar_echo}, {"motor_ena", w.motor_ena}, {"motor_in1", w.motor_in1},
         {"motor_in2", w.motor_in2},
     };

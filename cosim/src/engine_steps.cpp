@@ -19,9 +19,7 @@ namespace {
 // the sample period cannot move the wakes.
 constexpr double kConditionPoll_s = 1e-3;
 
-std::string AtLine(int line) {
-  return line > 0 ? " (scenario line " + std::to_string(line) + ")" : std::string();
-}
+std::string AtLine(int line) { return line > 0 ? " (scenario line " + std::to_string(line) + ")" : std::string(); }
 
 // The sensor name a `set` gives SetSensorParameter (a `model.` name is not
 // one: it fails there, naming itself).
@@ -64,8 +62,8 @@ void Engine::PrepareSteps() {
       }
     }
   }
-  sequencer_ = std::make_unique<StepSequencer>(scenario_.steps, double(f_cpu_hz_),
-                                               FromSeconds(kConditionPoll_s, f_cpu_hz_));
+  sequencer_ =
+      std::make_unique<StepSequencer>(scenario_.steps, double(f_cpu_hz_), FromSeconds(kConditionPoll_s, f_cpu_hz_));
 }
 
 void Engine::Hold(double angle_rad, Cycles now) {
@@ -112,9 +110,15 @@ Cycles Engine::EarliestInjectable() const noexcept {
 void Engine::UpdateTimedEffects(Cycles now) {
   for (const FaultStep& ended : faults_.Expire(now)) {
     switch (ended.kind) {
-      case FaultKind::kEncoderChannelStuck: encoder_->Unstick(ended.channel); break;
-      case FaultKind::kSonarDropout: sonar_dropout_ = false; break;
-      case FaultKind::kMotorSupplySag: Set(SetStep{"plant.bridge.supply_voltage_v", nominal_supply_v_}, now); break;
+      case FaultKind::kEncoderChannelStuck:
+        encoder_->Unstick(ended.channel);
+        break;
+      case FaultKind::kSonarDropout:
+        sonar_dropout_ = false;
+        break;
+      case FaultKind::kMotorSupplySag:
+        Set(SetStep{"plant.bridge.supply_voltage_v", nominal_supply_v_}, now);
+        break;
     }
   }
   if (disturbances_.Expire(now)) plant_->SetDisturbance(disturbances_.Sum());
@@ -152,9 +156,15 @@ void Engine::PressPin(const PinStep& step, Cycles now) { switches_->Press(step, 
 
 void Engine::Fault(const FaultStep& step, Cycles now) {
   switch (step.kind) {
-    case FaultKind::kEncoderChannelStuck: encoder_->Stick(step.channel, step.stuck_level); break;
-    case FaultKind::kSonarDropout: sonar_dropout_ = true; break;
-    case FaultKind::kMotorSupplySag: Set(SetStep{"plant.bridge.supply_voltage_v", step.supply_v}, now); break;
+    case FaultKind::kEncoderChannelStuck:
+      encoder_->Stick(step.channel, step.stuck_level);
+      break;
+    case FaultKind::kSonarDropout:
+      sonar_dropout_ = true;
+      break;
+    case FaultKind::kMotorSupplySag:
+      Set(SetStep{"plant.bridge.supply_voltage_v", step.supply_v}, now);
+      break;
   }
   faults_.Begin(step, now);
 }

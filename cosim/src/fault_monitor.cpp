@@ -11,8 +11,7 @@ extern "C" {
 
 namespace cosim {
 
-FaultMonitor::FaultMonitor(avr_t* avr, const FaultMonitorConfig& config)
-    : avr_(avr), config_(config), activity_(avr) {
+FaultMonitor::FaultMonitor(avr_t* avr, const FaultMonitorConfig& config) : avr_(avr), config_(config), activity_(avr) {
   for (avr_io_t* io = avr_->io_port; io != nullptr; io = io->next) {
     if (io->kind != nullptr && std::strcmp(io->kind, "watchdog") == 0) {
       watchdog_ = reinterpret_cast<const avr_watchdog_t*>(io);
@@ -37,12 +36,12 @@ void FaultMonitor::ArmStackFloor(StackAlarm alarm, void* context) noexcept {
 void FaultMonitor::OnStackFloor(avr_irq_t*, std::uint32_t sp, void* self) noexcept {
   auto* monitor = static_cast<FaultMonitor*>(self);
   monitor->avr_->stack_floor = 0;  // once is enough
-  const bool into_data = monitor->config_.static_data_end > monitor->config_.sram_start &&
-                         sp >= monitor->config_.sram_start;
-  const DetectedFault fault{Outcome::kCrashed,
-                            into_data ? "stack overflowed into the static data (.data/.bss)"
-                                      : "stack pointer outside SRAM",
-                            monitor->avr_->pc, Cycles{monitor->avr_->cycle}};
+  const bool into_data =
+      monitor->config_.static_data_end > monitor->config_.sram_start && sp >= monitor->config_.sram_start;
+  const DetectedFault fault{
+      Outcome::kCrashed,
+      into_data ? "stack overflowed into the static data (.data/.bss)" : "stack pointer outside SRAM",
+      monitor->avr_->pc, Cycles{monitor->avr_->cycle}};
   if (monitor->alarm_ != nullptr) monitor->alarm_(monitor->alarm_context_, fault);
 }
 
@@ -87,9 +86,10 @@ std::optional<DetectedFault> FaultMonitor::CheckHang(Cycles now) const noexcept 
     return DetectedFault{Outcome::kHung, "asleep with no interrupt source enabled to wake it", pc, now};
   }
   if (since(activity_.last()) < timeout) return std::nullopt;
-  const char* what = !interrupts_on        ? "no activity for hang_timeout, interrupts disabled"
-                     : !AnySourceEnabled() ? "no activity for hang_timeout, no interrupt source enabled"
-                                           : "no activity for hang_timeout (no interrupt, output pin change or UART byte)";
+  const char* what = !interrupts_on ? "no activity for hang_timeout, interrupts disabled"
+                     : !AnySourceEnabled()
+                         ? "no activity for hang_timeout, no interrupt source enabled"
+                         : "no activity for hang_timeout (no interrupt, output pin change or UART byte)";
   return DetectedFault{Outcome::kHung, what, pc, now};
 }
 

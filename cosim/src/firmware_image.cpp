@@ -17,18 +17,30 @@ constexpr std::uint32_t kEfAvrArchMask = 0x7f;
 // avr-gcc's -mmcu families, as written in e_flags (binutils' EF_AVR_ARCH_*).
 std::string ArchName(std::uint32_t arch) {
   switch (arch) {
-    case 1: return "avr1";
-    case 2: return "avr2";
-    case 25: return "avr25";
-    case 3: return "avr3";
-    case 31: return "avr31";
-    case 35: return "avr35";
-    case 4: return "avr4";
-    case 5: return "avr5 (e.g. atmega328p)";
-    case 51: return "avr51 (e.g. atmega1284p)";
-    case 6: return "avr6 (atmega2560/2561)";
-    case 100: return "avrtiny";
-    default: return arch >= 101 ? "avrxmega" + std::to_string(arch - 100) : "avr arch " + std::to_string(arch);
+    case 1:
+      return "avr1";
+    case 2:
+      return "avr2";
+    case 25:
+      return "avr25";
+    case 3:
+      return "avr3";
+    case 31:
+      return "avr31";
+    case 35:
+      return "avr35";
+    case 4:
+      return "avr4";
+    case 5:
+      return "avr5 (e.g. atmega328p)";
+    case 51:
+      return "avr51 (e.g. atmega1284p)";
+    case 6:
+      return "avr6 (atmega2560/2561)";
+    case 100:
+      return "avrtiny";
+    default:
+      return arch >= 101 ? "avrxmega" + std::to_string(arch - 100) : "avr arch " + std::to_string(arch);
   }
 }
 

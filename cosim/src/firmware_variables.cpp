@@ -52,10 +52,18 @@ FirmwareVariable ResolveFirmwareVariable(const ElfSymbols& symbols, const std::s
     return v;
   }
   switch (symbol->size_bytes) {
-    case 1: v.type = VariableType::kI8; break;
-    case 2: v.type = VariableType::kI16; break;
-    case 4: v.type = VariableType::kI32; break;
-    case 8: v.type = VariableType::kI64; break;
+    case 1:
+      v.type = VariableType::kI8;
+      break;
+    case 2:
+      v.type = VariableType::kI16;
+      break;
+    case 4:
+      v.type = VariableType::kI32;
+      break;
+    case 8:
+      v.type = VariableType::kI64;
+      break;
     default:
       throw std::invalid_argument("firmware variable '" + v.name + "' has " + std::to_string(symbol->size_bytes) +
                                   " bytes: name its type, e.g. " + v.name + ":u8");
@@ -70,14 +78,22 @@ std::optional<double> ReadFirmwareVariable(const FirmwareVariable& v, const std:
   std::uint64_t raw = 0;
   for (std::uint32_t i = 0; i < size; ++i) raw |= std::uint64_t(sram[v.sram_address + i]) << (8 * i);
   switch (v.type) {
-    case VariableType::kI8: return double(std::int8_t(raw));
-    case VariableType::kU8: return double(std::uint8_t(raw));
-    case VariableType::kI16: return double(std::int16_t(raw));
-    case VariableType::kU16: return double(std::uint16_t(raw));
-    case VariableType::kI32: return double(std::int32_t(raw));
-    case VariableType::kU32: return double(std::uint32_t(raw));
-    case VariableType::kI64: return double(std::int64_t(raw));
-    case VariableType::kU64: return double(raw);
+    case VariableType::kI8:
+      return double(std::int8_t(raw));
+    case VariableType::kU8:
+      return double(std::uint8_t(raw));
+    case VariableType::kI16:
+      return double(std::int16_t(raw));
+    case VariableType::kU16:
+      return double(std::uint16_t(raw));
+    case VariableType::kI32:
+      return double(std::int32_t(raw));
+    case VariableType::kU32:
+      return double(std::uint32_t(raw));
+    case VariableType::kI64:
+      return double(std::int64_t(raw));
+    case VariableType::kU64:
+      return double(raw);
     case VariableType::kF32: {
       const auto bits = std::uint32_t(raw);
       float f;

@@ -8,8 +8,8 @@ namespace cosim {
 InputPins::InputPins(const Avr& avr) : avr_(avr) {}
 
 DrivenPin InputPins::Claim(const PinRef& pin, bool level) {
-  const std::string label = std::string("pin P") + pin.port + std::to_string(pin.bit) + " (Arduino " +
-                            std::to_string(pin.arduino_pin) + ")";
+  const std::string label =
+      std::string("pin P") + pin.port + std::to_string(pin.bit) + " (Arduino " + std::to_string(pin.arduino_pin) + ")";
   if (pin.port < 'A' || pin.port > 'L' || pin.bit < 0 || pin.bit > 7) throw std::invalid_argument("no such " + label);
   const auto index = std::uint8_t(pin.port - 'A');
   const auto mask = std::uint8_t(1u << pin.bit);

@@ -21,8 +21,8 @@ InputSwitches::InputSwitches(Avr& avr, InputPins& pins, const Wiring& wiring, co
                              std::uint64_t seed)
     : avr_(avr), pins_(pins) {
   const std::pair<const char*, const PinRef*> wired[] = {
-      {"encoder_a", &wiring.encoder_a}, {"encoder_b", &wiring.encoder_b},   {"motor_ena", &wiring.motor_ena},
-      {"motor_in1", &wiring.motor_in1}, {"motor_in2", &wiring.motor_in2},   {"sonar_trig", &wiring.sonar_trig},
+      {"encoder_a", &wiring.encoder_a},  {"encoder_b", &wiring.encoder_b}, {"motor_ena", &wiring.motor_ena},
+      {"motor_in1", &wiring.motor_in1},  {"motor_in2", &wiring.motor_in2}, {"sonar_trig", &wiring.sonar_trig},
       {"sonar_echo", &wiring.sonar_echo}};
   std::map<int, const TimedStep*> first;
   for (const TimedStep& step : steps) {

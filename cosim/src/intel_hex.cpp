@@ -86,7 +86,8 @@ class Parser {
   // One record; true for the end-of-file record.
   bool Record(std::size_t n, std::string_view line) {
     if (line.empty() || line[0] != ':') {
-      Fail(n, "expected a record starting with `:`, got " + (line.empty() ? std::string("an empty line") : Shown(line)));
+      Fail(n,
+           "expected a record starting with `:`, got " + (line.empty() ? std::string("an empty line") : Shown(line)));
     }
     std::vector<std::uint8_t> b;
     for (std::size_t i = 1; i < line.size(); i += 2) {
@@ -100,7 +101,8 @@ class Parser {
       if (i + 1 >= line.size()) Fail(n, "expected pairs of hexadecimal digits, got an odd count " + Shown(line));
       b.push_back(std::uint8_t(hi << 4 | lo));
     }
-    if (b.size() < 5) Fail(n, "expected a record of at least 5 bytes, got " + std::to_string(b.size()) + " " + Shown(line));
+    if (b.size() < 5)
+      Fail(n, "expected a record of at least 5 bytes, got " + std::to_string(b.size()) + " " + Shown(line));
     const std::size_t count = b[0];
     if (b.size() != count + 5) {
       Fail(n, "expected " + std::to_string(count) + " data bytes (the record's length byte), got " +
@@ -122,13 +124,28 @@ class Parser {
       }
     };
     switch (type) {
-      case 0x00: AddData(n, offset, std::vector<std::uint8_t>(b.begin() + 4, b.end() - 1)); return false;
-      case 0x01: need(0, "an end-of-file record"); return true;
-      case 0x02: need(2, "an extended segment address record"); base_ = word() << 4; return false;
-      case 0x04: need(2, "an extended linear address record"); base_ = word() << 16; return false;
-      case 0x03: need(4, "a start segment address record"); return false;  // an entry point: AVRs start at 0
-      case 0x05: need(4, "a start linear address record"); return false;
-      default: Fail(n, "expected a record type 00 to 05, got " + HexText(type, 2));
+      case 0x00:
+        AddData(n, offset, std::vector<std::uint8_t>(b.begin() + 4, b.end() - 1));
+        return false;
+      case 0x01:
+        need(0, "an end-of-file record");
+        return true;
+      case 0x02:
+        need(2, "an extended segment address record");
+        base_ = word() << 4;
+        return false;
+      case 0x04:
+        need(2, "an extended linear address record");
+        base_ = word() << 16;
+        return false;
+      case 0x03:
+        need(4, "a start segment address record");
+        return false;  // an entry point: AVRs start at 0
+      case 0x05:
+        need(4, "a start linear address record");
+        return false;
+      default:
+        Fail(n, "expected a record type 00 to 05, got " + HexText(type, 2));
     }
   }
 
@@ -142,7 +159,8 @@ class Parser {
     const std::uint64_t start = std::uint64_t(base_) + offset;
     const std::uint64_t end = start + bytes.size();
     const bool in_flash = end <= flash_bytes_;
-    const bool in_eeprom = eeprom_bytes_ > 0 && start >= eeprom_base_ && end <= std::uint64_t(eeprom_base_) + eeprom_bytes_;
+    const bool in_eeprom =
+        eeprom_bytes_ > 0 && start >= eeprom_base_ && end <= std::uint64_t(eeprom_base_) + eeprom_bytes_;
     if (!in_flash && !in_eeprom) {
       std::string room = flash_bytes_ > 0 ? "the " + HexText(flash_bytes_, 5) + " bytes of " + mcu_ + " flash" : "";
       if (eeprom_bytes_ > 0) {

@@ -227,8 +227,7 @@ void IsrProfiler::OnIBit(avr_irq_t*, std::uint32_t value, void* param) noexcept 
   // avr_reset() sets the PC to the reset vector before clearing SREG; no
   // instruction at address 0 clears I, so this is a (watchdog) reset.
   const bool reset = avr->pc == avr->reset_pc && avr->cycle > 0;
-  self.open_stretch_ = {reset ? IrqOffStretch::Cause::kReset : IrqOffStretch::Cause::kInstruction, now, 0, -1,
-                        avr->pc};
+  self.open_stretch_ = {reset ? IrqOffStretch::Cause::kReset : IrqOffStretch::Cause::kInstruction, now, 0, -1, avr->pc};
   if (reset) self.ResetStacks();
 }
 

@@ -68,14 +68,17 @@ LoopDetection DetectControlLoop(const std::vector<LoopCandidate>& timer_isrs,
   std::vector<const LoopCandidate*> isrs;
   for (const LoopCandidate& c : timer_isrs) {
     if (!Steady(c)) continue;
-    if (c.excluded.empty()) isrs.push_back(&c);
-    else d.considered.push_back(Describe(c, f_cpu_hz));
+    if (c.excluded.empty())
+      isrs.push_back(&c);
+    else
+      d.considered.push_back(Describe(c, f_cpu_hz));
   }
   std::sort(isrs.begin(), isrs.end(), MoreWork);
 
   std::vector<const LoopCandidate*> steady_functions;
   for (const LoopCandidate& c : functions) {
-    if (Steady(c) && c.median_period_cycles >= min_function_period && c.excluded.empty()) steady_functions.push_back(&c);
+    if (Steady(c) && c.median_period_cycles >= min_function_period && c.excluded.empty())
+      steady_functions.push_back(&c);
   }
   // The most frequent first; at one period (within 2 %), the most work per call.
   std::sort(steady_functions.begin(), steady_functions.end(), [](const LoopCandidate* a, const LoopCandidate* b) {

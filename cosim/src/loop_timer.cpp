@@ -97,7 +97,8 @@ avr_cycle_count_t VariableChangeTimer::AfterInstruction(avr_t* avr, avr_cycle_co
   const std::uint64_t value = self.variable_.ReadUnsigned(avr);
   // A multi-byte store is one STS per byte: the bytes of one update change
   // a few cycles apart and count as one change, at the first.
-  const bool same_store = self.have_change_ && (self.boundary_ - self.last_change_).count <= 4u * self.variable_.size_bytes();
+  const bool same_store =
+      self.have_change_ && (self.boundary_ - self.last_change_).count <= 4u * self.variable_.size_bytes();
   if (value != self.value_ && same_store) {
     self.value_ = value;
   } else if (value != self.value_) {

@@ -115,10 +115,17 @@ BridgeQuantum MotorDriver::Measured() const noexcept {
 BridgeQuantum MotorDriver::Uniform(plant::BridgeMode mode) noexcept {
   BridgeQuantum q;
   switch (mode) {
-    case plant::BridgeMode::kForward: q.forward = 1.0; break;
-    case plant::BridgeMode::kReverse: q.reverse = 1.0; break;
-    case plant::BridgeMode::kBrake: q.brake = 1.0; break;
-    case plant::BridgeMode::kCoast: break;
+    case plant::BridgeMode::kForward:
+      q.forward = 1.0;
+      break;
+    case plant::BridgeMode::kReverse:
+      q.reverse = 1.0;
+      break;
+    case plant::BridgeMode::kBrake:
+      q.brake = 1.0;
+      break;
+    case plant::BridgeMode::kCoast:
+      break;
   }
   return q;
 }

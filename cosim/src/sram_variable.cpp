@@ -14,11 +14,10 @@ SramVariable SramVariable::FromSymbol(const ElfSymbols& symbols, const std::stri
   }
   if (symbol->size_bytes < 1 || symbol->size_bytes > 8) {
     throw InputError("symbol '" + name + "' is " + std::to_string(symbol->size_bytes) +
-                             " bytes; only 1..8-byte integers can be read");
+                     " bytes; only 1..8-byte integers can be read");
   }
   // ElfSymbols already gives data symbols as SRAM addresses.
-  return SramVariable(name, static_cast<std::uint16_t>(symbol->address),
-                      static_cast<std::uint8_t>(symbol->size_bytes));
+  return SramVariable(name, static_cast<std::uint16_t>(symbol->address), static_cast<std::uint8_t>(symbol->size_bytes));
 }
 
 SramVariable::SramVariable(std::string name, std::uint16_t sram_address, std::uint8_t size_bytes)

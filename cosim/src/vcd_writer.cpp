@@ -12,8 +12,8 @@ VcdWriter::VcdWriter(const std::filesystem::path& path, std::uint32_t f_cpu_hz) 
     const char* name;
     std::uint64_t per_second;
   };
-  for (Unit unit : {Unit{"1 ns", 1'000'000'000ull}, Unit{"1 ps", 1'000'000'000'000ull},
-                    Unit{"1 fs", 1'000'000'000'000'000ull}}) {
+  for (Unit unit :
+       {Unit{"1 ns", 1'000'000'000ull}, Unit{"1 ps", 1'000'000'000'000ull}, Unit{"1 fs", 1'000'000'000'000'000ull}}) {
     if (unit.per_second % f_cpu_hz == 0) {
       time_units_per_cycle_ = unit.per_second / f_cpu_hz;
       timescale_ = unit.name;

@@ -20,8 +20,8 @@ inline PhiFunctions Phi(double z, double expm1_z) {
   PhiFunctions p{};
   if (std::abs(z) < 0.2) {
     // 1/(j+3)! for j = 0..9, by Horner.
-    static constexpr std::array<double, 10> kC{1.0 / 6,       1.0 / 24,        1.0 / 120,       1.0 / 720,
-                                               1.0 / 5040,    1.0 / 40320,     1.0 / 362880,    1.0 / 3628800,
+    static constexpr std::array<double, 10> kC{1.0 / 6,        1.0 / 24,       1.0 / 120,    1.0 / 720,
+                                               1.0 / 5040,     1.0 / 40320,    1.0 / 362880, 1.0 / 3628800,
                                                1.0 / 39916800, 1.0 / 479001600};
     double sum = kC[9];
     for (int j = 8; j >= 0; --j) sum = kC[std::size_t(j)] + z * sum;

@@ -79,7 +79,8 @@ void Plant::SetState(const State& s) {
 void Plant::ContinueIntegral(const ActuationIntegral& from) {
   integral_ = from;
   start_integral_ = from;
-  for (std::size_t i = 0; i < trace_.size(); ++i) piece_starts_[i].integral_at_start = piece_starts_[i].integral_at_end = from;
+  for (std::size_t i = 0; i < trace_.size(); ++i)
+    piece_starts_[i].integral_at_start = piece_starts_[i].integral_at_end = from;
 }
 
 Actuation Plant::ActuationOf(const Evaluation& e, const Drive& u) const {

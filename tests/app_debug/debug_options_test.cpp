@@ -7,6 +7,7 @@
 
 // Boost 1.74's asio/awaitable.hpp uses std::exchange without <utility>.
 #include <utility>
+
 #include <boost/asio.hpp>
 #include <chrono>
 #include <filesystem>
@@ -53,8 +54,8 @@ fs::path WriteScenario(const fs::path& dir, const std::string& name, const fs::p
   const fs::path path = dir / (name + ".yaml");
   // The paper firmware's pins unless `rest` names its own wiring.
   const bool wired = rest.find("wiring:") != std::string::npos;
-  std::ofstream(path) << "name: " << name << "\nfirmware: " << firmware.string() << "\nduration: " << duration
-                      << "\n" << (wired ? "" : "wiring: default\n") << rest;
+  std::ofstream(path) << "name: " << name << "\nfirmware: " << firmware.string() << "\nduration: " << duration << "\n"
+                      << (wired ? "" : "wiring: default\n") << rest;
   return path;
 }
 
@@ -94,7 +95,8 @@ TEST(CosimRunProfile, EncoderCheckFitsAnX1DecoderAndWaitsForItsFirstCount) {
   const std::string out = run.out();
   std::smatch m;
   ASSERT_TRUE(std::regex_search(
-      out, m, std::regex(R"(encoder: (\d+) edges sent, .*; x1, sign \+1, zero 0 \(fitted\): exact at all (\d+) settled)")))
+      out, m,
+      std::regex(R"(encoder: (\d+) edges sent, .*; x1, sign \+1, zero 0 \(fitted\): exact at all (\d+) settled)")))
       << out;
   EXPECT_GT(std::stoul(m[1]), 1000u);
   EXPECT_EQ(out.find("first lost edge"), std::string::npos) << out;
@@ -148,7 +150,8 @@ TEST(CosimRunProfile, TableJsonAndOneVcdSignalPerVector) {
   EXPECT_GT(std::stoul(m[1]), 500u) << "the hand swings the pendulum";
 
   const std::string json = ReadFile(dir / "out" / "swing.profile.json");
-  ASSERT_TRUE(std::regex_search(json, m, std::regex(R"("name":"INT4","handler":"__vector_5","raised":(\d+),"count":(\d+))")))
+  ASSERT_TRUE(
+      std::regex_search(json, m, std::regex(R"("name":"INT4","handler":"__vector_5","raised":(\d+),"count":(\d+))")))
       << json;
   const std::size_t int4_runs = std::stoul(m[2]);
   EXPECT_GT(int4_runs, 250u);
@@ -168,7 +171,8 @@ TEST(CosimRunProfile, ASpinBeyondTheDecodersLimitReportsTheFirstLostEdge) {
   // up, so its wires go to the other pins; it starts from 0. A 70 N push
   // at the tip swings the pendulum round at up to ~65 000 edges/s.
   const fs::path scenario = WriteScenario(dir, "spin", FixtureElf("profile_encoder"), "0.3 s",
-                                          "wiring: {encoder_a: 3, encoder_b: 2, motor_ena: 5, motor_in1: 22, motor_in2: 23, sonar_trig: 24, sonar_echo: 25}\n"
+                                          "wiring: {encoder_a: 3, encoder_b: 2, motor_ena: 5, motor_in1: 22, "
+                                          "motor_in2: 23, sonar_trig: 24, sonar_echo: 25}\n"
                                           "sensors: {encoder: {power_on_count: 0}}\n"
                                           "initial: {theta: 180 deg}\n"
                                           "steps:\n"
@@ -180,7 +184,8 @@ TEST(CosimRunProfile, ASpinBeyondTheDecodersLimitReportsTheFirstLostEdge) {
   const std::string out = run.out();
   std::smatch m;
   ASSERT_TRUE(std::regex_search(
-      out, m, std::regex(R"(first lost edge: #(\d+) at ([0-9.]+) s, edge rate then (\d+) edges/s \(interval (\d+) cycles\))")))
+      out, m,
+      std::regex(R"(first lost edge: #(\d+) at ([0-9.]+) s, edge rate then (\d+) edges/s \(interval (\d+) cycles\))")))
       << out;
   EXPECT_GT(std::stod(m[2]), 0.1) << "lost only once pushed";
   const std::uint64_t interval = std::stoull(m[4]);
@@ -188,7 +193,10 @@ TEST(CosimRunProfile, ASpinBeyondTheDecodersLimitReportsTheFirstLostEdge) {
   // behind the Timer0 tick: the JSON's INT4 duration, plus entry and Timer0.
   const std::string json = ReadFile(dir / "out" / "spin.profile.json");
   EXPECT_NE(json.find("\"miscounted\":true"), std::string::npos);
-  ASSERT_TRUE(std::regex_search(json, m, std::regex(R"("name":"INT4".*?"duration":\{"count":\d+,"min_cycles":\d+,"mean_cycles":[0-9.e+]+,"p99_cycles":\d+,"max_cycles":(\d+))")))
+  ASSERT_TRUE(std::regex_search(
+      json, m,
+      std::regex(
+          R"("name":"INT4".*?"duration":\{"count":\d+,"min_cycles":\d+,"mean_cycles":[0-9.e+]+,"p99_cycles":\d+,"max_cycles":(\d+))")))
       << json.substr(0, 1500);
   const std::uint64_t int4_cycles = std::stoull(m[1]);
   EXPECT_GT(int4_cycles, 250u) << "digitalRead twice in the handler";
@@ -208,11 +216,13 @@ TEST(CosimRunProfile, LoopTimingFromAFunctionsEntries) {
   ASSERT_TRUE(std::regex_search(out, m, std::regex(R"(control loop \(entries into serialEventRun\): (\d+) periods)")))
       << out;
   EXPECT_GT(std::stoul(m[1]), 100u);
-  EXPECT_NE(ReadFile(dir / "out" / "loop.profile.json").find("\"source\":\"entries into serialEventRun\""), std::string::npos);
+  EXPECT_NE(ReadFile(dir / "out" / "loop.profile.json").find("\"source\":\"entries into serialEventRun\""),
+            std::string::npos);
 
   ChildProcess bad(Cosim(scenario, dir / "bad", {"--profile", "--profile-loop", "NoSuchFunction"}), dir / "bad");
   EXPECT_EQ(bad.Wait(kRunTimeout), 2);
-  EXPECT_NE(bad.err().find("--profile-loop: the firmware has no function or variable 'NoSuchFunction'"), std::string::npos)
+  EXPECT_NE(bad.err().find("--profile-loop: the firmware has no function or variable 'NoSuchFunction'"),
+            std::string::npos)
       << bad.err();
 }
 
@@ -228,12 +238,15 @@ struct LoopLines {
 LoopLines ParseLoop(const std::string& out) {
   LoopLines l;
   std::smatch m;
-  if (std::regex_search(out, m, std::regex(R"(control loop \((.*)\): \d+ periods, mean [0-9.]+ cycles \([0-9.]+ us, ([0-9.]+) Hz\))"))) {
+  if (std::regex_search(
+          out, m,
+          std::regex(R"(control loop \((.*)\): \d+ periods, mean [0-9.]+ cycles \([0-9.]+ us, ([0-9.]+) Hz\))"))) {
     l.source = m[1];
     l.hz = std::stod(m[2]);
   }
   if (std::regex_search(out, m, std::regex(R"(over (\d+) calls)"))) l.calls = std::stoull(m[1]);
-  if (std::regex_search(out, m, std::regex(R"(with ISRs   : min (\d+) / mean ([0-9.]+) / p99 (\d+) / max (\d+) cycles)"))) {
+  if (std::regex_search(out, m,
+                        std::regex(R"(with ISRs   : min (\d+) / mean ([0-9.]+) / p99 (\d+) / max (\d+) cycles)"))) {
     l.with_min = std::stoull(m[1]);
     l.with_mean = std::stod(m[2]);
     l.with_p99 = std::stoull(m[3]);
@@ -263,7 +276,10 @@ TEST(CosimRunProfile, FindsATimerDrivenLoopFromItsIsr) {
   EXPECT_NE(out.find("why this source: the only timer ISR entered at a steady period"), std::string::npos) << out;
   // Its execution is the ISR table's duration of TIMER3_COMPA.
   std::smatch m;
-  ASSERT_TRUE(std::regex_search(out, m, std::regex(R"(TIMER3_COMPA +__vector_32 +(\d+) \| +\d+ +[0-9.]+ +\d+ +\d+ cy \| +(\d+) +[0-9.]+ +\d+ +(\d+) cy)")))
+  ASSERT_TRUE(std::regex_search(
+      out, m,
+      std::regex(
+          R"(TIMER3_COMPA +__vector_32 +(\d+) \| +\d+ +[0-9.]+ +\d+ +\d+ cy \| +(\d+) +[0-9.]+ +\d+ +(\d+) cy)")))
       << out;
   EXPECT_EQ(l.calls, std::stoull(m[1]));
   EXPECT_EQ(l.with_min, std::stoull(m[2]));
@@ -282,7 +298,8 @@ TEST(CosimRunProfile, FindsAMillisDrivenLoopFromTheStepItCalls) {
   EXPECT_EQ(l.source.rfind("entries into controlStep, called from main+0x", 0), 0u) << out;
   EXPECT_NEAR(l.hz, 200.0, 2.0) << "a 5 ms millis() deadline\n" << out;
   EXPECT_NE(out.find("no timer ISR ran at a steady period but TIMER0_OVF (the Arduino core's millis() tick)"),
-            std::string::npos) << out;
+            std::string::npos)
+      << out;
   // The 4 Hz status print does more per call but is not the loop.
   EXPECT_NE(out.find("also periodic: printStatus"), std::string::npos) << out;
   EXPECT_EQ(l.without_min, 20'027u) << "20000 cycles of delay + 27 (call_tracker_test.cpp)";
@@ -310,7 +327,8 @@ TEST(CosimRunProfile, ExecutionTimeOfANamedFunction) {
   EXPECT_LT(l.with_max, 20'027u + 400);
   EXPECT_EQ(l.interrupted, l.calls);
   const std::string json = ReadFile(dir / "out" / "named.profile.json");
-  EXPECT_NE(json.find("\"execution\":{\"isrs_inside_included\":true,\"with_isrs\":{\"count\":"), std::string::npos) << json;
+  EXPECT_NE(json.find("\"execution\":{\"isrs_inside_included\":true,\"with_isrs\":{\"count\":"), std::string::npos)
+      << json;
 }
 
 TEST(CosimRunProfile, NotForTheModelController) {
@@ -398,10 +416,12 @@ TEST(CosimRunSerialTcp, TypingIntoARealtimeRunIsEchoedAndLogged) {
   asio::write(client, asio::buffer(std::string("abc")), ec);
   ASSERT_FALSE(ec) << ec.message();
   std::string received;
-  EXPECT_TRUE(ReadUntil(client, received, [](const std::string& r) { return r.find("ABC") != std::string::npos; }, 5s))
+  EXPECT_TRUE(ReadUntil(
+      client, received, [](const std::string& r) { return r.find("ABC") != std::string::npos; }, 5s))
       << received;
   // The server closes the connection when the run ends.
-  EXPECT_FALSE(ReadUntil(client, received, [](const std::string&) { return false; }, 5s));
+  EXPECT_FALSE(ReadUntil(
+      client, received, [](const std::string&) { return false; }, 5s));
   ASSERT_EQ(run.Wait(kRunTimeout), 0) << run.out() << run.err();
   EXPECT_NE(run.err().find("serial: UART0 on tcp 127.0.0.1:" + std::to_string(port)), std::string::npos) << run.err();
   EXPECT_NE(run.out().find("serial tcp      1 clients, 3 bytes from them"), std::string::npos) << run.out();
@@ -413,8 +433,7 @@ TEST(CosimRunSerialTcp, TypingIntoARealtimeRunIsEchoedAndLogged) {
   const std::string tcp_log = ReadFile(dir / "out" / "echo.serial_tcp.log");
   const std::regex record(R"((\d+) (\d+) 0x6[123] 0 1)");  // 'a', 'b', 'c' from client 0, received
   std::vector<std::uint64_t> start_bits;
-  for (auto it = std::sregex_iterator(tcp_log.begin(), tcp_log.end(), record);
-       it != std::sregex_iterator(); ++it) {
+  for (auto it = std::sregex_iterator(tcp_log.begin(), tcp_log.end(), record); it != std::sregex_iterator(); ++it) {
     start_bits.push_back(std::stoull((*it)[2]));
   }
   ASSERT_EQ(start_bits.size(), 3u) << tcp_log;
@@ -422,8 +441,9 @@ TEST(CosimRunSerialTcp, TypingIntoARealtimeRunIsEchoedAndLogged) {
   EXPECT_EQ(start_bits[2] - start_bits[1], 1360u);
 
   // The log replays the run exactly, flat out and with no client.
-  ChildProcess replay(Cosim(scenario, dir / "replay", {"--serial-replay", (dir / "out" / "echo.serial_tcp.log").string()}),
-                      dir / "replay");
+  ChildProcess replay(
+      Cosim(scenario, dir / "replay", {"--serial-replay", (dir / "out" / "echo.serial_tcp.log").string()}),
+      dir / "replay");
   ASSERT_EQ(replay.Wait(kRunTimeout), 0) << replay.out() << replay.err();
   EXPECT_NE(replay.out().find("serial replay   3 bytes sent again"), std::string::npos) << replay.out();
   EXPECT_EQ(ReadFile(dir / "replay" / "echo.serial.log"), log);
@@ -481,10 +501,34 @@ TEST(CosimRunGdb, BreakReadAGlobalContinueWithTimeFrozen) {
   // Break at Tick(), read its counter, step over the line that increments
   // it and read it again, step one instruction, continue to the next tick,
   // stand still for a while of wall time, then let the run finish.
-  ChildProcess gdb({AVR_GDB_EXE, "-batch", "-nx", "-ex", "target remote 127.0.0.1:" + std::to_string(port), "-ex",
-                    "break Tick", "-ex", "continue", "-ex", "print tick_count", "-ex", "next", "-ex",
-                    "print tick_count", "-ex", "stepi", "-ex", "continue", "-ex", "print tick_count", "-ex", "delete",
-                    "-ex", "shell sleep 0.3", "-ex", "continue", elf.string()},
+  ChildProcess gdb({AVR_GDB_EXE,
+                    "-batch",
+                    "-nx",
+                    "-ex",
+                    "target remote 127.0.0.1:" + std::to_string(port),
+                    "-ex",
+                    "break Tick",
+                    "-ex",
+                    "continue",
+                    "-ex",
+                    "print tick_count",
+                    "-ex",
+                    "next",
+                    "-ex",
+                    "print tick_count",
+                    "-ex",
+                    "stepi",
+                    "-ex",
+                    "continue",
+                    "-ex",
+                    "print tick_count",
+                    "-ex",
+                    "delete",
+                    "-ex",
+                    "shell sleep 0.3",
+                    "-ex",
+                    "continue",
+                    elf.string()},
                    dir / "gdb");
   const auto gdb_rc = gdb.Wait(20s);
   const std::string gdb_out = gdb.out();

@@ -48,7 +48,8 @@ TEST(FirmwarePlanAhead, BalancesAsWakingEveryQuantumDoes) {
     // Wrapped: hanging at the start, one run may read -180 deg and the other 180.
     const double d_theta_deg = std::remainder(every.samples[i][kColTheta_deg] - ahead.samples[i][kColTheta_deg], 360.0);
     worst_theta_deg = std::max(worst_theta_deg, std::fabs(d_theta_deg));
-    worst_x_m = std::max(worst_x_m, std::fabs(every.samples[i][kColCartPosition_m] - ahead.samples[i][kColCartPosition_m]));
+    worst_x_m =
+        std::max(worst_x_m, std::fabs(every.samples[i][kColCartPosition_m] - ahead.samples[i][kColCartPosition_m]));
   }
   // Sub-steps of 10 us against up to 1 ms (50 us near zero current) in a
   // feedback loop that quantises the angle to 0.15 deg: the runs part by a

@@ -6,6 +6,7 @@
 
 // Boost 1.74's asio/awaitable.hpp uses std::exchange without <utility>.
 #include <utility>
+
 #include <boost/asio.hpp>
 #include <chrono>
 #include <functional>
@@ -118,10 +119,20 @@ TEST(SerialTcpServer, PortInUseIsAOneLineError) {
 TEST(SerialTcpServer, EchoThroughTheFirmwareAtTheUartByteRate) {
   Rig rig("bridge_echo");
   Client client(rig.server.port());
-  ASSERT_TRUE(rig.StepUntil([&] { client.Drain(); return EndsWith(client.received(), "echo ready\r\n"); }, 0.5));
+  ASSERT_TRUE(rig.StepUntil(
+      [&] {
+        client.Drain();
+        return EndsWith(client.received(), "echo ready\r\n");
+      },
+      0.5));
   EXPECT_EQ(client.received(), "echo ready\r\n") << "connected before the banner: sees all of it";
   EXPECT_EQ(client.Send("hello, mcu"), 10u);
-  ASSERT_TRUE(rig.StepUntil([&] { client.Drain(); return EndsWith(client.received(), "HELLO, MCU"); }, 0.5));
+  ASSERT_TRUE(rig.StepUntil(
+      [&] {
+        client.Drain();
+        return EndsWith(client.received(), "HELLO, MCU");
+      },
+      0.5));
 
   const auto& log = rig.server.input_log();
   ASSERT_EQ(log.size(), 10u);
@@ -200,21 +211,42 @@ TEST(SerialTcpServer, ClientsComeAndGoMidRun) {
   Rig rig("bridge_echo");
   auto a = std::make_unique<Client>(rig.server.port());
   Client b(rig.server.port());
-  ASSERT_TRUE(rig.StepUntil([&] { b.Drain(); return EndsWith(b.received(), "echo ready\r\n"); }, 0.5));
+  ASSERT_TRUE(rig.StepUntil(
+      [&] {
+        b.Drain();
+        return EndsWith(b.received(), "echo ready\r\n");
+      },
+      0.5));
   a->Close();
   a.reset();
   ASSERT_TRUE(rig.StepUntil([&] { return rig.server.stats().clients_connected == 1; }, 0.1));
   b.Send("x");
-  ASSERT_TRUE(rig.StepUntil([&] { b.Drain(); return EndsWith(b.received(), "X"); }, 0.5));
+  ASSERT_TRUE(rig.StepUntil(
+      [&] {
+        b.Drain();
+        return EndsWith(b.received(), "X");
+      },
+      0.5));
   // A newcomer sees what is sent from now on, and can talk.
   Client c(rig.server.port());
   ASSERT_TRUE(rig.StepUntil([&] { return rig.server.stats().clients_connected == 2; }, 0.1));
   c.Send("y");
-  ASSERT_TRUE(rig.StepUntil([&] { c.Drain(); b.Drain(); return c.received() == "Y" && EndsWith(b.received(), "XY"); }, 0.5));
+  ASSERT_TRUE(rig.StepUntil(
+      [&] {
+        c.Drain();
+        b.Drain();
+        return c.received() == "Y" && EndsWith(b.received(), "XY");
+      },
+      0.5));
   EXPECT_EQ(rig.server.stats().clients_accepted, 3u);
   rig.server.Close();
   c.Drain();
-  rig.StepUntil([&] { c.Drain(); return c.eof(); }, 0.01, 1.0);
+  rig.StepUntil(
+      [&] {
+        c.Drain();
+        return c.eof();
+      },
+      0.01, 1.0);
   EXPECT_TRUE(c.eof()) << "the server closes connections at the end";
 }
 

@@ -44,8 +44,9 @@ TEST_F(CompareSectionTest, MalformedSectionsAreOneLineErrors) {
             "bridge_mean_v, motor_current_a, motor_current_mean_a, duty, duty_now, encoder_count_sent, "
             "encoder_edges_sent, echo_width_us, disturbance_cart_n, disturbance_pendulum_n, held in "
             "`compare.signals`, got `theta`");
-  EXPECT_EQ(ErrorOf(std::string(kBase) + "compare: {signals: {theta_deg: 1 cm}}\n"),
-            "s.yaml:4:32: expected an angle (rad, mrad, deg, rev) for `compare.signals.theta_deg`, got a length `1 cm`");
+  EXPECT_EQ(
+      ErrorOf(std::string(kBase) + "compare: {signals: {theta_deg: 1 cm}}\n"),
+      "s.yaml:4:32: expected an angle (rad, mrad, deg, rev) for `compare.signals.theta_deg`, got a length `1 cm`");
   // A firmware variable's column only when the recording has it.
   const std::string not_recorded = ErrorOf(std::string(kBase) + "compare: {signals: {fw_ticks: 1}}\n");
   EXPECT_EQ(not_recorded.substr(0, 38), "s.yaml:4:21: expected one of the keys ");

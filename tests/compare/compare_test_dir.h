@@ -34,10 +34,13 @@ class CompareDirTest : public ::testing::Test {
                              const std::string& expectations_json = "", const std::string& csv = "",
                              const std::string& firmware_json = "") {
     return "{\n  \"scenario\": \"s\",\n  \"exit_code\": 0,\n  \"runs\": [\n    {\n      \"label\": \"\",\n"
-           "      \"outcome\": \"" + outcome + "\",\n      \"outcome_detail\": \"ran for 1 s\",\n"
-           "      \"exit_code\": " + (outcome == "completed" ? "0" : "3") + ",\n      \"csv\": \"" + csv + "\",\n" +
-           (firmware_json.empty() ? "" : "      \"firmware\": " + firmware_json + ",\n") +
-           "      \"metrics\": {" + metrics_json + "},\n      \"expectations\": [" + expectations_json +
+           "      \"outcome\": \"" +
+           outcome +
+           "\",\n      \"outcome_detail\": \"ran for 1 s\",\n"
+           "      \"exit_code\": " +
+           (outcome == "completed" ? "0" : "3") + ",\n      \"csv\": \"" + csv + "\",\n" +
+           (firmware_json.empty() ? "" : "      \"firmware\": " + firmware_json + ",\n") + "      \"metrics\": {" +
+           metrics_json + "},\n      \"expectations\": [" + expectations_json +
            "],\n      \"notes\": []\n    }\n  ],\n  \"sweep_trends\": []\n}\n";
   }
 

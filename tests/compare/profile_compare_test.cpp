@@ -8,8 +8,9 @@ using ProfileCompareTest = CompareDirTest;
 
 std::string Stats(double max_us, double p99_us, double mean_us) {
   return "{\"count\": 10, \"min_cycles\": 1, \"mean_cycles\": 1, \"p99_cycles\": 1, \"max_cycles\": 1, "
-         "\"stddev_cycles\": 0, \"min_us\": 0.1, \"mean_us\": " + std::to_string(mean_us) +
-         ", \"p99_us\": " + std::to_string(p99_us) + ", \"max_us\": " + std::to_string(max_us) + "}";
+         "\"stddev_cycles\": 0, \"min_us\": 0.1, \"mean_us\": " +
+         std::to_string(mean_us) + ", \"p99_us\": " + std::to_string(p99_us) +
+         ", \"max_us\": " + std::to_string(max_us) + "}";
 }
 
 std::string Profile(const std::string& vector, double duration_max_us, double jitter_us) {
@@ -17,8 +18,8 @@ std::string Profile(const std::string& vector, double duration_max_us, double ji
          "\", \"handler\": null, \"raised\": 10, \"count\": 10, \"latency\": " + Stats(0.5, 0.4, 0.3) +
          ", \"duration\": " + Stats(duration_max_us, 4.0, 3.0) +
          "}],\n \"loop\": {\"source\": \"TIMER1_COMPA\", \"found\": true, \"how_found\": \"x\", \"edges\": 5, "
-         "\"period\": " + Stats(5000, 5000, 5000) + ", \"jitter_cycles\": 3, \"jitter_us\": " +
-         std::to_string(jitter_us) + "}}\n";
+         "\"period\": " +
+         Stats(5000, 5000, 5000) + ", \"jitter_cycles\": 3, \"jitter_us\": " + std::to_string(jitter_us) + "}}\n";
 }
 
 TEST_F(ProfileCompareTest, FiguresMoveBeyondBothTolerancesToBeExceeded) {

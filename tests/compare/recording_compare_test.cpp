@@ -28,15 +28,16 @@ TEST_F(RecordingCompareTest, IdenticalRecordingsDifferNowhere) {
 TEST_F(RecordingCompareTest, ReportsMaxRmsAndWhenTheyPartBeyondTheTolerance) {
   // theta: +0.2 deg at 1 ms (within the default 0.5 deg), +0.8 at 2 ms, +0.6 at 3 ms.
   const auto a = Write("a.csv", std::string(kHeader) + "0,0,0,0,0\n0.001,0,0,0,0\n0.002,0,0,0,0\n0.003,0,0,0,0\n");
-  const auto b = Write("b.csv", std::string(kHeader) + "0,0,0,0,0\n0.001,0.2,0,0,0\n0.002,0.8,0,0,0\n0.003,-0.6,0,0,0\n");
+  const auto b =
+      Write("b.csv", std::string(kHeader) + "0,0,0,0,0\n0.001,0.2,0,0,0\n0.002,0.8,0,0,0\n0.003,-0.6,0,0,0\n");
   const auto qs = CompareRecordings(a, b, {});
   const ComparedQuantity* theta = Find(qs, "theta_deg");
   ASSERT_NE(theta, nullptr);
   EXPECT_TRUE(theta->exceeded);
   ASSERT_TRUE(theta->parted_at_s);
   EXPECT_DOUBLE_EQ(*theta->parted_at_s, 0.002);
-  EXPECT_DOUBLE_EQ(*theta->numbers[0].second, 0.8);                                 // max_abs
-  EXPECT_DOUBLE_EQ(*theta->numbers[1].second, 0.002);                               // at
+  EXPECT_DOUBLE_EQ(*theta->numbers[0].second, 0.8);                                    // max_abs
+  EXPECT_DOUBLE_EQ(*theta->numbers[1].second, 0.002);                                  // at
   EXPECT_NEAR(*theta->numbers[2].second, std::sqrt((0.04 + 0.64 + 0.36) / 4), 1e-12);  // rms
   EXPECT_EQ(theta->summary, "max 0.8 deg at 0.002 s, rms 0.5099 deg; beyond 0.5 deg from t = 0.002 s");
   EXPECT_FALSE(Find(qs, "cart_position_m")->differs);

@@ -70,12 +70,14 @@ TEST_F(TwoRunsTest, ABannerThatDiffersFirstDoesNotHideWhenTheSignalsPart) {
 TEST_F(TwoRunsTest, ASizeOnlyOneSummaryHasIsANoteNotAQuantity) {
   WriteRun("a", "1", "ok");
   WriteRun("b", "1", "ok");
-  Write("b/s.json", Summary("completed", "\"peak_angle_deg\": 2", "", "s.csv", "{\"flash_bytes\": 9000, \"ram_bytes\": 700}"));
+  Write("b/s.json",
+        Summary("completed", "\"peak_angle_deg\": 2", "", "s.csv", "{\"flash_bytes\": 9000, \"ram_bytes\": 700}"));
   const RunComparison c = CompareRuns(dir_ / "a", dir_ / "b", {});
   EXPECT_FALSE(c.exceeded());
   EXPECT_EQ(Find(c.quantities, "flash"), nullptr);
   ASSERT_EQ(c.notes.size(), 1u);
-  EXPECT_EQ(c.notes[0], "no firmware size in A's summary (a model run, or written by an older cosim): flash/RAM not compared");
+  EXPECT_EQ(c.notes[0],
+            "no firmware size in A's summary (a model run, or written by an older cosim): flash/RAM not compared");
 }
 
 TEST_F(RunComparisonTest, AMissingOrAmbiguousDirectoryIsAnInputError) {
@@ -83,7 +85,8 @@ TEST_F(RunComparisonTest, AMissingOrAmbiguousDirectoryIsAnInputError) {
     LocateRunOutputs(dir_ / "nowhere");
     FAIL() << "no error";
   } catch (const InputError& e) {
-    EXPECT_EQ(std::string(e.what()), (dir_ / "nowhere").string() + ": expected a run's output directory, got nothing at this path");
+    EXPECT_EQ(std::string(e.what()),
+              (dir_ / "nowhere").string() + ": expected a run's output directory, got nothing at this path");
   }
   Write("two/x.json", Summary("completed", ""));
   Write("two/y.json", Summary("completed", ""));

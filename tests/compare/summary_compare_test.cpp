@@ -50,8 +50,10 @@ TEST_F(SummaryCompareTest, OutcomeMetricAndVerdictChanges) {
 }
 
 TEST_F(SummaryCompareTest, SizesAreReportedNeverExceeded) {
-  const RunSummary a = ReadRunSummary(Write("a.json", Summary("completed", "", "", "", "{\"flash_bytes\": 9000, \"ram_bytes\": 700}")));
-  const RunSummary b = ReadRunSummary(Write("b.json", Summary("completed", "", "", "", "{\"flash_bytes\": 9016, \"ram_bytes\": null}")));
+  const RunSummary a =
+      ReadRunSummary(Write("a.json", Summary("completed", "", "", "", "{\"flash_bytes\": 9000, \"ram_bytes\": 700}")));
+  const RunSummary b =
+      ReadRunSummary(Write("b.json", Summary("completed", "", "", "", "{\"flash_bytes\": 9016, \"ram_bytes\": null}")));
   const auto qs = CompareSummaries(a, b, {});
   ASSERT_NE(Find(qs, "flash"), nullptr);
   EXPECT_EQ(Find(qs, "flash")->summary, "9000 bytes -> 9016 bytes (+16)");

@@ -73,8 +73,10 @@ TEST(IntelHex, GarbageRecord) {
             "f.hex:2: expected a record starting with `:`, got `this is no record`");
   EXPECT_EQ(ErrorOf(HexRecord(0, 0, {1}) + ":10000000ZZ\n" + kHexEof),
             "f.hex:2: expected hexadecimal digits, got `Z` at column 10");
-  EXPECT_EQ(ErrorOf(HexRecord(0, 0, {1}) + "\n" + kHexEof), "f.hex:2: expected a record starting with `:`, got an empty line");
-  EXPECT_EQ(ErrorOf(":0000000\n" + kHexEof), "f.hex:1: expected pairs of hexadecimal digits, got an odd count `:0000000`");
+  EXPECT_EQ(ErrorOf(HexRecord(0, 0, {1}) + "\n" + kHexEof),
+            "f.hex:2: expected a record starting with `:`, got an empty line");
+  EXPECT_EQ(ErrorOf(":0000000\n" + kHexEof),
+            "f.hex:1: expected pairs of hexadecimal digits, got an odd count `:0000000`");
   EXPECT_EQ(ErrorOf(HexRecord(6, 0, {}) + kHexEof), "f.hex:1: expected a record type 00 to 05, got 0x06");
   EXPECT_EQ(ErrorOf(HexRecord(4, 0, {1}) + kHexEof),
             "f.hex:1: expected 2 data bytes in an extended linear address record, got 1");
@@ -83,7 +85,7 @@ TEST(IntelHex, GarbageRecord) {
 TEST(IntelHex, ChecksumErrorOnALaterLine) {
   std::vector<std::string> lines = Lines(FileText(test::FixtureHex("hello")));
   ASSERT_GT(lines.size(), 10u);
-  std::string& line = lines[6];  // line 7
+  std::string& line = lines[6];                                       // line 7
   const std::size_t checksum_at = line.find_last_not_of("\r\n") - 1;  // avr-objcopy ends lines with CR LF
   const std::string good = line.substr(checksum_at, 2);
   const std::string bad = good == "00" ? "01" : "00";
@@ -102,7 +104,9 @@ TEST(IntelHex, HalfAFile) {
   const std::string cut = text.substr(0, line_start + 21);  // `:` and 10 of a record's bytes
   const int line = 1 + int(std::count(cut.begin(), cut.end(), '\n'));
   const std::string error = ErrorOf(cut);
-  EXPECT_EQ(error.rfind("f.hex:" + std::to_string(line) + ": expected 16 data bytes (the record's length byte), got 5 ", 0), 0u)
+  EXPECT_EQ(
+      error.rfind("f.hex:" + std::to_string(line) + ": expected 16 data bytes (the record's length byte), got 5 ", 0),
+      0u)
       << error;
   // Cut at a line end: no end-of-file record.
   const std::string lines = text.substr(0, line_start);
@@ -120,7 +124,8 @@ TEST(IntelHex, MissingOrMisplacedEndOfFile) {
 }
 
 TEST(IntelHex, OverlappingRecords) {
-  EXPECT_EQ(ErrorOf(HexRecord(0, 0x0100, {1, 2, 3, 4}) + HexRecord(0, 0x0200, {5}) + HexRecord(0, 0x0102, {6, 7, 8}) + kHexEof),
+  EXPECT_EQ(ErrorOf(HexRecord(0, 0x0100, {1, 2, 3, 4}) + HexRecord(0, 0x0200, {5}) + HexRecord(0, 0x0102, {6, 7, 8}) +
+                    kHexEof),
             "f.hex:3: expected each flash byte written once, got 0x00102..0x00103 also written by line 1");
   EXPECT_EQ(ErrorOf(HexRecord(0, 0x0102, {6, 7, 8}) + HexRecord(0, 0x0100, {1, 2, 3}) + kHexEof),
             "f.hex:2: expected each flash byte written once, got 0x00102..0x00102 also written by line 1");
@@ -186,8 +191,7 @@ TEST(IntelHex, AvrRefusesACorruptFileWithItsLine) {
     Avr avr(path);
     FAIL() << "a corrupt HEX loaded";
   } catch (const InputError& e) {
-    EXPECT_EQ(std::string(e.what()),
-              path.string() + ":2: expected checksum 0xFE, got 0xFF `:02000200FFFFFF`");
+    EXPECT_EQ(std::string(e.what()), path.string() + ":2: expected checksum 0xFE, got 0xFF `:02000200FFFFFF`");
   }
   std::filesystem::remove(path);
 }

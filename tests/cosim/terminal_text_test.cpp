@@ -7,7 +7,9 @@ namespace {
 
 TEST(TerminalText, ColourCodesAndTheNewlineGo) {
   EXPECT_EQ(StripTerminalEscapes("\x1b[31mCORE: *** 01a2: Invalid Opcode\x1b[0m\n"), "CORE: *** 01a2: Invalid Opcode");
-  EXPECT_EQ(StripTerminalEscapes("a\x1b[1;32mb\x1b" "7c\r\n"), "abc");
+  EXPECT_EQ(StripTerminalEscapes("a\x1b[1;32mb\x1b"
+                                 "7c\r\n"),
+            "abc");
 }
 
 TEST(TerminalText, PlainTextAndTabsStay) {

@@ -20,13 +20,19 @@ TEST(Utf8, IllFormedTextIsFoundAtItsFirstBadByte) {
   EXPECT_EQ(FirstInvalidUtf8("x\xED\xA0\x80"), 1u) << "a surrogate (U+D800)";
   EXPECT_EQ(FirstInvalidUtf8("\xF4\x90\x80\x80"), 0u) << "past U+10FFFF";
   EXPECT_EQ(FirstInvalidUtf8("ok\xE2\x9C"), 2u) << "cut short";
-  EXPECT_EQ(FirstInvalidUtf8("\xE2\x9C" "A"), 0u) << "a continuation missing";
+  EXPECT_EQ(FirstInvalidUtf8("\xE2\x9C"
+                             "A"),
+            0u)
+      << "a continuation missing";
   EXPECT_EQ(FirstInvalidUtf8("\xFF"), 0u);
 }
 
 TEST(Utf8, ReplacementKeepsWhatIsValid) {
   EXPECT_EQ(ReplaceInvalidUtf8("caf\xC3\xA9"), "caf\xC3\xA9");
-  EXPECT_EQ(ReplaceInvalidUtf8("a\xFF" "b\xE2\x9C"), "a\xEF\xBF\xBD" "b\xEF\xBF\xBD\xEF\xBF\xBD");
+  EXPECT_EQ(ReplaceInvalidUtf8("a\xFF"
+                               "b\xE2\x9C"),
+            "a\xEF\xBF\xBD"
+            "b\xEF\xBF\xBD\xEF\xBF\xBD");
 }
 
 }  // namespace

@@ -152,7 +152,8 @@ TEST(CounterCheck, NothingIsCheckedBeforeTheCounterIsFirstWritten) {
   EncoderCheck out;
   CounterCheck check({}, kPowerOn, 0, 0, out);
   // SRAM still 0 (the C runtime has not run) while the count is -1200 and moving.
-  for (int i = 0; i < 50; ++i) EXPECT_EQ(check.Observe(Cycles{std::uint64_t(i)}, 0, kPowerOn - i, true), CounterCheck::Reading::kNotChecked);
+  for (int i = 0; i < 50; ++i)
+    EXPECT_EQ(check.Observe(Cycles{std::uint64_t(i)}, 0, kPowerOn - i, true), CounterCheck::Reading::kNotChecked);
   EXPECT_FALSE(out.first_written);
   EXPECT_EQ(out.samples_checked, 0u);
   const CounterVerdict v = JudgeCounter(out, 50, "encoder_count", 16e6);

@@ -200,8 +200,8 @@ TEST(EncoderConventions, DeclaredTwoByteCounterIsFollowedThroughItsWrapAround) {
   const CounterVerdict v = Judge(r, s);
   EXPECT_TRUE(v.passed) << v.message;
   ExpectConvention(r.encoder_check, 4, +1, 32768);
-  const std::size_t column = std::size_t(std::find(r.firmware_columns.begin(), r.firmware_columns.end(), "fw_position") -
-                                         r.firmware_columns.begin());
+  const std::size_t column = std::size_t(
+      std::find(r.firmware_columns.begin(), r.firmware_columns.end(), "fw_position") - r.firmware_columns.begin());
   ASSERT_LT(column, r.firmware_columns.size());
   bool low = false, high = false;
   for (const Sample& sample : r.samples) {

@@ -150,9 +150,13 @@ FastPingRun RunFastPing(double lockout_s) {
   Hcsr04 sonar(avr, pins, source, config);
   sonar.Attach();
   avr.RunUntil(Cycles{test::kFcpuHz / 2});
-  return {test::ReadVariable(avr, "pings_sent"), test::ReadVariable(avr, "pings_heard"),
-          test::ReadVariable(avr, "pings_silent"), test::ReadVariable(avr, "last_width_us"),
-          sonar.early_triggers(), sonar.lockout_ignored_triggers(), sonar.measurements()};
+  return {test::ReadVariable(avr, "pings_sent"),
+          test::ReadVariable(avr, "pings_heard"),
+          test::ReadVariable(avr, "pings_silent"),
+          test::ReadVariable(avr, "last_width_us"),
+          sonar.early_triggers(),
+          sonar.lockout_ignored_triggers(),
+          sonar.measurements()};
 }
 
 TEST(Hcsr04, PingsEvery10MsAreAnsweredAndCountedEarly) {

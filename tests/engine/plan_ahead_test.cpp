@@ -8,9 +8,9 @@
 #include <cmath>
 
 #include "cosim/engine.h"
-#include "plant/plant_params.h"
 #include "engine_test_util.h"
 #include "fixture_path.h"
+#include "plant/plant_params.h"
 
 namespace cosim {
 namespace {

@@ -5,9 +5,9 @@
 #include <gtest/gtest.h>
 
 #include "cosim/input_pins.h"
-#include "plant/encoder.h"
 #include "engine_test_util.h"
 #include "fixture_path.h"
+#include "plant/encoder.h"
 
 namespace cosim {
 namespace {

@@ -38,7 +38,7 @@ int StepValue(std::size_t pin_index, std::size_t step) { return kStepValues[(pin
 struct ScheduleRun {
   std::unique_ptr<Avr> avr;
   std::vector<std::unique_ptr<PinEdgeRecorder>> pins;  // in kMegaPwmPins order
-  std::vector<Cycles> step_starts;                      // one per step, then the start of the next round
+  std::vector<Cycles> step_starts;                     // one per step, then the start of the next round
 };
 
 // Runs the fixture through one round of its 7 steps and into the next.

@@ -33,7 +33,8 @@ constexpr std::uint64_t kMaxRoundTripCycles = 200;
 struct LevelRun {
   Avr avr;
   ElfSymbols symbols;
-  explicit LevelRun(bool one_shot) : avr(FixtureElf("extint_level")), symbols(ElfSymbols::Read(FixtureElf("extint_level"))) {
+  explicit LevelRun(bool one_shot)
+      : avr(FixtureElf("extint_level")), symbols(ElfSymbols::Read(FixtureElf("extint_level"))) {
     avr.DrivePin('A', 0, one_shot);
     avr.DrivePin('E', 4, true);
     avr.RunUntil(Cycles{kSetupDoneCycle});

@@ -65,15 +65,19 @@ std::vector<Case> Cases() {
     cases.push_back({"edge during a 3-cycle LPM", 3, {edge}, {edge + rest + kVectorEntryCycles + kJmpCycles}});
   }
   // Block 5 sleeps from mark+2 on.
-  cases.push_back(
-      {"edge waking the CPU from idle sleep", kSleepBlock, {30}, {30 + kSleepWakeCycles + kVectorEntryCycles + kJmpCycles}});
+  cases.push_back({"edge waking the CPU from idle sleep",
+                   kSleepBlock,
+                   {30},
+                   {30 + kSleepWakeCycles + kVectorEntryCycles + kJmpCycles}});
   // A second edge while the ISR runs (I clear) is pending at its RETI: the
   // ISR's `out` + RETI, one NOP of the main loop, then the entry again.
   {
     const std::uint64_t edge = 1 + 20;
     const std::uint64_t first_isr = edge + kVectorEntryCycles + kJmpCycles;
     const std::uint64_t second_isr = first_isr + kOutCycles + kRetiCycles + 1 + kVectorEntryCycles + kJmpCycles;
-    cases.push_back({"edge pending during the ISR, served after RETI + one instruction", 1, {edge, edge + 6},
+    cases.push_back({"edge pending during the ISR, served after RETI + one instruction",
+                     1,
+                     {edge, edge + 6},
                      {first_isr, second_isr}});
   }
   return cases;
@@ -97,8 +101,7 @@ class Stimulus {
     auto* s = static_cast<Stimulus*>(self);
     const std::uint64_t now = s->avr_->cycle;
     // one case at a time, and only once the previous one's ISRs are long done
-    const bool measuring = s->next_ < s->cases_.size() && now >= s->quiet_until_ &&
-                           block == s->cases_[s->next_].block;
+    const bool measuring = s->next_ < s->cases_.size() && now >= s->quiet_until_ && block == s->cases_[s->next_].block;
     if (!measuring) {
       // nothing else wakes the sleeping fixture: an edge far from any window
       if (block == kSleepBlock) {
@@ -152,8 +155,8 @@ TEST(InterruptLatency, Int4PinChangeToFirstIsrInstruction) {
     for (const auto& access : isr_starts.accesses()) {
       if (access.cycle > mark && access.cycle < mark + kWindowCycles) seen.push_back(access.cycle - mark);
     }
-    EXPECT_EQ(seen, c.expected_isr_offsets) << c.name << " (cycles after the block started; edges at +"
-                                            << c.edge_offsets.front() << ")";
+    EXPECT_EQ(seen, c.expected_isr_offsets)
+        << c.name << " (cycles after the block started; edges at +" << c.edge_offsets.front() << ")";
     // simavr's "running" IRQ marks the first cycle of the vector itself
     std::vector<std::uint64_t> vectors;
     for (std::uint64_t entry : int4.entries()) {

@@ -44,7 +44,10 @@ constexpr int kSeconds = 60;
 class SampleWindows {
  public:
   SampleWindows(avr_t* avr, const BusAccessLog& tcnt0, const VectorLog& timer0)
-      : avr_(avr), tcnt0_(tcnt0), timer0_(timer0), pin_(simavr_probes::PinIrq(avr, 'B', 7), &SampleWindows::OnPin, this) {}
+      : avr_(avr),
+        tcnt0_(tcnt0),
+        timer0_(timer0),
+        pin_(simavr_probes::PinIrq(avr, 'B', 7), &SampleWindows::OnPin, this) {}
 
   struct Window {
     std::uint64_t open, close;
@@ -57,8 +60,10 @@ class SampleWindows {
     auto* s = static_cast<SampleWindows*>(self);
     if (value == irq->value) return;
     try {
-      if (value) s->windows_.push_back({s->avr_->cycle, 0, s->timer0_.entries().size()});
-      else if (!s->windows_.empty()) s->windows_.back().close = s->avr_->cycle;
+      if (value)
+        s->windows_.push_back({s->avr_->cycle, 0, s->timer0_.entries().size()});
+      else if (!s->windows_.empty())
+        s->windows_.back().close = s->avr_->cycle;
     } catch (...) {
     }
   }
@@ -111,8 +116,8 @@ TEST(MicrosMillis, ExactToTheirTickDefinitionsOver60Seconds) {
     EXPECT_EQ(us % 4, 0);
     const std::int64_t ticks = us / 4;
     const std::int64_t overflows = ticks / kTicksPerOverflow;
-    EXPECT_TRUE(overflows == n || overflows == n + 1) << "sample " << i << ": micros counts " << overflows
-                                                      << " overflows, " << n << " ISRs ran";
+    EXPECT_TRUE(overflows == n || overflows == n + 1)
+        << "sample " << i << ": micros counts " << overflows << " overflows, " << n << " ISRs ran";
     const std::int64_t offset = (std::int64_t(reads[0]) - t0) - ticks * kTickCycles;
     EXPECT_GE(offset, -kTickCycles) << "sample " << i;
     EXPECT_LT(offset, kTickCycles) << "sample " << i;

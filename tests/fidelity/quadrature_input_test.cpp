@@ -29,8 +29,7 @@ constexpr std::uint64_t kAnswerTimeoutCycles = 20 * 16'000;
 
 class EncoderBench {
  public:
-  EncoderBench()
-      : avr_(test::FixtureElf("quadrature_input")), uart_(avr_.raw()), encoder_(avr_.raw(), 'E', 4, 5) {
+  EncoderBench() : avr_(test::FixtureElf("quadrature_input")), uart_(avr_.raw()), encoder_(avr_.raw(), 'E', 4, 5) {
     avr_.RunUntil(kBoot);
   }
 
@@ -102,7 +101,10 @@ TEST(QuadratureInput, LossBeginsWhenEdgesOutrunTheIsr) {
   long first_loss = 0;
   for (long rate = 25000; rate <= 100000 && first_loss == 0; rate += 5000) {
     const long edges = EdgesFor(rate);
-    if (bench.Turn(edges, rate) == EncoderBench::NetEdges(edges)) last_exact = rate; else first_loss = rate;
+    if (bench.Turn(edges, rate) == EncoderBench::NetEdges(edges))
+      last_exact = rate;
+    else
+      first_loss = rate;
   }
   ASSERT_NE(first_loss, 0) << "no loss even at 100k edges/s";
   for (long rate = last_exact + 1000; rate < first_loss; rate += 1000) {
@@ -112,8 +114,7 @@ TEST(QuadratureInput, LossBeginsWhenEdgesOutrunTheIsr) {
       break;
     }
   }
-  std::cout << "[ quadrature ] counts lost from " << first_loss << " edges/s (exact at "
-            << first_loss - 1000 << ")\n";
+  std::cout << "[ quadrature ] counts lost from " << first_loss << " edges/s (exact at " << first_loss - 1000 << ")\n";
   RecordProperty("loss_begins_edges_per_s", std::to_string(first_loss));
 }
 

@@ -33,27 +33,27 @@ struct Output {
   const char* what;
   char port;
   int bit;
-  double frequency_hz;      // 0: a steady level
-  double duty_or_level;     // duty, or the steady level (0/1)
+  double frequency_hz;   // 0: a steady level
+  double duty_or_level;  // duty, or the steady level (0/1)
 };
 
 // The register values of firmware/fixtures/timer_modes/timer_modes.ino.
 constexpr std::array<Output, 15> kOutputs = {{
-      {"T0 mode 7, OC0B non-inverting", 'G', 5, FastPwmHz(64, 99), (24 + 1) / 100.0},
-      {"T1 mode 14, OC1A toggle", 'B', 5, FastPwmHz(8, 1999) / 2, 0.5},
-      {"T1 mode 14, OC1B non-inverting", 'B', 6, FastPwmHz(8, 1999), (500 + 1) / 2000.0},
-      {"T1 mode 14, OC1C inverting", 'B', 7, FastPwmHz(8, 1999), 1 - (1000 + 1) / 2000.0},
-      {"T2 mode 2 (CTC), OC2A toggle", 'B', 4, CtcToggleHz(8, 99), 0.5},
-      {"T2 mode 2 (CTC), OC2B toggle", 'H', 6, CtcToggleHz(8, 99), 0.5},
-      {"T3 mode 8, OC3A non-inverting", 'E', 3, DualSlopeHz(8, 1000), 250 / 1000.0},
-      {"T3 mode 8, OC3B inverting", 'E', 4, DualSlopeHz(8, 1000), 1 - 600 / 1000.0},
-      {"T3 mode 8, OC3C = TOP", 'E', 5, 0, 1},
-      {"T4 mode 11, OC4A toggle at TOP", 'H', 3, DualSlopeHz(1, 400) / 2, 0.5},
-      {"T4 mode 11, OC4B non-inverting", 'H', 4, DualSlopeHz(1, 400), 100 / 400.0},
-      {"T4 mode 11, OC4C = BOTTOM", 'H', 5, 0, 0},
-      {"T5 mode 3, OC5A inverting", 'L', 3, DualSlopeHz(1, 0x3FF), 1 - 256.0 / 0x3FF},
-      {"T5 mode 3, OC5B = TOP", 'L', 4, 0, 1},
-      {"T5 mode 3, OC5C = BOTTOM", 'L', 5, 0, 0},
+    {"T0 mode 7, OC0B non-inverting", 'G', 5, FastPwmHz(64, 99), (24 + 1) / 100.0},
+    {"T1 mode 14, OC1A toggle", 'B', 5, FastPwmHz(8, 1999) / 2, 0.5},
+    {"T1 mode 14, OC1B non-inverting", 'B', 6, FastPwmHz(8, 1999), (500 + 1) / 2000.0},
+    {"T1 mode 14, OC1C inverting", 'B', 7, FastPwmHz(8, 1999), 1 - (1000 + 1) / 2000.0},
+    {"T2 mode 2 (CTC), OC2A toggle", 'B', 4, CtcToggleHz(8, 99), 0.5},
+    {"T2 mode 2 (CTC), OC2B toggle", 'H', 6, CtcToggleHz(8, 99), 0.5},
+    {"T3 mode 8, OC3A non-inverting", 'E', 3, DualSlopeHz(8, 1000), 250 / 1000.0},
+    {"T3 mode 8, OC3B inverting", 'E', 4, DualSlopeHz(8, 1000), 1 - 600 / 1000.0},
+    {"T3 mode 8, OC3C = TOP", 'E', 5, 0, 1},
+    {"T4 mode 11, OC4A toggle at TOP", 'H', 3, DualSlopeHz(1, 400) / 2, 0.5},
+    {"T4 mode 11, OC4B non-inverting", 'H', 4, DualSlopeHz(1, 400), 100 / 400.0},
+    {"T4 mode 11, OC4C = BOTTOM", 'H', 5, 0, 0},
+    {"T5 mode 3, OC5A inverting", 'L', 3, DualSlopeHz(1, 0x3FF), 1 - 256.0 / 0x3FF},
+    {"T5 mode 3, OC5B = TOP", 'L', 4, 0, 1},
+    {"T5 mode 3, OC5C = BOTTOM", 'L', 5, 0, 0},
 }};
 
 TEST(TimerModes, EveryOutputMatchesTheDatasheetFormula) {

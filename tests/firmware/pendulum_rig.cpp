@@ -36,7 +36,8 @@ PendulumRig::PendulumRig()
 
 void PendulumRig::RunUntil(Cycles until) {
   const int state = avr_->RunUntil(until);
-  if (state == cpu_Crashed) throw std::runtime_error("firmware crashed at cycle " + std::to_string(avr_->cycle().count));
+  if (state == cpu_Crashed)
+    throw std::runtime_error("firmware crashed at cycle " + std::to_string(avr_->cycle().count));
 }
 
 void PendulumRig::CheckDrivenInputs() {

@@ -21,12 +21,12 @@ struct PendulumPins {
   static constexpr int kEncoderA = 4;  // pin 2
   static constexpr int kEncoderB = 5;  // pin 3
   static constexpr char kEnaPort = 'E';
-  static constexpr int kEna = 3;       // pin 5, OC3A
+  static constexpr int kEna = 3;  // pin 5, OC3A
   static constexpr char kBridgePort = 'A';
-  static constexpr int kIn1 = 0;       // pin 22
-  static constexpr int kIn2 = 1;       // pin 23
-  static constexpr int kTrig = 2;      // pin 24
-  static constexpr int kEcho = 3;      // pin 25
+  static constexpr int kIn1 = 0;   // pin 22
+  static constexpr int kIn2 = 1;   // pin 23
+  static constexpr int kTrig = 2;  // pin 24
+  static constexpr int kEcho = 3;  // pin 25
 };
 
 struct TelemetryLine {

@@ -179,8 +179,10 @@ int CheckEnaAgainstTelemetry(const PinRecorder& ena, const PinRecorder& in1, con
     const double counts = double((fall - rise).count) / double(kPwmCyclesPerCount);
     const int low = std::min(ExpectedPwm(before.output), ExpectedPwm(next.output));
     const int high = std::max(ExpectedPwm(before.output), ExpectedPwm(next.output));
-    EXPECT_GE(counts, low - 1.0) << "pulse at cycle " << rise.count << ", outputs " << before.output << ".." << next.output;
-    EXPECT_LE(counts, high + 1.0) << "pulse at cycle " << rise.count << ", outputs " << before.output << ".." << next.output;
+    EXPECT_GE(counts, low - 1.0) << "pulse at cycle " << rise.count << ", outputs " << before.output << ".."
+                                 << next.output;
+    EXPECT_LE(counts, high + 1.0) << "pulse at cycle " << rise.count << ", outputs " << before.output << ".."
+                                  << next.output;
     const Cycles middle{(rise.count + fall.count) / 2};
     EXPECT_EQ(in1.LevelAt(middle), before.output > 0) << "IN1 at cycle " << middle.count;
     EXPECT_EQ(in2.LevelAt(middle), before.output < 0) << "IN2 at cycle " << middle.count;
@@ -205,7 +207,7 @@ TEST(PendulumFirmware, HeldNearUprightEnaDutyAndDirectionFollowTheOutput) {
   }
   const Cycles first_check = Ms(450);  // the catch was at ~0.33 s; the output has settled into its ramp
   int negative = CheckEnaAgainstTelemetry(ena, in1, in2, rig.Telemetry(), first_check, Ms(700));
-  EXPECT_GE(negative, 100);  // 250 ms of 2.04 ms periods
+  EXPECT_GE(negative, 100);                   // 250 ms of 2.04 ms periods
   EXPECT_LT(rig.LastTelemetry()->output, 0);  // leaning towards the sensor: drive towards it
 
   rig.EncoderSteps(5, -1, Us(20));  // now -3 pulses: leaning away from the sensor
@@ -357,8 +359,8 @@ PeriodStats MeasureAnglePeriods(PendulumRig& rig, Cycles duration) {
 }
 
 std::ostream& operator<<(std::ostream& out, const PeriodStats& s) {
-  return out << "mean " << s.mean_ms << " ms, min " << s.min_ms << " ms, max " << s.max_ms << " ms over "
-             << s.samples << " periods";
+  return out << "mean " << s.mean_ms << " ms, min " << s.min_ms << " ms, max " << s.max_ms << " ms over " << s.samples
+             << " periods";
 }
 
 void Balance(PendulumRig& rig, Cycles echo) {
@@ -380,7 +382,10 @@ TEST(PendulumFirmwareTiming, IsrDurationsAndAngleLoopPeriodWhileBalancing) {
   EXPECT_NEAR(periods.mean_ms, 5.0, 0.15);  // PID_v1 gating on millis(): 5 ms on average
   EXPECT_LT(periods.max_ms, 6.5);           // the blocking ping and the prints fit between samples
 
-  struct Named { int vector; const char* name; };
+  struct Named {
+    int vector;
+    const char* name;
+  };
   for (Named v : {Named{5, "INT4 (encoder A)"}, Named{6, "INT5 (encoder B)"}, Named{23, "TIMER0_OVF (millis)"},
                   Named{25, "USART0_RX"}, Named{26, "USART0_UDRE"}}) {
     const VectorStats& s = isr.vector(v.vector);

@@ -8,8 +8,7 @@
 namespace fw {
 namespace {
 
-ControlInputs At(uint32_t now_ms, int32_t angle, float position_cm = 10.0f, bool valid = true,
-                 bool updated = false) {
+ControlInputs At(uint32_t now_ms, int32_t angle, float position_cm = 10.0f, bool valid = true, bool updated = false) {
   return ControlInputs{now_ms, angle, position_cm, valid, updated, now_ms};
 }
 

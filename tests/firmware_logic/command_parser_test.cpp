@@ -37,8 +37,8 @@ TEST(ParseNumber, AcceptsDecimalAndExponentForms) {
 
 TEST(ParseNumber, RejectsMalformedAndUnrepresentable) {
   float v = 7.0f;
-  for (const char* bad : {"", "-", "+", ".", "e5", "1e", "1e+", "abc", "1.2.3", "1x", "--1",
-                          "1e40", "1e-50", "0x10", "1,5", "nan", "inf"}) {
+  for (const char* bad : {"", "-", "+", ".", "e5", "1e", "1e+", "abc", "1.2.3", "1x", "--1", "1e40", "1e-50", "0x10",
+                          "1,5", "nan", "inf"}) {
     EXPECT_FALSE(Number(bad, &v)) << '"' << bad << '"';
   }
   EXPECT_FLOAT_EQ(v, 7.0f);  // untouched on failure
@@ -106,8 +106,8 @@ TEST(ParseCommand, UnknownEmptyAndNearMisses) {
   EXPECT_EQ(Parse("SP 1", &c), ParseError::kUnknownCommand);
   EXPECT_EQ(Parse("a b c d e f g", &c), ParseError::kTooManyArguments);
   EXPECT_EQ(c.kind, CommandKind::kHelp);  // untouched on error
-  for (ParseError e : {ParseError::kEmpty, ParseError::kUnknownCommand, ParseError::kBadNumber,
-                       ParseError::kLineTooLong}) {
+  for (ParseError e :
+       {ParseError::kEmpty, ParseError::kUnknownCommand, ParseError::kBadNumber, ParseError::kLineTooLong}) {
     EXPECT_GT(std::strlen(ParseErrorMessage(e)), 3u);
   }
 }

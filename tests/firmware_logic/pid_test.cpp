@@ -6,8 +6,8 @@
 namespace fw {
 namespace {
 
-Pid Automatic(PidGains gains, uint32_t sample_ms, float lo, float hi,
-              PidDirection dir = PidDirection::kDirect, float input = 0.0f) {
+Pid Automatic(PidGains gains, uint32_t sample_ms, float lo, float hi, PidDirection dir = PidDirection::kDirect,
+              float input = 0.0f) {
   Pid pid(gains, dir, sample_ms, lo, hi);
   pid.SetMode(PidMode::kAutomatic, input);
   return pid;
@@ -16,7 +16,7 @@ Pid Automatic(PidGains gains, uint32_t sample_ms, float lo, float hi,
 TEST(Pid, ProportionalIsGainTimesError) {
   Pid pid = Automatic({2.0f, 0.0f, 0.0f}, 100, -100.0f, 100.0f);
   ASSERT_TRUE(pid.Compute(0, 1.0f, 5.0f));  // first call computes at once
-  EXPECT_FLOAT_EQ(pid.output(), 8.0f);        // 2 * (5 - 1)
+  EXPECT_FLOAT_EQ(pid.output(), 8.0f);      // 2 * (5 - 1)
   ASSERT_TRUE(pid.Compute(100, 3.0f, 5.0f));
   EXPECT_FLOAT_EQ(pid.output(), 4.0f);
   ASSERT_TRUE(pid.Compute(200, 60.0f, 5.0f));
@@ -124,7 +124,7 @@ TEST(Pid, ManualModeDoesNotComputeAndSwitchToAutomaticIsBumpless) {
   ASSERT_TRUE(pid.SetTunings(PidGains{0.0f, 0.0f, 1.0f}));
   ASSERT_TRUE(pid.Compute(0, 7.0f, 0.0f));
   EXPECT_FLOAT_EQ(pid.output(), 42.0f);  // derivative from the input at the switch: none
-  pid.SetManualOutput(0.0f);              // ignored in automatic
+  pid.SetManualOutput(0.0f);             // ignored in automatic
   EXPECT_FLOAT_EQ(pid.output(), 42.0f);
 }
 

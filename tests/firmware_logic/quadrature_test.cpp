@@ -24,10 +24,22 @@ TEST(Quadrature, EveryTransitionOfTheSixteen) {
       const int quarter_turns = (GrayIndex(curr) - GrayIndex(prev) + 4) % 4;
       const int8_t step = QuadratureStep(prev, curr);
       switch (quarter_turns) {
-        case 0: EXPECT_EQ(step, 0) << int(prev) << "->" << int(curr); ++still; break;
-        case 1: EXPECT_EQ(step, +1) << int(prev) << "->" << int(curr); ++valid_moves; break;
-        case 3: EXPECT_EQ(step, -1) << int(prev) << "->" << int(curr); ++valid_moves; break;
-        case 2: EXPECT_EQ(step, kQuadratureInvalid) << int(prev) << "->" << int(curr); ++invalid; break;
+        case 0:
+          EXPECT_EQ(step, 0) << int(prev) << "->" << int(curr);
+          ++still;
+          break;
+        case 1:
+          EXPECT_EQ(step, +1) << int(prev) << "->" << int(curr);
+          ++valid_moves;
+          break;
+        case 3:
+          EXPECT_EQ(step, -1) << int(prev) << "->" << int(curr);
+          ++valid_moves;
+          break;
+        case 2:
+          EXPECT_EQ(step, kQuadratureInvalid) << int(prev) << "->" << int(curr);
+          ++invalid;
+          break;
       }
     }
   }
@@ -88,7 +100,7 @@ TEST(Quadrature, WrapToHalfTurnFoldsWholeTurnsAway) {
   EXPECT_EQ(WrapToHalfTurn(-1200, 2400), -1200);
   EXPECT_EQ(WrapToHalfTurn(1199, 2400), 1199);
   EXPECT_EQ(WrapToHalfTurn(1200, 2400), -1200);
-  EXPECT_EQ(WrapToHalfTurn(2400, 2400), 0);   // swung up the other way
+  EXPECT_EQ(WrapToHalfTurn(2400, 2400), 0);  // swung up the other way
   EXPECT_EQ(WrapToHalfTurn(-2401, 2400), -1);
   EXPECT_EQ(WrapToHalfTurn(-3600, 2400), -1200);
   EXPECT_EQ(WrapToHalfTurn(24005, 2400), 5);

@@ -2,8 +2,8 @@
 // gave (the same doubles, cycles and points); a bad line is named.
 #include <gtest/gtest.h>
 
-#include <filesystem>
 #include <unistd.h>
+#include <filesystem>
 
 #include <fstream>
 #include <stdexcept>
@@ -20,10 +20,9 @@ std::filesystem::path TempFile(const std::string& name) {
 
 TEST(PushLog, RoundTripsExactly) {
   const std::filesystem::path path = TempFile("round_trip.log");
-  const std::vector<PushRecord> written = {
-      {Cycles{160}, {0.1, 0.1, ForcePoint::kPendulumTip}, "push_tip"},
-      {Cycles{32'000'160}, {-1.0 / 3.0, 0.05, ForcePoint::kCart}, "push_cart"},
-      {Cycles{32'000'160}, {2e-7, 0.0, ForcePoint::kPendulumCom}, "-"}};
+  const std::vector<PushRecord> written = {{Cycles{160}, {0.1, 0.1, ForcePoint::kPendulumTip}, "push_tip"},
+                                           {Cycles{32'000'160}, {-1.0 / 3.0, 0.05, ForcePoint::kCart}, "push_cart"},
+                                           {Cycles{32'000'160}, {2e-7, 0.0, ForcePoint::kPendulumCom}, "-"}};
   WritePushLog(path, written);
   const std::vector<PushRecord> read = ReadPushLog(path);
   ASSERT_EQ(read.size(), written.size());

@@ -54,7 +54,9 @@ void ExpectConservedOverTenSeconds(double advance_s) {
   EXPECT_LT(worst_momentum, 1e-9);
 }
 
-TEST(CartPendulum, FrictionlessEnergyAndMomentumAreConservedOverTenSeconds) { ExpectConservedOverTenSeconds(kQuantum_s); }
+TEST(CartPendulum, FrictionlessEnergyAndMomentumAreConservedOverTenSeconds) {
+  ExpectConservedOverTenSeconds(kQuantum_s);
+}
 
 TEST(CartPendulum, FrictionlessEnergyAndMomentumAreConservedInPlanLongAdvances) {
   ExpectConservedOverTenSeconds(128 * kQuantum_s);

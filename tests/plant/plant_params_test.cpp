@@ -61,7 +61,8 @@ TEST(PlantParams, DefaultMotorIsDynamicAtHalfItsKneeTimeConstant) {
   const plant::PlantParams params = plant::Table1();
   const plant::Plant p(params);
   EXPECT_FALSE(p.quasi_static_current());
-  const double tau_s = params.motor.inductance_h / (params.motor.resistance_ohm + plant::BridgeDropMaxSlope_ohm(params.bridge));
+  const double tau_s =
+      params.motor.inductance_h / (params.motor.resistance_ohm + plant::BridgeDropMaxSlope_ohm(params.bridge));
   EXPECT_NEAR(tau_s, 72e-6, 1e-6);
   const double knee_ohm = params.bridge.drop_knee_v / params.bridge.drop_knee_current_a;
   EXPECT_DOUBLE_EQ(p.substep_s(), 0.5 * params.motor.inductance_h / knee_ohm);

@@ -56,7 +56,8 @@ TEST(PlantRewind, RewindingIsIntegratingOnlyThatFar) {
   plant::Plant fine(fine_params, Swinging());
   for (int k = 0; k < 37; ++k) fine.Advance(10e-6, drive);
   EXPECT_LT(Gap(planned.state(), fine.state()), 2e-5);
-  EXPECT_NEAR(planned.state().motor_current_a, fine.state().motor_current_a, 2e-3 * std::abs(fine.state().motor_current_a));
+  EXPECT_NEAR(planned.state().motor_current_a, fine.state().motor_current_a,
+              2e-3 * std::abs(fine.state().motor_current_a));
 }
 
 TEST(PlantRewind, ContinueKeepsTheStepAndSwitchesTheInput) {

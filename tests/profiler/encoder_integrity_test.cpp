@@ -33,9 +33,9 @@ struct Rig {
         symbols(ElfSymbols::Read(elf)),
         profiler(avr, &symbols),
         integrity(avr, SramVariable::FromSymbol(symbols, "encoder_count"), profiler, {kInt4, kInt5}),
-        schedule(avr, changes, [this](std::uint64_t now, std::size_t k) {
-          integrity.BeforeEdge(Cycles{now}, std::int64_t(k) + 1);
-        }) {}
+        schedule(avr, changes,
+                 [this](std::uint64_t now, std::size_t k) { integrity.BeforeEdge(Cycles{now}, std::int64_t(k) + 1); }) {
+  }
 
   void RunPastEnd(std::uint64_t last_cycle) {
     avr.RunUntil(Cycles{last_cycle + 16'000});

@@ -123,8 +123,8 @@ TEST(IsrProfiler, AnEdgeDuringTheIsrWaitsForItsReti) {
   IsrProfiler profiler(avr);
   EventLog log;
   profiler.SetObserver(&log);
-  test::PinSchedule pulses(avr, {{20'000, 'E', 4, true}, {20'050, 'E', 4, false}, {20'100, 'E', 4, true},
-                                 {20'150, 'E', 4, false}});
+  test::PinSchedule pulses(
+      avr, {{20'000, 'E', 4, true}, {20'050, 'E', 4, false}, {20'100, 'E', 4, true}, {20'150, 'E', 4, false}});
   avr.RunUntil(Cycles{22'000});
   std::vector<IsrEvent> int4;
   std::copy_if(log.returned.begin(), log.returned.end(), std::back_inserter(int4),

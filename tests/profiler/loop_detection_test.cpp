@@ -22,7 +22,9 @@ LoopCandidate Candidate(LoopCandidate::Kind kind, const std::string& name, const
   return c;
 }
 
-std::vector<std::uint64_t> Repeat(std::uint64_t period, int n) { return std::vector<std::uint64_t>(std::size_t(n), period); }
+std::vector<std::uint64_t> Repeat(std::uint64_t period, int n) {
+  return std::vector<std::uint64_t>(std::size_t(n), period);
+}
 
 // A 5 ms millis() deadline: 5 ticks of 1.024 ms, one in eight a tick shorter.
 std::vector<std::uint64_t> MillisDeadline(int n) {
@@ -63,8 +65,8 @@ TEST(LoopDetection, AMillisDeadlineStepIsTheMostFrequentSteadyFunction) {
   const std::vector<LoopCandidate> functions = {
       Function("printStatus", Repeat(4'000'000, 20), 7'000),  // slower, more work
       Function("controlStep", MillisDeadline(200), 20'000),
-      Function("__mulsf3", MillisDeadline(200), 130),         // what the step calls
-      Function("millis", Repeat(300, 10'000), 40),            // every pass: too fast
+      Function("__mulsf3", MillisDeadline(200), 130),  // what the step calls
+      Function("millis", Repeat(300, 10'000), 40),     // every pass: too fast
   };
   const LoopDetection d = DetectControlLoop({}, functions, std::nullopt, kF);
   ASSERT_TRUE(d.chosen);

@@ -32,7 +32,9 @@ std::vector<test::PinChange> Quadrature(std::size_t edges, Interval interval) {
 
 struct PaperFirmwareRig {
   explicit PaperFirmwareRig(const std::vector<test::PinChange>& changes)
-      : elf(test::FirmwareFile("pendulum/pendulum_firmware.elf")), avr(elf), symbols(ElfSymbols::Read(elf)),
+      : elf(test::FirmwareFile("pendulum/pendulum_firmware.elf")),
+        avr(elf),
+        symbols(ElfSymbols::Read(elf)),
         profiler(avr, &symbols) {
     // The encoder's outputs drive both pins low from power-on (its phase 00).
     avr.DrivePin('E', 4, false);
@@ -125,13 +127,13 @@ TEST(PaperFirmwareEncoder, SustainedRateSweep) {
         slot = std::max(slot, service);
       }
       worst_service = counting + other;
-      std::printf("paper firmware, sustained: exact at %llu cycles (%.0f edges/s, %.0f rad/s), first loss at %llu "
-                  "cycles (%.0f edges/s, %.0f rad/s) at edge #%llu\n",
-                  static_cast<unsigned long long>(fastest_exact_above), 16e6 / double(fastest_exact_above),
-                  16e6 / double(fastest_exact_above) * 2.0 * M_PI / kEdgesPerTurn,
-                  static_cast<unsigned long long>(spacing), 16e6 / double(spacing),
-                  16e6 / double(spacing) * 2.0 * M_PI / kEdgesPerTurn,
-                  static_cast<unsigned long long>(r.first_lost_edge_index));
+      std::printf(
+          "paper firmware, sustained: exact at %llu cycles (%.0f edges/s, %.0f rad/s), first loss at %llu "
+          "cycles (%.0f edges/s, %.0f rad/s) at edge #%llu\n",
+          static_cast<unsigned long long>(fastest_exact_above), 16e6 / double(fastest_exact_above),
+          16e6 / double(fastest_exact_above) * 2.0 * M_PI / kEdgesPerTurn, static_cast<unsigned long long>(spacing),
+          16e6 / double(spacing), 16e6 / double(spacing) * 2.0 * M_PI / kEdgesPerTurn,
+          static_cast<unsigned long long>(r.first_lost_edge_index));
       break;
     }
   }

@@ -68,10 +68,12 @@ TEST_F(EepromPinLoader, EepromKeepNeedsAnExistingDirectory) {
 }
 
 TEST_F(EepromPinLoader, EepromKeepWithASweepIsRefused) {
-  const std::string e = ErrorOf(std::string(kElf) + "eeprom: {keep: board.bin}\n"
+  const std::string e = ErrorOf(std::string(kElf) +
+                                "eeprom: {keep: board.bin}\n"
                                 "sweep: {parameter: plant.cart_mass, values: [0.5 kg, 0.6 kg]}\n");
-  EXPECT_EQ(e, "s.yaml:4:16: expected no `eeprom.keep` in a scenario with `sweep` (its runs would write one file at "
-               "once), got one");
+  EXPECT_EQ(e,
+            "s.yaml:4:16: expected no `eeprom.keep` in a scenario with `sweep` (its runs would write one file at "
+            "once), got one");
 }
 
 TEST_F(EepromPinLoader, EepromUnknownKeyAndModelRunsAreRefused) {

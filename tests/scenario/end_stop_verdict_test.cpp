@@ -104,9 +104,9 @@ TEST(BoundVerdict, EachComparisonReportsTheSampleNearestItsLimit) {
   // x from -0.30 m to +0.09 m: every bound below holds.
   const RunResult run = Ramp(40, -0.30, 0.01);
   Scenario sc;
-  sc.expectations = {Bound(CompareOp::kAbove, -0.5), Bound(CompareOp::kAtLeast, -0.3), Bound(CompareOp::kBelow, 0.1),
-                     Bound(CompareOp::kAtMost, 0.1), Bound(CompareOp::kAbsBelow, 0.31),
-                     Bound(CompareOp::kAbsAbove, -1.0)};
+  sc.expectations = {Bound(CompareOp::kAbove, -0.5),    Bound(CompareOp::kAtLeast, -0.3),
+                     Bound(CompareOp::kBelow, 0.1),     Bound(CompareOp::kAtMost, 0.1),
+                     Bound(CompareOp::kAbsBelow, 0.31), Bound(CompareOp::kAbsAbove, -1.0)};
   const std::vector<ExpectationResult> r = EvaluateExpectations(sc, run);
   ASSERT_EQ(r.size(), 6u);
   for (const ExpectationResult& e : r) EXPECT_TRUE(e.passed) << e.name << ": " << e.message;

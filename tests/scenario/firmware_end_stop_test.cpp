@@ -54,8 +54,8 @@ TEST(EngineEndStops, AFirmwareRammingTheStopsHitsBothAndTheVerdictSaysWhen) {
       EXPECT_GE(hit.t_s, r.end_stops.first[i - 1].t_s) << "in time order";
     }
     // The sample after the hit finds the cart at (or leaving) that stop.
-    const auto after = std::find_if(r.samples.begin(), r.samples.end(),
-                                    [&](const Sample& x) { return x[kColTime_s] >= hit.t_s; });
+    const auto after =
+        std::find_if(r.samples.begin(), r.samples.end(), [&](const Sample& x) { return x[kColTime_s] >= hit.t_s; });
     ASSERT_NE(after, r.samples.end());
     EXPECT_NEAR((*after)[kColCartPosition_m], hit.far_stop ? 0.45 : -0.05, 0.01) << "hit at " << hit.t_s;
   }

@@ -132,7 +132,8 @@ sweep: {parameter: model.setpoint, values: [10 cm, 20 cm, 25 cm, 30 cm]}
 // --- one test per class of bad input, exact messages ---------------------
 
 TEST_F(LoaderTest, InvalidYaml) {
-  EXPECT_EQ(ErrorOf("name: t\nduration: [1 s\n"), "s.yaml:3:1: expected valid YAML, got end of sequence flow not found");
+  EXPECT_EQ(ErrorOf("name: t\nduration: [1 s\n"),
+            "s.yaml:3:1: expected valid YAML, got end of sequence flow not found");
 }
 
 TEST_F(LoaderTest, UnknownKey) {
@@ -216,7 +217,8 @@ TEST_F(LoaderTest, FirmwareMissingRelativeToTheYaml) {
   const std::string missing = (dir_ / "fw" / "nope.elf").string();
   EXPECT_EQ(ErrorOf("name: t\nfirmware: fw/nope.elf\nduration: 1 s\n"),
             "s.yaml:2:11: expected an existing firmware file (ELF or HEX) relative to the scenario, got "
-            "`fw/nope.elf` (no file " + missing + ")");
+            "`fw/nope.elf` (no file " +
+                missing + ")");
 }
 
 TEST_F(LoaderTest, FirmwareForAnotherMcu) {
@@ -261,7 +263,10 @@ TEST_F(LoaderTest, BadSteps) {
   // The tail is the C++ library's own regex message.
   const std::string regex_error = ErrorOf(std::string(kHead) + "steps:\n  - wait_serial: \"(\"\n");
   EXPECT_EQ(regex_error.rfind("s.yaml:5:18: expected an ECMAScript regular expression for `steps[0].wait_serial`, "
-                              "got `(` (", 0), 0u) << regex_error;
+                              "got `(` (",
+                              0),
+            0u)
+      << regex_error;
   EXPECT_EQ(ErrorOf(std::string(kHead) + "steps:\n  - set: {parameter: plant.colour, value: 1}\n"),
             "s.yaml:5:22: expected a parameter name (plant.cart_mass, plant.pole_mass, plant.pole_length, "
             "plant.pivot_to_com, plant.pole_inertia, plant.gravity, plant.cart_viscous_friction, "
@@ -315,8 +320,9 @@ TEST_F(LoaderTest, ModelRunsRejectFirmwareOnlyThings) {
 }
 
 TEST_F(LoaderTest, EndStopExpectation) {
-  const Scenario s = Load(std::string(kHead) + "expect:\n  - {max_end_stop_hits: 0}\n"
-                                               "  - {name: few late, max_end_stop_hits: 3, from: 2 s}\n");
+  const Scenario s = Load(std::string(kHead) +
+                          "expect:\n  - {max_end_stop_hits: 0}\n"
+                          "  - {name: few late, max_end_stop_hits: 3, from: 2 s}\n");
   ASSERT_EQ(s.expectations.size(), 2u);
   EXPECT_EQ(s.expectations[0].kind, Expectation::Kind::kEndStopHits);
   EXPECT_EQ(s.expectations[0].max_end_stop_hits, 0u);
@@ -329,8 +335,9 @@ TEST_F(LoaderTest, EndStopExpectation) {
   EXPECT_EQ(ErrorOf(std::string(kHead) + "expect:\n  - {max_end_stop_hits: 2, below: 1}\n"),
             "s.yaml:5:28: expected no comparison for a `max_end_stop_hits` check, got `below`");
   // A model run counts crossings of the track ends (mil_runner.h): allowed there too.
-  const Scenario m = Load("name: m\ncontroller: model\nduration: 5 s\nmodel: {gains: {kp_angle: 1}}\n"
-                          "expect:\n  - {max_end_stop_hits: 0}\n");
+  const Scenario m = Load(
+      "name: m\ncontroller: model\nduration: 5 s\nmodel: {gains: {kp_angle: 1}}\n"
+      "expect:\n  - {max_end_stop_hits: 0}\n");
   EXPECT_EQ(m.expectations.at(0).kind, Expectation::Kind::kEndStopHits);
 }
 
@@ -338,20 +345,24 @@ TEST_F(LoaderTest, SonarEchoCycleAndLockout) {
   const Scenario s = Load(std::string(kHead) + "sensors: {sonar: {echo_cycle: 50 ms, lockout: 30 ms}}\n");
   EXPECT_DOUBLE_EQ(s.sensor_overrides.at("sonar.min_cycle_s"), 50e-3);
   EXPECT_DOUBLE_EQ(s.sensor_overrides.at("sonar.lockout_s"), 30e-3);
-  EXPECT_EQ(ErrorOf(std::string(kHead) + "sensors: {sonar: {echo_cycle: 2 s}}\n").rfind("s.yaml:4:31: expected", 0), 0u);
+  EXPECT_EQ(ErrorOf(std::string(kHead) + "sensors: {sonar: {echo_cycle: 2 s}}\n").rfind("s.yaml:4:31: expected", 0),
+            0u);
 }
 
 TEST_F(LoaderTest, HandRateIsASensorParameter) {
-  const Scenario s = Load(std::string(kHead) + "sensors: {hand: {max_rate: 90 deg/s}}\n"
-                                               "steps:\n  - set: {parameter: sensors.hand.max_rate, value: 1 rad/s}\n");
+  const Scenario s = Load(std::string(kHead) +
+                          "sensors: {hand: {max_rate: 90 deg/s}}\n"
+                          "steps:\n  - set: {parameter: sensors.hand.max_rate, value: 1 rad/s}\n");
   EXPECT_DOUBLE_EQ(s.sensor_overrides.at("hand.max_rate_rad_per_s"), std::numbers::pi / 2);
   EXPECT_EQ(std::get<SetStep>(s.steps[0].action).parameter, "sensors.hand.max_rate_rad_per_s");
-  EXPECT_EQ(ErrorOf(std::string(kHead) + "sensors: {hand: {max_rate: 0 deg/s}}\n").rfind("s.yaml:4:28: expected", 0), 0u);
+  EXPECT_EQ(ErrorOf(std::string(kHead) + "sensors: {hand: {max_rate: 0 deg/s}}\n").rfind("s.yaml:4:28: expected", 0),
+            0u);
 }
 
 TEST_F(LoaderTest, WaitUntilAPinLevel) {
-  const Scenario s = Load(std::string(kHead) + "steps:\n  - wait_until: {pin: 22, level: high, timeout: 2 s}\n"
-                                               "  - wait_until: {pin: A0, level: low}\n");
+  const Scenario s = Load(std::string(kHead) +
+                          "steps:\n  - wait_until: {pin: 22, level: high, timeout: 2 s}\n"
+                          "  - wait_until: {pin: A0, level: low}\n");
   ASSERT_EQ(s.steps.size(), 2u);
   const auto& high = std::get<WaitUntilStep>(s.steps[0].action);
   ASSERT_TRUE(high.condition.pin);
@@ -402,18 +413,23 @@ sweep:
 TEST_F(LoaderTest, BadSweeps) {
   const std::string head = "name: m\ncontroller: model\nduration: 5 s\nmodel: {gains: {kp_angle: 1}}\n";
   EXPECT_EQ(ErrorOf(head + "sweep: {parameter: plant.colour, values: [1, 2]}\n"),
-            "s.yaml:5:20: expected a parameter name (" + KnownSweepParameterNames() + ", " + std::string(kSweptTextNames) +
-                ") for `sweep.parameter`, got `plant.colour`");
+            "s.yaml:5:20: expected a parameter name (" + KnownSweepParameterNames() + ", " +
+                std::string(kSweptTextNames) + ") for `sweep.parameter`, got `plant.colour`");
   EXPECT_EQ(ErrorOf(head + "sweep: {parameter: model.setpoint, values: [10 cm]}\n"),
             "s.yaml:5:44: expected at least 2 values for `sweep.values`, got 1");
   EXPECT_EQ(ErrorOf(head + "sweep: {parameter: model.setpoint, values: [10 cm, 2 s]}\n"),
             "s.yaml:5:52: expected a length (m, cm, mm, um) for `sweep.values[1]`, got a time `2 s`");
-  EXPECT_EQ(ErrorOf(head + "sweep: {parameter: model.setpoint, values: [1 cm, 2 cm], expect: [{metric: wobble, trend: increasing}]}\n"),
-            "s.yaml:5:76: expected a metric (overshoot, undershoot, rise_time, settling_time, steady_state_error, "
-            "peak_angle, peak_force, max_cart_travel, time_to_fall, control_effort, saturation_time) for "
-            "`sweep.expect[0].metric`, got `wobble`");
-  EXPECT_EQ(ErrorOf(head + "sweep: {parameter: model.setpoint, values: [1 cm, 2 cm], expect: [{metric: overshoot, trend: up}]}\n"),
-            "s.yaml:5:94: expected one of increasing, decreasing for `sweep.expect[0].trend`, got `up`");
+  EXPECT_EQ(
+      ErrorOf(
+          head +
+          "sweep: {parameter: model.setpoint, values: [1 cm, 2 cm], expect: [{metric: wobble, trend: increasing}]}\n"),
+      "s.yaml:5:76: expected a metric (overshoot, undershoot, rise_time, settling_time, steady_state_error, "
+      "peak_angle, peak_force, max_cart_travel, time_to_fall, control_effort, saturation_time) for "
+      "`sweep.expect[0].metric`, got `wobble`");
+  EXPECT_EQ(
+      ErrorOf(head +
+              "sweep: {parameter: model.setpoint, values: [1 cm, 2 cm], expect: [{metric: overshoot, trend: up}]}\n"),
+      "s.yaml:5:94: expected one of increasing, decreasing for `sweep.expect[0].trend`, got `up`");
   EXPECT_EQ(ErrorOf(head + "sweep: {parameter: model.setpoint, values: [1 cm, 2 cm], expect: [{metric: overshoot}]}\n"),
             "s.yaml:5:67: expected `trend` (increasing or decreasing) in `sweep.expect[0]`, got none");
 }
@@ -454,7 +470,8 @@ TEST_F(LoaderTest, TextMustBeUtf8) {
             "caf\xC3\xA9 \xE2\x9C\x93");
   EXPECT_EQ(ErrorOf("name: caf\xE9\nfirmware: fw/hello.elf\nduration: 10 s\n"),
             "s.yaml:1:10: expected UTF-8 text, got the byte 0xE9");
-  EXPECT_EQ(ErrorOf(std::string(kHead) + "expect:\n  - {name: \"ok\", outcome: completed}\n  - {name: b\xFF\xFE, outcome: completed}\n"),
+  EXPECT_EQ(ErrorOf(std::string(kHead) +
+                    "expect:\n  - {name: \"ok\", outcome: completed}\n  - {name: b\xFF\xFE, outcome: completed}\n"),
             "s.yaml:6:13: expected UTF-8 text, got the byte 0xFF");
   // Nor can an escape smuggle in what is no UTF-8: yaml-cpp refuses a lone surrogate.
   EXPECT_EQ(ErrorOf("name: \"a\\udc00\"\nfirmware: fw/hello.elf\nduration: 10 s\n"),

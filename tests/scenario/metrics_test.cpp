@@ -39,8 +39,8 @@ TEST(Metrics, FirstOrderStep) {
 
 TEST(Metrics, SteadyStateErrorAveragesTheTail) {
   // Ends 5 mm short of a 10 cm reference, with a ripple that averages out over 1 s.
-  const Series s = Sample([](double t) { return 0.095 * (1.0 - std::exp(-t)) + 0.002 * std::sin(20 * std::numbers::pi * t); },
-                          20.0, kDt);
+  const Series s = Sample(
+      [](double t) { return 0.095 * (1.0 - std::exp(-t)) + 0.002 * std::sin(20 * std::numbers::pi * t); }, 20.0, kDt);
   EXPECT_NEAR(SteadyStateError(s.t, s.y, 0.1), 0.005, 1e-6);
 }
 
@@ -49,11 +49,13 @@ TEST(Metrics, UnderdampedSecondOrderStep) {
   const double wd = wn * std::sqrt(1.0 - zeta * zeta);
   const Series s = Sample(
       [&](double t) {
-        return r * (1.0 - std::exp(-zeta * wn * t) * (std::cos(wd * t) + zeta / std::sqrt(1 - zeta * zeta) * std::sin(wd * t)));
+        return r * (1.0 - std::exp(-zeta * wn * t) *
+                              (std::cos(wd * t) + zeta / std::sqrt(1 - zeta * zeta) * std::sin(wd * t)));
       },
       20.0, kDt);
   const Step step{0.0, r};
-  EXPECT_NEAR(OvershootPercent(s.y, step), 100.0 * std::exp(-std::numbers::pi * zeta / std::sqrt(1 - zeta * zeta)), 1e-4);
+  EXPECT_NEAR(OvershootPercent(s.y, step), 100.0 * std::exp(-std::numbers::pi * zeta / std::sqrt(1 - zeta * zeta)),
+              1e-4);
   // The 2 % envelope bound: the response settles no later than the envelope does.
   const double envelope_s = -std::log(0.02 * std::sqrt(1 - zeta * zeta)) / (zeta * wn);
   const double settle = SettlingTime_s(s.t, s.y, step);

@@ -111,7 +111,7 @@ TEST(MilRunnerTest, StopOnFallEndsTheRunAtTheFall) {
 TEST(MilRunnerTest, SampledControllerConvergesToTheContinuousOne) {
   Scenario s = Uncontrolled(0.0, 20.0);
   s.model.gains = {{"kp_angle", 204.26}, {"kd_angle", 3.70}, {"n_angle", 75.30},
-                   {"kp_pos", -0.03},    {"kd_pos", -0.24},   {"n_pos", 9.48}};
+                   {"kp_pos", -0.03},    {"kd_pos", -0.24},  {"n_pos", 9.48}};
   s.model.setpoint_m = 0.1;
   auto peak_angle = [](const Scenario& sc) {
     const RunResult r = RunModelInTheLoop(sc);

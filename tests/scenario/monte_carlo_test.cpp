@@ -32,7 +32,7 @@ Scenario Load(const std::string& monte_carlo) {
 // (k of n, z) -> the Wilson lower bound, worked by hand from
 // (p + z^2/2n - z sqrt(p(1-p)/n + z^2/4n^2)) / (1 + z^2/n).
 TEST(MonteCarloTest, WilsonLowerBoundOfKnownBinomialCases) {
-  EXPECT_NEAR(WilsonLowerBound(95, 100, 1.96), 0.888248, 1e-6);  // p = .95: .922371 / 1.038416
+  EXPECT_NEAR(WilsonLowerBound(95, 100, 1.96), 0.888248, 1e-6);                     // p = .95: .922371 / 1.038416
   EXPECT_NEAR(WilsonLowerBound(10, 10, 1.96), 10.0 / (10.0 + 1.96 * 1.96), 1e-12);  // all succeed: n / (n + z^2)
   EXPECT_NEAR(WilsonLowerBound(50, 100, 1.96), 0.403830, 1e-6);
   EXPECT_EQ(WilsonLowerBound(0, 10, 1.96), 0.0);
@@ -189,7 +189,8 @@ TEST(MonteCarloTest, RunNAloneIsRunNOfTheWholeAndIndependentOfTheCount) {
 // A relative width too wide for its nominal value draws impossible values:
 // planning stops with the parameter named (exit 2), nothing is clipped.
 TEST(MonteCarloTest, DrawOutsideTheRangeIsAnError) {
-  const Scenario s = Load("monte_carlo:\n  runs: 40\n  parameters:\n    - {parameter: plant.cart_mass, uniform: {plus_minus: 150 %}}\n");
+  const Scenario s = Load(
+      "monte_carlo:\n  runs: 40\n  parameters:\n    - {parameter: plant.cart_mass, uniform: {plus_minus: 150 %}}\n");
   try {
     ExpandMonteCarlo(s);
     FAIL() << "no error";
@@ -239,24 +240,25 @@ TEST(MonteCarloTest, BadInputNamesItsPlace) {
               "mc.yaml:12:19:", "plant.colour");
   ExpectError("monte_carlo:\n  runs: 5\n  parameters:\n    - {parameter: plant.cart_mass, normal: {sigma: -1 %}}\n",
               "mc.yaml:12:52:", "-1 %");
-  ExpectError("monte_carlo:\n  runs: 5\n  parameters:\n    - {parameter: plant.cart_mass}\n", "mc.yaml:12:7:",
-              "exactly one distribution");
+  ExpectError("monte_carlo:\n  runs: 5\n  parameters:\n    - {parameter: plant.cart_mass}\n",
+              "mc.yaml:12:7:", "exactly one distribution");
   ExpectError("monte_carlo:\n  runs: 5\n  parameters:\n    - {parameter: plant.cart_mass, uniform: [2 kg, 1 kg]}\n",
               "mc.yaml:12:45:", "low <= high");
   ExpectError("monte_carlo:\n  runs: 5\n  parameters:\n    - {parameter: plant.cart_mass, uniform: [1 s, 2 kg]}\n",
               "mc.yaml:12:46:", "1 s");
   ExpectError("monte_carlo:\n  runs: 5\n  expect:\n    - {outcome: completed, rate_at_least: 101 %}\n",
               "mc.yaml:12:43:", "101 %");
-  ExpectError("monte_carlo:\n  runs: 5\n  expect:\n    - {outcome: completed, rate_at_least: 90 %, confidence: 100 %}\n",
-              "mc.yaml:12:61:", "100 %");
-  ExpectError("monte_carlo:\n  runs: 5\n  expect:\n    - {metric: peak_angle, quantile: 0.9}\n", "mc.yaml:12:7:",
-              "comparison");
+  ExpectError(
+      "monte_carlo:\n  runs: 5\n  expect:\n    - {outcome: completed, rate_at_least: 90 %, confidence: 100 %}\n",
+      "mc.yaml:12:61:", "100 %");
+  ExpectError("monte_carlo:\n  runs: 5\n  expect:\n    - {metric: peak_angle, quantile: 0.9}\n",
+              "mc.yaml:12:7:", "comparison");
   ExpectError("monte_carlo:\n  runs: 5\n  expect:\n    - {metric: peak_angle, quantile: 0.9, below: 3 m}\n",
               "mc.yaml:12:50:", "3 m");
   ExpectError("monte_carlo:\n  runs: 5\n  parameters:\n    - {parameter: \"steps[3].disturb.force\", choice: [1 N]}\n",
               "mc.yaml:12:19:", "steps[3].disturb.force");
-  ExpectError("sweep: {parameter: model.setpoint, values: [1 cm, 2 cm]}\nmonte_carlo: {runs: 2}\n", "mc.yaml:10:1:",
-              "got both");
+  ExpectError("sweep: {parameter: model.setpoint, values: [1 cm, 2 cm]}\nmonte_carlo: {runs: 2}\n",
+              "mc.yaml:10:1:", "got both");
 }
 
 // What a shard keeps of a run reads back exactly: the merged summary is the

@@ -155,9 +155,10 @@ TEST_F(RigFileTest, ABadUnitInTheRigFileNamesItsLineAndColumn) {
 
 TEST_F(RigFileTest, AMissingRigFileIsAnErrorInTheScenario) {
   const fs::path scenario = Write("s.yaml", std::string(kHead) + "plant: {file: rigs/none.yaml}\n");
-  EXPECT_EQ(ErrorOf(scenario), "s.yaml:4:15: expected an existing rig file relative to the scenario for "
-                               "`plant.file`, got `rigs/none.yaml` (no file " +
-                                   (dir_ / "rigs" / "none.yaml").string() + ")");
+  EXPECT_EQ(ErrorOf(scenario),
+            "s.yaml:4:15: expected an existing rig file relative to the scenario for "
+            "`plant.file`, got `rigs/none.yaml` (no file " +
+                (dir_ / "rigs" / "none.yaml").string() + ")");
 }
 
 TEST_F(RigFileTest, PresetAndFileTogetherAreAnError) {

@@ -38,10 +38,12 @@ ExpectationResult Result(std::string name, bool passed, std::string message, int
 }
 
 TEST(RunReportTest, JUnitNamesTheFailedExpectation) {
-  RunSet set{"step", "scenarios/step.yaml",
+  RunSet set{"step",
+             "scenarios/step.yaml",
              {Report({Result("stays up", true, "outcome completed", 10),
                       Result("overshoot < 1 %", false, "overshoot 8.65 %, expected < 1 %", 11)})},
-             {}, std::nullopt};
+             {},
+             std::nullopt};
   const std::string xml = JUnitXml(set);
   EXPECT_NE(xml.find("<testsuites name=\"cosim\" tests=\"2\" failures=\"1\" errors=\"0\">"), std::string::npos) << xml;
   EXPECT_NE(xml.find("<testcase classname=\"step\" name=\"stays up\"/>"), std::string::npos) << xml;
@@ -54,10 +56,15 @@ TEST(RunReportTest, JUnitNamesTheFailedExpectation) {
 }
 
 TEST(RunReportTest, ABrokenRunIsAnErrorAndExit3) {
-  RunSet set{"step", "scenarios/step.yaml", {Report({Result("stays up", false, "outcome crashed", 10)}, Outcome::kCrashed)}, {}, std::nullopt};
+  RunSet set{"step",
+             "scenarios/step.yaml",
+             {Report({Result("stays up", false, "outcome crashed", 10)}, Outcome::kCrashed)},
+             {},
+             std::nullopt};
   set.runs[0].outcome_detail = "PC outside the code";
   const std::string xml = JUnitXml(set);
-  EXPECT_NE(xml.find("<testcase classname=\"step\" name=\"run\">\n      <error type=\"crashed\" message=\"PC outside the code\"/>"),
+  EXPECT_NE(xml.find("<testcase classname=\"step\" name=\"run\">\n      <error type=\"crashed\" message=\"PC outside "
+                     "the code\"/>"),
             std::string::npos)
       << xml;
   EXPECT_EQ(CombinedExitCode(set), 3);
@@ -86,7 +93,11 @@ TEST(RunReportTest, JsonHasTheMetricsAndNeverIsNull) {
 // in a message) is not the user's to fix, so the reports replace what is no
 // UTF-8 and stay valid JSON and XML.
 TEST(RunReportTest, ReportsAreUtf8WhateverTheFirmwareSent) {
-  RunSet set{"step", "scenarios/step.yaml", {Report({Result("serial", false, "got `ok\xFF\xC3`, caf\xC3\xA9", 10)})}, {}, std::nullopt};
+  RunSet set{"step",
+             "scenarios/step.yaml",
+             {Report({Result("serial", false, "got `ok\xFF\xC3`, caf\xC3\xA9", 10)})},
+             {},
+             std::nullopt};
   const std::string json = JsonSummary(set);
   const std::string xml = JUnitXml(set);
   EXPECT_NE(json.find("got `ok\xEF\xBF\xBD\xEF\xBF\xBD`, caf\xC3\xA9"), std::string::npos) << json;
@@ -112,9 +123,9 @@ TEST(RunReportTest, ReportsNameTheBuild) {
   const std::string xml = JUnitXml(set);
   for (const std::string& property : std::vector<std::string>{
            "<property name=\"cosim_version\" value=\"" COSIM_TEST_PROJECT_VERSION "\"/>",
-        "<property name=\"cosim_git_commit\" value=\"" + std::string(v.git_commit) + "\"/>",
-        "<property name=\"simavr_version\" value=\"" + std::string(v.simavr) + "\"/>",
-        "<property name=\"simavr_patch_series\" value=\"" + std::string(v.simavr_patches) + "\"/>"}) {
+           "<property name=\"cosim_git_commit\" value=\"" + std::string(v.git_commit) + "\"/>",
+           "<property name=\"simavr_version\" value=\"" + std::string(v.simavr) + "\"/>",
+           "<property name=\"simavr_patch_series\" value=\"" + std::string(v.simavr_patches) + "\"/>"}) {
     EXPECT_NE(xml.find(property), std::string::npos) << property << "\n" << xml;
   }
   EXPECT_EQ(VersionLine(), "cosim " COSIM_TEST_PROJECT_VERSION " (git " + std::string(v.git_commit) + "), simavr " +

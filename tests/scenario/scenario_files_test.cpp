@@ -53,13 +53,14 @@ TEST_P(ScenarioFileTest, Validates) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Scenarios, ScenarioFileTest, ::testing::ValuesIn(ScenarioFiles()),
-                         [](const ::testing::TestParamInfo<fs::path>& param_info) { return TestName(param_info.param); });
+                         [](const ::testing::TestParamInfo<fs::path>& param_info) {
+                           return TestName(param_info.param);
+                         });
 
 TEST(ScenarioFiles, ThePaperSetIsThere) {
   const auto files = ScenarioFiles();
-  const auto count = std::count_if(files.begin(), files.end(), [](const fs::path& f) {
-    return f.parent_path().filename() == "paper";
-  });
+  const auto count = std::count_if(files.begin(), files.end(),
+                                   [](const fs::path& f) { return f.parent_path().filename() == "paper"; });
   EXPECT_GE(count, 7);
 }
 

@@ -39,9 +39,9 @@ std::vector<TimedStep> HoldPushReleaseCatchFall() {
   past_45.timeout_s = 2.0;
   return {
       StepAt(0.0, HoldStep{10 * kDeg}),
-      StepAt(0.2, DisturbStep{1.0, 0.3, ForcePoint::kCart}),         // 0.2 .. 0.5 s
+      StepAt(0.2, DisturbStep{1.0, 0.3, ForcePoint::kCart}),           // 0.2 .. 0.5 s
       StepAt(0.25, DisturbStep{0.2, 0.05, ForcePoint::kPendulumTip}),  // 0.25 .. 0.3 s, while held
-      StepAt(0.3, DisturbStep{0.5, 0.1, ForcePoint::kCart}),         // 0.3 .. 0.4 s: 1.5 N in all
+      StepAt(0.3, DisturbStep{0.5, 0.1, ForcePoint::kCart}),           // 0.3 .. 0.4 s: 1.5 N in all
       StepAt(0.6, ReleaseStep{}),
       StepAfter(0.0, past_45),
       StepAfter(0.0, HoldStep{30 * kDeg}),
@@ -80,8 +80,8 @@ RunResult RunModel(std::vector<TimedStep> steps) {
 }
 
 const Sample& SampleAt(const RunResult& r, double t_s) {
-  const auto it = std::find_if(r.samples.begin(), r.samples.end(),
-                               [&](const Sample& s) { return s[kColTime_s] >= t_s - 1e-9; });
+  const auto it =
+      std::find_if(r.samples.begin(), r.samples.end(), [&](const Sample& s) { return s[kColTime_s] >= t_s - 1e-9; });
   EXPECT_NE(it, r.samples.end()) << "no sample at " << t_s << " s";
   return it == r.samples.end() ? r.samples.back() : *it;
 }
@@ -162,11 +162,11 @@ TEST(StepSemantics, APeakSurvivesAHoldInBothRunners) {
 
 // Disagreement 2: the model runner's later push replaced the earlier one.
 TEST(StepSemantics, TheModelRunnerSumsOverlappingPushes) {
-  const RunResult mil = RunModel({StepAt(0.0, HoldStep{10 * kDeg}),
-                                  StepAt(0.1, DisturbStep{1.0, 0.3, ForcePoint::kCart}),
-                                  StepAt(0.2, DisturbStep{-0.25, 0.05, ForcePoint::kCart}),
-                                  StepAt(0.2, DisturbStep{0.1, 0.2, ForcePoint::kPendulumCom}),
-                                  StepAt(0.25, DisturbStep{0.3, 0.1, ForcePoint::kPendulumCom})});
+  const RunResult mil =
+      RunModel({StepAt(0.0, HoldStep{10 * kDeg}), StepAt(0.1, DisturbStep{1.0, 0.3, ForcePoint::kCart}),
+                StepAt(0.2, DisturbStep{-0.25, 0.05, ForcePoint::kCart}),
+                StepAt(0.2, DisturbStep{0.1, 0.2, ForcePoint::kPendulumCom}),
+                StepAt(0.25, DisturbStep{0.3, 0.1, ForcePoint::kPendulumCom})});
   EXPECT_EQ(SampleAt(mil, 0.15)[kColDisturbanceCart_n], 1.0);
   EXPECT_EQ(SampleAt(mil, 0.22)[kColDisturbanceCart_n], 0.75);
   EXPECT_EQ(SampleAt(mil, 0.3)[kColDisturbanceCart_n], 1.0);  // the short push is over, the long one not
@@ -194,9 +194,10 @@ TEST_F(UnknownComparison, IsAnInputErrorNamingTheFileLineAndKey) {
   } catch (const InputError&) {  // what `cosim` exits 2 for
   }
   // The keys the file may use each load as their own comparison.
-  const Scenario s = Load("name: t\nfirmware: fw/hello.elf\nduration: 1 s\nsteps:\n"
-                          "  - wait_until: {signal: theta, abs_above: 5 deg, timeout: 1 s}\n"
-                          "  - wait_until: {signal: theta, at_most: 5 deg, timeout: 1 s}\n");
+  const Scenario s = Load(
+      "name: t\nfirmware: fw/hello.elf\nduration: 1 s\nsteps:\n"
+      "  - wait_until: {signal: theta, abs_above: 5 deg, timeout: 1 s}\n"
+      "  - wait_until: {signal: theta, at_most: 5 deg, timeout: 1 s}\n");
   EXPECT_EQ(std::get<WaitUntilStep>(s.steps[0].action).condition.op, CompareOp::kAbsAbove);
   EXPECT_EQ(std::get<WaitUntilStep>(s.steps[1].action).condition.op, CompareOp::kAtMost);
 }

@@ -72,7 +72,8 @@ TEST_F(SweepKindsLoaderTest, SerialTemplateWithNumbersHasTrends) {
 }
 
 TEST_F(SweepKindsLoaderTest, SeedsAreWholeNumbers) {
-  const Scenario s = Load(std::string(kHead) + "seed: 9\nsweep: {parameter: seed, values: [1, 2, 18446744073709551615]}\n");
+  const Scenario s =
+      Load(std::string(kHead) + "seed: 9\nsweep: {parameter: seed, values: [1, 2, 18446744073709551615]}\n");
   ASSERT_TRUE(s.sweep);
   EXPECT_EQ(s.sweep->kind, SweepKind::kSeed);
   EXPECT_EQ(s.sweep->values[2].text, "18446744073709551615");
@@ -89,8 +90,8 @@ TEST_F(SweepKindsLoaderTest, FirmwareFilesResolveAsFirmwareDoes) {
   std::filesystem::create_directories(dir_ / "other");
   std::filesystem::copy_file(dir_ / "fw" / "hello.hex", dir_ / "other" / "hello-2.hex");
   ::setenv("SWEEP_DIR", (dir_ / "other").c_str(), 1);  // as ${COSIM_FIRMWARE_DIR} would be
-  const Scenario s = Load(std::string(kHead) +
-                          "sweep: {parameter: firmware, values: [fw/hello.elf, \"${SWEEP_DIR}/hello-2.hex\"]}\n");
+  const Scenario s =
+      Load(std::string(kHead) + "sweep: {parameter: firmware, values: [fw/hello.elf, \"${SWEEP_DIR}/hello-2.hex\"]}\n");
   ASSERT_TRUE(s.sweep);
   EXPECT_EQ(s.sweep->kind, SweepKind::kFirmware);
   EXPECT_EQ(s.sweep->values[0].text, (dir_ / "fw" / "hello.elf").lexically_normal().string());

@@ -88,7 +88,11 @@ TEST_F(SweepLimitLoaderTest, BadStepSweeps) {
 }
 
 Sweep PushSweep() {
-  Sweep sweep{"steps[4].disturb.force_n", SweepKind::kNumber, {{"20 mN", 0.02}, {"40 mN", 0.04}, {"60 mN", 0.06}, {"80 mN", 0.08}}, {}, {}};
+  Sweep sweep{"steps[4].disturb.force_n",
+              SweepKind::kNumber,
+              {{"20 mN", 0.02}, {"40 mN", 0.04}, {"60 mN", 0.06}, {"80 mN", 0.08}},
+              {},
+              {}};
   sweep.limits.push_back({"largest push", "completed", 0.03, 0.05, "N", 9});
   return sweep;
 }

@@ -53,7 +53,8 @@ TEST(SweepTest, EachValueGoesWhereItsParameterLives) {
 // value listed twice, still give one label each.
 TEST(SweepTest, LabelsAreUniqueAndExact) {
   Scenario s = ModelScenario();
-  s.sweep = Sweep{"model.gains.kp_angle", SweepKind::kNumber, Numbers({204.26, 204.30, 204.26, 0.1, 1e-7, 3e20}), {}, {}};
+  s.sweep =
+      Sweep{"model.gains.kp_angle", SweepKind::kNumber, Numbers({204.26, 204.30, 204.26, 0.1, 1e-7, 3e20}), {}, {}};
   const auto points = ExpandSweep(s);
   ASSERT_EQ(points.size(), 6u);
   EXPECT_EQ(points[0].label, "1-kp_angle=204.26");
@@ -72,10 +73,11 @@ TEST(SweepTest, LabelsAreUniqueAndExact) {
 }
 
 TEST(SweepTest, TrendsMustBeStrict) {
-  const Sweep sweep{"model.setpoint_m", SweepKind::kNumber, Numbers({0.1, 0.2, 0.3}), {{"grows", "max_cart_travel", true, 7}}, {}};
+  const Sweep sweep{
+      "model.setpoint_m", SweepKind::kNumber, Numbers({0.1, 0.2, 0.3}), {{"grows", "max_cart_travel", true, 7}}, {}};
   auto metrics = [](double a, double b, double c) {
-    return std::vector<std::vector<MetricValue>>{{{"max_cart_travel_m", a}}, {{"max_cart_travel_m", b}},
-                                                 {{"max_cart_travel_m", c}}};
+    return std::vector<std::vector<MetricValue>>{
+        {{"max_cart_travel_m", a}}, {{"max_cart_travel_m", b}}, {{"max_cart_travel_m", c}}};
   };
   const auto pass = EvaluateTrends(sweep, metrics(0.1, 0.2, 0.4));
   ASSERT_EQ(pass.size(), 1u);

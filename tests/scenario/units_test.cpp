@@ -26,7 +26,10 @@ TEST(Units, AcceptsCommonSpellings) {
   EXPECT_DOUBLE_EQ(ParseQuantity("+3 deg", Dimension::kAngle), 3.0 * std::numbers::pi / 180.0);
   EXPECT_DOUBLE_EQ(ParseQuantity("4.5017e-4 kg*m^2", Dimension::kInertia), 4.5017e-4);
   EXPECT_DOUBLE_EQ(ParseQuantity("10 \xC2\xB5s", Dimension::kTime), 10e-6);
-  EXPECT_DOUBLE_EQ(ParseQuantity("20 \xC2\xB0" "C", Dimension::kTemperature), 20.0);
+  EXPECT_DOUBLE_EQ(ParseQuantity("20 \xC2\xB0"
+                                 "C",
+                                 Dimension::kTemperature),
+                   20.0);
   EXPECT_DOUBLE_EQ(ParseQuantity("0.5 N s/m", Dimension::kLinearDamping), 0.5);
 }
 

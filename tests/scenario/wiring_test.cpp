@@ -28,7 +28,8 @@ class WiringTest : public test::ScenarioDirTest {
   fs::path Write(const std::string& fixture, const std::string& rest, const std::string& duration = "300 ms") {
     const fs::path file = dir_ / "s.yaml";
     std::ofstream(file) << "name: t\nfirmware: " << test::FixtureElf(fixture).string() << "\nduration: " << duration
-                        << "\n" << rest;
+                        << "\n"
+                        << rest;
     return file;
   }
   std::string ErrorOf(const std::string& rest) { return LoadError(Write("hello", rest)); }
@@ -87,9 +88,9 @@ TEST_F(WiringTest, DefaultIsThePaperFirmwaresPins) {
   const Scenario s = LoadScenario(Write("hello", "wiring: default\n"));
   const Wiring paper;
   const std::pair<PinRef, PinRef> pins[] = {
-      {s.wiring.encoder_a, paper.encoder_a},   {s.wiring.encoder_b, paper.encoder_b},
-      {s.wiring.motor_ena, paper.motor_ena},   {s.wiring.motor_in1, paper.motor_in1},
-      {s.wiring.motor_in2, paper.motor_in2},   {s.wiring.sonar_trig, paper.sonar_trig},
+      {s.wiring.encoder_a, paper.encoder_a},  {s.wiring.encoder_b, paper.encoder_b},
+      {s.wiring.motor_ena, paper.motor_ena},  {s.wiring.motor_in1, paper.motor_in1},
+      {s.wiring.motor_in2, paper.motor_in2},  {s.wiring.sonar_trig, paper.sonar_trig},
       {s.wiring.sonar_echo, paper.sonar_echo}};
   for (const auto& [loaded, expected] : pins) EXPECT_EQ(loaded.arduino_pin, expected.arduino_pin);
   EXPECT_EQ(s.wiring.encoder_a.arduino_pin, 2);
@@ -182,8 +183,8 @@ TEST_F(WiringTest, AWiredInputTheFirmwareMakesAnOutputIsAWarning) {
   ASSERT_EQ(r.outcome, Outcome::kCompleted) << r.detail;
   ASSERT_EQ(r.wiring_warnings.size(), 1u) << ::testing::PrintToString(r.wiring_warnings);
   const std::string& w = r.wiring_warnings[0];
-  EXPECT_EQ(w.rfind("wiring: encoder_b (pin 3, PE5) is an input the firmware made an output (DDRE bit 5 set at t = ", 0),
-            0u)
+  EXPECT_EQ(
+      w.rfind("wiring: encoder_b (pin 3, PE5) is an input the firmware made an output (DDRE bit 5 set at t = ", 0), 0u)
       << w;
   EXPECT_NE(w.find(" s, still at the end): it drives against the sensor"), std::string::npos) << w;
 }

@@ -18,9 +18,12 @@ TEST(CompareOp, EveryKeyNamesOneComparison) {
     const char* symbol;
     bool minus_two_vs_one;  // Compare(op, -2, 1)
   };
-  const Case cases[] = {{"below", CompareOp::kBelow, "<", true},          {"above", CompareOp::kAbove, ">", false},
-                        {"at_most", CompareOp::kAtMost, "<=", true},      {"at_least", CompareOp::kAtLeast, ">=", false},
-                        {"abs_below", CompareOp::kAbsBelow, "abs<", false}, {"abs_above", CompareOp::kAbsAbove, "abs>", true}};
+  const Case cases[] = {{"below", CompareOp::kBelow, "<", true},
+                        {"above", CompareOp::kAbove, ">", false},
+                        {"at_most", CompareOp::kAtMost, "<=", true},
+                        {"at_least", CompareOp::kAtLeast, ">=", false},
+                        {"abs_below", CompareOp::kAbsBelow, "abs<", false},
+                        {"abs_above", CompareOp::kAbsAbove, "abs>", true}};
   for (const Case& c : cases) {
     EXPECT_EQ(CompareOpFromKey(c.key), c.op) << c.key;
     EXPECT_EQ(CompareSymbol(c.op), c.symbol) << c.key;

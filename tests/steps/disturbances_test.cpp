@@ -12,8 +12,8 @@ Cycles At(double t_s) { return FromSeconds(t_s, kHz); }
 
 TEST(Disturbances, OverlappingPushesAddUpAndEndOneByOne) {
   Disturbances d(kHz);
-  d.Push({1.0, 0.3, ForcePoint::kCart}, At(0.2));    // 0.2 .. 0.5 s
-  d.Push({0.5, 0.1, ForcePoint::kCart}, At(0.3));    // 0.3 .. 0.4 s
+  d.Push({1.0, 0.3, ForcePoint::kCart}, At(0.2));     // 0.2 .. 0.5 s
+  d.Push({0.5, 0.1, ForcePoint::kCart}, At(0.3));     // 0.3 .. 0.4 s
   d.Push({-0.25, 0.2, ForcePoint::kCart}, At(0.35));  // 0.35 .. 0.55 s
   EXPECT_DOUBLE_EQ(d.Sum().cart_force_n, 1.25);
   EXPECT_EQ(d.next_end(), At(0.4));

@@ -37,7 +37,7 @@ TEST(Hand, AHoldWhileHoldingKeepsWhereItIs) {
   Hand h(kHz);
   h.Hold(0.0, 0.0, Cycles{0});
   EXPECT_FALSE(h.Follow(FromSeconds(0.5, kHz), 100 * kDeg));  // a runner follows at every wake
-  h.Hold(20 * kDeg, 50 * kDeg, FromSeconds(0.5, kHz));  // the pendulum's angle no longer matters
+  h.Hold(20 * kDeg, 50 * kDeg, FromSeconds(0.5, kHz));        // the pendulum's angle no longer matters
   EXPECT_DOUBLE_EQ(h.held_at_rad(), 0.0);
   h.Follow(FromSeconds(0.6, kHz), 100 * kDeg);
   EXPECT_NEAR(h.held_at_rad(), 10 * kDeg, 1e-12);

@@ -1,9 +1,10 @@
 #include "cosim/bridge/serial_tcp_server.h"
 
-#include <algorithm>
-#include <array>
 // Boost 1.74's asio/awaitable.hpp uses std::exchange without <utility>.
 #include <utility>
+
+#include <algorithm>
+#include <array>
 #include <boost/asio.hpp>
 #include <chrono>
 #include <stdexcept>

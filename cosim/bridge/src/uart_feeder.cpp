@@ -15,10 +15,14 @@ namespace {
 // Data-space address of UCSRnA; UCSRnB/C follow, UBRRnL/H at +4/+5.
 std::uint16_t UcsrA(char uart) {
   switch (uart) {
-    case '1': return 0xC8;
-    case '2': return 0xD0;
-    case '3': return 0x130;
-    default: return 0xC0;
+    case '1':
+      return 0xC8;
+    case '2':
+      return 0xD0;
+    case '3':
+      return 0x130;
+    default:
+      return 0xC0;
   }
 }
 
@@ -29,12 +33,12 @@ UartFrame ReadUartFrame(const avr_t* avr, char uart) noexcept {
   const std::uint8_t a = avr->data[base], b = avr->data[base + 1], c = avr->data[base + 2];
   const unsigned ubrr = (unsigned(avr->data[base + 5] & 0x0f) << 8) | avr->data[base + 4];
   UartFrame frame;
-  frame.receiver_enabled = (b & 0x10) != 0;             // RXENn
-  const bool double_speed = (a & 0x02) != 0;            // U2Xn
+  frame.receiver_enabled = (b & 0x10) != 0;                           // RXENn
+  const bool double_speed = (a & 0x02) != 0;                          // U2Xn
   const int size_code = ((c >> 1) & 0x03) | ((b & 0x04) ? 0x04 : 0);  // UCSZn2:0
   const int data_bits = size_code == 7 ? 9 : 5 + std::min(size_code, 3);
-  const bool parity = ((c >> 4) & 0x03) != 0;           // UPMn1:0
-  const int stop_bits = (c & 0x08) ? 2 : 1;             // USBSn
+  const bool parity = ((c >> 4) & 0x03) != 0;  // UPMn1:0
+  const int stop_bits = (c & 0x08) ? 2 : 1;    // USBSn
   frame.bits = 1 + data_bits + (parity ? 1 : 0) + stop_bits;
   frame.cycles_per_bit = (double_speed ? 8u : 16u) * (ubrr + 1u);
   return frame;

@@ -13,8 +13,8 @@ bool EndsWith(std::string_view s, std::string_view end) {
 // Longest endings first: `_deg_per_s` before `_s`.
 constexpr std::array<std::pair<std::string_view, std::string_view>, 11> kEndingUnits{{
     {"_deg_per_s", "deg/s"},
-    {"_n_s", "N s"},          // a metric: control_effort_n_s
-    {"_percent", "%"},        // a metric: overshoot_percent
+    {"_n_s", "N s"},    // a metric: control_effort_n_s
+    {"_percent", "%"},  // a metric: overshoot_percent
     {"_m_per_s", "m/s"},
     {"_deg", "deg"},
     {"_us", "us"},
@@ -48,12 +48,12 @@ constexpr std::array<ColumnDefault, 21> kDefaults{{
     {"motor_current_mean_a", 0.2},
     {"duty", 0.05},
     {"duty_now", std::nullopt},
-    {"encoder_count_sent", 4.0},              // 0.6 deg at 600 ppr x4
-    {"encoder_edges_sent", std::nullopt},     // a running total: any jitter adds up
-    {"echo_width_us", 60.0},                  // 1 cm of sonar distance
+    {"encoder_count_sent", 4.0},           // 0.6 deg at 600 ppr x4
+    {"encoder_edges_sent", std::nullopt},  // a running total: any jitter adds up
+    {"echo_width_us", 60.0},               // 1 cm of sonar distance
     {"disturbance_cart_n", 0.01},
     {"disturbance_pendulum_n", 0.01},
-    {"held", 0.0},                            // the hand lets go at the same sample
+    {"held", 0.0},  // the hand lets go at the same sample
 }};
 
 }  // namespace

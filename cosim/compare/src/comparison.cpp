@@ -25,7 +25,8 @@ RunComparison CompareRuns(const std::filesystem::path& a_dir, const std::filesys
   if (!c.a.serial_log.empty() && !c.b.serial_log.empty()) {
     c.quantities.push_back(CompareSerialLogs(ReadSerialLog(c.a.serial_log), ReadSerialLog(c.b.serial_log), config));
   } else if (!c.a.serial_log.empty() || !c.b.serial_log.empty()) {
-    c.notes.push_back(std::string("no serial log in ") + (c.a.serial_log.empty() ? "A" : "B") + ": serial not compared");
+    c.notes.push_back(std::string("no serial log in ") + (c.a.serial_log.empty() ? "A" : "B") +
+                      ": serial not compared");
   }
   const RunSummary a_summary = ReadRunSummary(c.a.summary), b_summary = ReadRunSummary(c.b.summary);
   add(CompareSummaries(a_summary, b_summary, config));

@@ -42,7 +42,8 @@ std::string ComparisonText(const RunComparison& c) {
   if (c.divergence_s) {
     t += "divergence      at t = " + detail::Seconds(*c.divergence_s) + " (" + c.divergence_in + ")";
     if (c.signal_divergence_s && *c.signal_divergence_s != *c.divergence_s) {
-      t += "; the recorded signals at t = " + detail::Seconds(*c.signal_divergence_s) + " (" + c.signal_divergence_in + ")";
+      t += "; the recorded signals at t = " + detail::Seconds(*c.signal_divergence_s) + " (" + c.signal_divergence_in +
+           ")";
     }
     t += "\n";
   }
@@ -57,21 +58,21 @@ std::string ComparisonText(const RunComparison& c) {
 }
 
 std::string ComparisonJson(const RunComparison& c) {
-  std::string j = "{\n  \"a\": " + RunJson(c.a) + ",\n  \"b\": " + RunJson(c.b) +
-                  ",\n  \"exceeded\": " + (c.exceeded() ? "true" : "false") +
-                  ",\n  \"divergence_s\": " + (c.divergence_s ? JsonNumber(*c.divergence_s) : "null") +
-                  ",\n  \"divergence_in\": " + (c.divergence_s ? JsonString(c.divergence_in) : "null") +
-                  ",\n  \"signal_divergence_s\": " +
-                  (c.signal_divergence_s ? JsonNumber(*c.signal_divergence_s) : "null") +
-                  ",\n  \"signal_divergence_in\": " +
-                  (c.signal_divergence_s ? JsonString(c.signal_divergence_in) : "null") +
-                  ",\n  \"quantities\": [";
+  std::string j =
+      "{\n  \"a\": " + RunJson(c.a) + ",\n  \"b\": " + RunJson(c.b) +
+      ",\n  \"exceeded\": " + (c.exceeded() ? "true" : "false") +
+      ",\n  \"divergence_s\": " + (c.divergence_s ? JsonNumber(*c.divergence_s) : "null") +
+      ",\n  \"divergence_in\": " + (c.divergence_s ? JsonString(c.divergence_in) : "null") +
+      ",\n  \"signal_divergence_s\": " + (c.signal_divergence_s ? JsonNumber(*c.signal_divergence_s) : "null") +
+      ",\n  \"signal_divergence_in\": " + (c.signal_divergence_s ? JsonString(c.signal_divergence_in) : "null") +
+      ",\n  \"quantities\": [";
   for (std::size_t i = 0; i < c.quantities.size(); ++i) {
     const ComparedQuantity& q = c.quantities[i];
-    j += (i == 0 ? "\n" : ",\n") + std::string("    {\"kind\": ") + JsonString(q.kind) + ", \"name\": " +
-         JsonString(q.name) + ", \"differs\": " + (q.differs ? "true" : "false") + ", \"checked\": " +
-         (q.checked ? "true" : "false") + ", \"exceeded\": " + (q.exceeded ? "true" : "false");
-    for (const auto& [key, value] : q.numbers) j += ", " + JsonString(key) + ": " + (value ? JsonNumber(*value) : "null");
+    j += (i == 0 ? "\n" : ",\n") + std::string("    {\"kind\": ") + JsonString(q.kind) +
+         ", \"name\": " + JsonString(q.name) + ", \"differs\": " + (q.differs ? "true" : "false") +
+         ", \"checked\": " + (q.checked ? "true" : "false") + ", \"exceeded\": " + (q.exceeded ? "true" : "false");
+    for (const auto& [key, value] : q.numbers)
+      j += ", " + JsonString(key) + ": " + (value ? JsonNumber(*value) : "null");
     j += ", \"summary\": " + JsonString(q.summary) + "}";
   }
   j += c.quantities.empty() ? "],\n" : "\n  ],\n";

@@ -3,8 +3,8 @@
 // so a figure is exceeded only when it moves by both the relative and the
 // absolute tolerance (a 1-cycle change of a 20-cycle ISR is 5 %).
 #include <algorithm>
-#include <cstdio>
 #include <cmath>
+#include <cstdio>
 #include <map>
 
 #include "cosim/compare_defaults.h"
@@ -32,9 +32,9 @@ ComparedQuantity Figure(const std::string& name, double a_us, double b_us, const
   q.differs = a_us != b_us;
   const double delta = std::abs(b_us - a_us);
   q.exceeded = delta > t.absolute_us && delta > t.relative * std::max(std::abs(a_us), std::abs(b_us));
-  q.summary = q.differs ? Us(a_us) + " -> " + Us(b_us) +
-                              (q.exceeded ? " (beyond " : " (within ") + detail::WithUnit(100.0 * t.relative, "%") +
-                              " and " + detail::WithUnit(t.absolute_us, "us") + ")"
+  q.summary = q.differs ? Us(a_us) + " -> " + Us(b_us) + (q.exceeded ? " (beyond " : " (within ") +
+                              detail::WithUnit(100.0 * t.relative, "%") + " and " +
+                              detail::WithUnit(t.absolute_us, "us") + ")"
                         : "identical (" + Us(a_us) + ")";
   return q;
 }
@@ -78,7 +78,8 @@ std::vector<ComparedQuantity> CompareProfiles(const RunProfile& a, const RunProf
   } else if (a.loop.has_value() != b.loop.has_value()) {
     ComparedQuantity q{"profile", "loop"};
     q.differs = q.exceeded = true;
-    q.summary = a.loop ? "found in A (" + a.loop->source + "), not in B" : "found in B (" + b.loop->source + "), not in A";
+    q.summary =
+        a.loop ? "found in A (" + a.loop->source + "), not in B" : "found in B (" + b.loop->source + "), not in A";
     out.push_back(std::move(q));
   }
   return out;

@@ -19,7 +19,8 @@ class CsvReader {
   explicit CsvReader(std::filesystem::path path) : path_(std::move(path)), in_(path_, std::ios::binary) {
     if (!in_) throw InputError(path_.string() + ": expected a readable CSV recording, got none at this path");
     std::string header;
-    if (!std::getline(in_, header) || header.empty()) throw InputError(path_.string() + ":1: expected a CSV header, got none");
+    if (!std::getline(in_, header) || header.empty())
+      throw InputError(path_.string() + ":1: expected a CSV header, got none");
     line_ = 1;
     std::size_t start = 0;
     while (true) {
@@ -171,8 +172,10 @@ std::vector<ComparedQuantity> CompareRecordings(const std::filesystem::path& a_c
     q.checked = s.tolerance.has_value();
     q.exceeded = s.parted_at_s.has_value();
     q.parted_at_s = s.parted_at_s;
-    q.numbers = {{"max_abs", s.max_abs},   {"max_at_s", q.differs ? std::optional(s.max_at_s) : std::nullopt},
-                 {"rms", rms},             {"tolerance", s.tolerance},
+    q.numbers = {{"max_abs", s.max_abs},
+                 {"max_at_s", q.differs ? std::optional(s.max_at_s) : std::nullopt},
+                 {"rms", rms},
+                 {"tolerance", s.tolerance},
                  {"parted_at_s", s.parted_at_s}};
     if (!q.differs) {
       q.summary = "identical";
@@ -182,7 +185,8 @@ std::vector<ComparedQuantity> CompareRecordings(const std::filesystem::path& a_c
       if (!s.tolerance) {
         q.summary += " (not checked)";
       } else if (s.parted_at_s) {
-        q.summary += "; beyond " + detail::WithUnit(*s.tolerance, unit) + " from t = " + detail::Seconds(*s.parted_at_s);
+        q.summary +=
+            "; beyond " + detail::WithUnit(*s.tolerance, unit) + " from t = " + detail::Seconds(*s.parted_at_s);
       } else {
         q.summary += "; within " + detail::WithUnit(*s.tolerance, unit);
       }

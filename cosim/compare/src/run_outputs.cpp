@@ -46,8 +46,9 @@ T As(const std::filesystem::path& file, const YAML::Node& node, const char* key,
   try {
     return value.as<T>();
   } catch (const YAML::Exception&) {
-    Fail(file, value, std::string("expected ") + what + " for `" + key + "`, got `" +
-                          (value.IsScalar() ? value.Scalar() : std::string("a list or object")) + "`");
+    Fail(file, value,
+         std::string("expected ") + what + " for `" + key + "`, got `" +
+             (value.IsScalar() ? value.Scalar() : std::string("a list or object")) + "`");
   }
 }
 
@@ -56,7 +57,8 @@ std::optional<double> NumberOrNull(const std::filesystem::path& file, const YAML
   try {
     return value.as<double>();
   } catch (const YAML::Exception&) {
-    Fail(file, value, "expected a number or null for `" + key + "`, got `" + (value.IsScalar() ? value.Scalar() : "?") + "`");
+    Fail(file, value,
+         "expected a number or null for `" + key + "`, got `" + (value.IsScalar() ? value.Scalar() : "?") + "`");
   }
 }
 
@@ -113,8 +115,9 @@ RunSummary ReadRunSummary(const std::filesystem::path& file) {
   s.scenario = As<std::string>(file, root, "scenario", "the scenario's name");
   const YAML::Node runs = Member(file, root, "runs", "the runs");
   if (!runs.IsSequence() || runs.size() != 1) {
-    Fail(file, runs, "expected the summary of one run, got " +
-                         (runs.IsSequence() ? std::to_string(runs.size()) + " runs (a sweep)" : std::string("no list")));
+    Fail(file, runs,
+         "expected the summary of one run, got " +
+             (runs.IsSequence() ? std::to_string(runs.size()) + " runs (a sweep)" : std::string("no list")));
   }
   const YAML::Node run = runs[0];
   s.outcome = As<std::string>(file, run, "outcome", "an outcome");
@@ -129,7 +132,8 @@ RunSummary ReadRunSummary(const std::filesystem::path& file) {
     s.metrics.emplace_back(name, NumberOrNull(file, m.second, name));
   }
   const YAML::Node expectations = Member(file, run, "expectations", "the expectation results");
-  if (!expectations.IsSequence()) Fail(file, expectations, "expected a list of expectation results, got something else");
+  if (!expectations.IsSequence())
+    Fail(file, expectations, "expected a list of expectation results, got something else");
   for (const auto& e : expectations) {
     SummaryExpectation x;
     x.name = As<std::string>(file, e, "name", "text");

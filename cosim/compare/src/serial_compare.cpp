@@ -36,7 +36,8 @@ ComparedQuantity CompareSerialLogs(const std::vector<SerialLogLine>& a, const st
     }
   }
   if (!first_text && a.size() != b.size()) first_text = common;
-  q.numbers = {{"lines_a", double(a.size())}, {"lines_b", double(b.size())},
+  q.numbers = {{"lines_a", double(a.size())},
+               {"lines_b", double(b.size())},
                {"first_differing_line", first_text ? std::optional(double(*first_text + 1)) : std::nullopt},
                {"first_retimed_line", first_timing ? std::optional(double(*first_timing + 1)) : std::nullopt}};
   q.differs = first_text || first_timing;
@@ -51,8 +52,8 @@ ComparedQuantity CompareSerialLogs(const std::vector<SerialLogLine>& a, const st
     if (!q.checked) q.summary += " (not checked: serial: ignore)";
   } else if (first_timing) {
     const std::size_t i = *first_timing;
-    q.summary = "same " + std::to_string(a.size()) + " lines; line " + std::to_string(i + 1) +
-                " at another cycle: A " + Describe(a, i) + ", B " + Describe(b, i);
+    q.summary = "same " + std::to_string(a.size()) + " lines; line " + std::to_string(i + 1) + " at another cycle: A " +
+                Describe(a, i) + ", B " + Describe(b, i);
   } else {
     q.summary = "identical (" + std::to_string(a.size()) + " lines)";
   }

@@ -45,20 +45,18 @@ ComparedQuantity MetricChange(const std::string& name, std::optional<double> a, 
   return q;
 }
 
-}  // namespace
+ComparedQuantity OutcomeChange(const RunSummary& a, const RunSummary& b) {
+  ComparedQuantity q{"outcome", "outcome"};
+  q.numbers = {{"exit_code_a", double(a.exit_code)}, {"exit_code_b", double(b.exit_code)}};
+  q.differs = q.exceeded = a.outcome != b.outcome || a.exit_code != b.exit_code;
+  q.summary = q.differs ? a.outcome + " (exit " + std::to_string(a.exit_code) + ") -> " + b.outcome + " (exit " +
+                              std::to_string(b.exit_code) + "): " + b.outcome_detail
+                        : "identical (" + a.outcome + ", exit " + std::to_string(a.exit_code) + ")";
+  return q;
+}
 
-std::vector<ComparedQuantity> CompareSummaries(const RunSummary& a, const RunSummary& b, const CompareConfig& config) {
-  std::vector<ComparedQuantity> out;
-  {
-    ComparedQuantity q{"outcome", "outcome"};
-    q.numbers = {{"exit_code_a", double(a.exit_code)}, {"exit_code_b", double(b.exit_code)}};
-    q.differs = q.exceeded = a.outcome != b.outcome || a.exit_code != b.exit_code;
-    q.summary = q.differs ? a.outcome + " (exit " + std::to_string(a.exit_code) + ") -> " + b.outcome + " (exit " +
-                                std::to_string(b.exit_code) + "): " + b.outcome_detail
-                          : "identical (" + a.outcome + ", exit " + std::to_string(a.exit_code) + ")";
-    out.push_back(std::move(q));
-  }
-  const double relative = config.metric_relative.value_or(kDefaultMetricRelative);
+// Metrics by name, each within `relative` of A's value.
+void AddMetricChanges(const RunSummary& a, const RunSummary& b, double relative, std::vector<ComparedQuantity>& out) {
   std::map<std::string, std::optional<double>> b_metrics(b.metrics.begin(), b.metrics.end());
   for (const auto& [name, value] : a.metrics) {
     const auto it = b_metrics.find(name);
@@ -79,6 +77,9 @@ std::vector<ComparedQuantity> CompareSummaries(const RunSummary& a, const RunSum
     q.summary = "only in B (" + Value(value) + ")";
     out.push_back(std::move(q));
   }
+}
+
+void AddExpectationChanges(const RunSummary& a, const RunSummary& b, std::vector<ComparedQuantity>& out) {
   // Expectations by name: a verdict that turns is a change the baseline did not have.
   std::map<std::string, const SummaryExpectation*> b_expectations;
   for (const auto& e : b.expectations) b_expectations.emplace(e.name, &e);
@@ -109,6 +110,9 @@ std::vector<ComparedQuantity> CompareSummaries(const RunSummary& a, const RunSum
     q.summary = std::string("only in B (") + (e->passed ? "passed" : "failed") + ")";
     out.push_back(std::move(q));
   }
+}
+
+void AddSizeChanges(const RunSummary& a, const RunSummary& b, std::vector<ComparedQuantity>& out) {
   // Flash and RAM of the two builds: reported, never a failure (a size is no behaviour).
   if (a.firmware_size && b.firmware_size) {
     const auto bytes = [](const std::optional<std::uint64_t>& v) {
@@ -119,7 +123,8 @@ std::vector<ComparedQuantity> CompareSummaries(const RunSummary& a, const RunSum
           std::tuple{"ram", a.firmware_size->ram_bytes, b.firmware_size->ram_bytes}}) {
       ComparedQuantity q{"size", name};
       q.checked = false;
-      q.numbers = {{"a", av ? std::optional(double(*av)) : std::nullopt}, {"b", bv ? std::optional(double(*bv)) : std::nullopt}};
+      q.numbers = {{"a", av ? std::optional(double(*av)) : std::nullopt},
+                   {"b", bv ? std::optional(double(*bv)) : std::nullopt}};
       q.differs = av != bv;
       q.summary = q.differs ? bytes(av) + " -> " + bytes(bv) +
                                   (av && bv ? " (" + std::string(*bv >= *av ? "+" : "-") +
@@ -129,6 +134,16 @@ std::vector<ComparedQuantity> CompareSummaries(const RunSummary& a, const RunSum
       out.push_back(std::move(q));
     }
   }
+}
+
+}  // namespace
+
+std::vector<ComparedQuantity> CompareSummaries(const RunSummary& a, const RunSummary& b, const CompareConfig& config) {
+  std::vector<ComparedQuantity> out;
+  out.push_back(OutcomeChange(a, b));
+  AddMetricChanges(a, b, config.metric_relative.value_or(kDefaultMetricRelative), out);
+  AddExpectationChanges(a, b, out);
+  AddSizeChanges(a, b, out);
   return out;
 }
 

@@ -37,8 +37,8 @@ namespace cosim {
 
 // Outermost calls only: a recursive call is inside its outermost call's time.
 struct ExecutionTiming {
-  CycleStats with_isrs;     // first instruction -> end of its RET, ISRs inside it included
-  CycleStats without_isrs;  // the same less the ISRs that ran inside it
+  CycleStats with_isrs;                 // first instruction -> end of its RET, ISRs inside it included
+  CycleStats without_isrs;              // the same less the ISRs that ran inside it
   std::uint64_t interrupted_calls = 0;  // calls an ISR ran inside
   std::uint64_t recursive_entries = 0;  // entries while a call of it was open (timed too)
   std::uint64_t unfinished = 0;         // calls whose frame was unwound without a return, or still open
@@ -47,11 +47,11 @@ struct ExecutionTiming {
 // One function as entered from one call site outside ISRs, or one ISR
 // handler (__vector_N) wherever it interrupted.
 struct FunctionCalls {
-  std::string function;   // demangled, without the parameter list
-  std::string called_from;  // "main+0x1a4" (the call instruction)
-  bool main_line = true;  // false: an ISR handler
-  int depth = 0;          // open calls below it at entry (1: called by main)
-  std::uint64_t entries = 0;    // outermost entries (not recursive)
+  std::string function;            // demangled, without the parameter list
+  std::string called_from;         // "main+0x1a4" (the call instruction)
+  bool main_line = true;           // false: an ISR handler
+  int depth = 0;                   // open calls below it at entry (1: called by main)
+  std::uint64_t entries = 0;       // outermost entries (not recursive)
   CycleHistogram periods{4096};    // between outermost entries
   CycleHistogram execution{4096};  // with ISRs
   CycleHistogram execution_without_isrs{4096};
@@ -89,8 +89,8 @@ class CallTracker {
     Cycles entered;           // its first instruction began
     Cycles isr_span_start;    // an ISR: where its response began
     std::uint64_t isr_cycles_at_entry;
-    int isr_depth;            // ISR frames open below it
-    FunctionCalls* calls;     // main-line statistics (null: not kept)
+    int isr_depth;         // ISR frames open below it
+    FunctionCalls* calls;  // main-line statistics (null: not kept)
     bool timed;
     bool recursive;
   };
@@ -127,13 +127,13 @@ class CallTracker {
   int timed_function_ = -1;
   TimedStats timed_;
   std::map<std::pair<int, std::uint32_t>, FunctionCalls> main_line_;  // by (function, call site)
-  std::vector<Frame> frames_;  // innermost last
+  std::vector<Frame> frames_;                                         // innermost last
   int open_isr_frames_ = 0;
   // Cycles of ISRs (response to end of RETI) that have returned, by their
   // nesting depth (1: interrupted main-line code).
   std::vector<std::uint64_t> isr_cycles_by_depth_;
-  Cycles boundary_;        // where the instruction just executed began
-  Cycles previous_start_;  // where the one before it began
+  Cycles boundary_;              // where the instruction just executed began
+  Cycles previous_start_;        // where the one before it began
   std::uint16_t sp_before_ = 0;  // SP before the instruction just executed
   bool was_sleeping_ = false;
 };

@@ -73,7 +73,7 @@ class CounterCheck {
     bool alive = true;
     std::int64_t decoded = 0;  // what it has counted since power-on
     bool have_offset = false;
-    std::int64_t offset = 0;   // counter - sign * decoded
+    std::int64_t offset = 0;  // counter - sign * decoded
   };
   std::int64_t Unwrap(std::int64_t raw) noexcept;
   bool SameConvention() const noexcept;  // the survivors share scale and sign

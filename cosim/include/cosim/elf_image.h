@@ -14,13 +14,13 @@
 namespace cosim {
 
 struct ElfImage {
-  std::uint32_t flash_base = 0;           // byte address of .text
-  std::vector<std::uint8_t> flash;        // .text, then .data's initial values
-  std::uint32_t code_end_byte = 0;        // first byte past .text
-  std::vector<std::uint8_t> eeprom;       // .eeprom (empty: none)
-  std::vector<std::uint8_t> fuses;        // .fuse (empty: none)
-  std::optional<std::uint8_t> lockbits;   // .lock
-  std::string mmcu;                       // the .mmcu section's MCU name ("" without one)
+  std::uint32_t flash_base = 0;          // byte address of .text
+  std::vector<std::uint8_t> flash;       // .text, then .data's initial values
+  std::uint32_t code_end_byte = 0;       // first byte past .text
+  std::vector<std::uint8_t> eeprom;      // .eeprom (empty: none)
+  std::vector<std::uint8_t> fuses;       // .fuse (empty: none)
+  std::optional<std::uint8_t> lockbits;  // .lock
+  std::string mmcu;                      // the .mmcu section's MCU name ("" without one)
   // .data + .bss + .noinit: the SRAM the program takes before its stack and
   // heap (what avr-size and the Arduino IDE count as RAM).
   std::uint32_t ram_bytes = 0;

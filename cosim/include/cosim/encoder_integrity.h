@@ -24,10 +24,10 @@ struct EncoderIntegrityReport {
   bool counter_written = false;         // the firmware has written its counter (checks start then)
   bool convention_mismatch = false;     // no x1/x2/x4 +/- convention fits: not lost edges
   std::string convention;               // "x4, sign +1, zero -1200 (fitted)"
-  std::int64_t firmware_count = 0;   // its counter at the last check
-  bool last_check_settled = true;    // false: read while a counting ISR was pending or running
-  std::int64_t count_error = 0;      // firmware - expected at the last settled check
-  std::uint64_t settled_checks = 0;  // checks made with the counting ISRs idle
+  std::int64_t firmware_count = 0;      // its counter at the last check
+  bool last_check_settled = true;       // false: read while a counting ISR was pending or running
+  std::int64_t count_error = 0;         // firmware - expected at the last settled check
+  std::uint64_t settled_checks = 0;     // checks made with the counting ISRs idle
   bool miscounted = false;
   // The earliest edge that can be the first one lost: the first sent after
   // the last check at which the counts agreed.
@@ -45,14 +45,14 @@ class EncoderIntegrity {
   // e.g. {5, 6} for INT4/INT5). initial_expected_count: what the counter
   // should hold before the first edge; BeforeEdge is then given counts in
   // the firmware's own frame, one per edge (x4, its sign and zero).
-  EncoderIntegrity(const Avr& avr, SramVariable counter, const IsrProfiler& profiler,
-                   std::vector<int> counting_vectors, std::int64_t initial_expected_count = 0);
+  EncoderIntegrity(const Avr& avr, SramVariable counter, const IsrProfiler& profiler, std::vector<int> counting_vectors,
+                   std::int64_t initial_expected_count = 0);
   // In the firmware's convention: BeforeEdge is given the plant's x4 count
   // (power_on_count_x4 before the first edge). value_at_reset: the counter
   // before the firmware ran; wrap_bits as for CounterCheck.
-  EncoderIntegrity(const Avr& avr, SramVariable counter, const IsrProfiler& profiler,
-                   std::vector<int> counting_vectors, const EncoderCounterConvention& declared,
-                   std::int64_t power_on_count_x4, std::int64_t value_at_reset, int wrap_bits);
+  EncoderIntegrity(const Avr& avr, SramVariable counter, const IsrProfiler& profiler, std::vector<int> counting_vectors,
+                   const EncoderCounterConvention& declared, std::int64_t power_on_count_x4,
+                   std::int64_t value_at_reset, int wrap_bits);
   EncoderIntegrity(const EncoderIntegrity&) = delete;
   EncoderIntegrity& operator=(const EncoderIntegrity&) = delete;
 
@@ -74,8 +74,8 @@ class EncoderIntegrity {
   std::vector<int> vectors_;
   EncoderIntegrityReport report_;
   EncoderCheck check_state_;
-  CounterCheck check_;  // writes check_state_
-  std::int64_t count_ = 0;  // the count sent with the last edge
+  CounterCheck check_;       // writes check_state_
+  std::int64_t count_ = 0;   // the count sent with the last edge
   bool unverified_ = false;  // edges sent since the last agreeing check
   Cycles first_unverified_;
   std::uint64_t first_unverified_index_ = 0;

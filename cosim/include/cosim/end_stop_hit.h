@@ -9,8 +9,8 @@
 namespace cosim {
 
 struct EndStopHit {
-  double t_s = 0.0;                    // since the run's start
-  bool far_stop = false;               // the stop at track_max (false: track_min, the sonar's end)
+  double t_s = 0.0;                   // since the run's start
+  bool far_stop = false;              // the stop at track_max (false: track_min, the sonar's end)
   double impact_speed_m_per_s = 0.0;  // >= 0
 };
 

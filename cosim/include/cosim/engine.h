@@ -34,6 +34,7 @@
 // to check the wall clock, pace to real time (--realtime only), report
 // progress and let hooks run. No threads, no sleeping unless pacing.
 #include <algorithm>
+#include <chrono>
 #include <cstdint>
 #include <exception>
 #include <filesystem>
@@ -51,8 +52,8 @@
 #include "cosim/elf_symbols.h"
 #include "cosim/fall_watch.h"
 #include "cosim/fault_monitor.h"
-#include "cosim/hand.h"
 #include "cosim/firmware_variables.h"
+#include "cosim/hand.h"
 #include "cosim/hcsr04.h"
 #include "cosim/input_pins.h"
 #include "cosim/input_switch.h"
@@ -224,6 +225,18 @@ class Engine final : private StepTarget, private SonarEchoSource {
   void Pace(Cycles now, double wall_s);
   void ForwardSerial();
   bool HaltedByHook();
+  // The constructor's parts.
+  std::int64_t PowerOnCount() const;
+  void MakePlant();
+  void MakeParts();
+  void ResolveFirmwareVariables();
+  // Engine::Run's parts, in the order it calls them.
+  void AttachParts();
+  void StartTimers();
+  void RunToYield(avr_cycle_count_t batch_cycles);
+  void StopOnCpuState(int state);
+  bool BetweenSlices(std::chrono::steady_clock::time_point wall_start, double& last_progress_s);
+  void FillPartResults();
 
   Scenario scenario_;
   EngineOptions options_;
@@ -258,7 +271,7 @@ class Engine final : private StepTarget, private SonarEchoSource {
   Cycles farthest_plan_end_{0};
 
   std::vector<FirmwareVariable> firmware_vars_;
-  int encoder_counter_index_ = -1;  // in firmware_vars_
+  int encoder_counter_index_ = -1;               // in firmware_vars_
   std::unique_ptr<CounterCheck> counter_check_;  // writes result_.encoder_check
 
   std::unique_ptr<CsvRecorder> csv_;

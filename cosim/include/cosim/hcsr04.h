@@ -47,8 +47,8 @@ struct Hcsr04Config {
   PinRef trig;
   PinRef echo;
   double min_trigger_s = 10e-6;  // datasheet: 10 us TTL pulse
-  double min_cycle_s = 0.0;  // trigger to trigger, for the count of early pings; 0: none counted
-  double lockout_s = 0.0;    // trigger to trigger, else no answer; 0: none
+  double min_cycle_s = 0.0;      // trigger to trigger, for the count of early pings; 0: none counted
+  double lockout_s = 0.0;        // trigger to trigger, else no answer; 0: none
 };
 
 class Hcsr04 {

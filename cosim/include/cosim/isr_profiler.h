@@ -59,14 +59,14 @@ class IsrObserver {
 
 struct VectorTiming {
   int vector = 0;
-  std::string name;              // "INT4"
-  std::string handler;           // "__vector_5"; "" when the ELF has no such symbol
+  std::string name;     // "INT4"
+  std::string handler;  // "__vector_5"; "" when the ELF has no such symbol
   std::uint64_t raised_count = 0;
-  CycleStats latency;            // raised -> handler_start
-  CycleStats duration;           // handler_start -> reti_end, nested ISRs included
-  std::uint64_t self_cycles = 0; // accepted -> reti_end summed, nested ISRs excluded
-  std::uint64_t nested_count = 0;     // times it ran inside another ISR
-  std::uint64_t preempting_count = 0; // times another ISR ran inside it
+  CycleStats latency;                  // raised -> handler_start
+  CycleStats duration;                 // handler_start -> reti_end, nested ISRs included
+  std::uint64_t self_cycles = 0;       // accepted -> reti_end summed, nested ISRs excluded
+  std::uint64_t nested_count = 0;      // times it ran inside another ISR
+  std::uint64_t preempting_count = 0;  // times another ISR ran inside it
 };
 
 // A stretch of time with SREG's I bit clear.
@@ -75,19 +75,19 @@ struct IrqOffStretch {
   Cause cause = Cause::kNone;
   Cycles start;
   std::uint64_t length_cycles = 0;
-  int vector = -1;        // kIsrEntry: the ISR whose entry cleared I
-  std::uint32_t pc = 0;   // kInstruction: flash byte address of the instruction
+  int vector = -1;       // kIsrEntry: the ISR whose entry cleared I
+  std::uint32_t pc = 0;  // kInstruction: flash byte address of the instruction
 };
 
 struct IsrProfile {
   std::uint32_t f_cpu_hz = 16'000'000;
   Cycles window_start;
   Cycles window_end;
-  std::vector<VectorTiming> vectors;  // every vector raised or run in the window, by number
-  std::uint64_t isr_cycles = 0;       // cycles with at least one ISR active (accepted..reti_end)
-  int max_depth = 0;                  // deepest nesting seen (1: none)
-  std::uint64_t irq_off_cycles = 0;   // cycles with I clear, ISRs included, boot excluded
-  IrqOffStretch longest_irq_off;      // anywhere, ISRs included (boot excluded)
+  std::vector<VectorTiming> vectors;          // every vector raised or run in the window, by number
+  std::uint64_t isr_cycles = 0;               // cycles with at least one ISR active (accepted..reti_end)
+  int max_depth = 0;                          // deepest nesting seen (1: none)
+  std::uint64_t irq_off_cycles = 0;           // cycles with I clear, ISRs included, boot excluded
+  IrqOffStretch longest_irq_off;              // anywhere, ISRs included (boot excluded)
   IrqOffStretch longest_irq_off_outside_isr;  // begun by an instruction (CLI, OUT SREG)
   std::uint64_t boot_irq_off_cycles = 0;      // reset -> first SEI
 

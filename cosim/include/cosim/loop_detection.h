@@ -30,9 +30,9 @@ namespace cosim {
 struct LoopCandidate {
   enum class Kind { kTimerIsr, kFunction, kPin };
   Kind kind = Kind::kFunction;
-  std::string name;          // "TIMER3_COMPA (__vector_32)", "ControlStep", "PA2"
-  std::string detail;        // "called from main+0x1a4"
-  std::string excluded;      // why it cannot be the loop; empty: it can
+  std::string name;      // "TIMER3_COMPA (__vector_32)", "ControlStep", "PA2"
+  std::string detail;    // "called from main+0x1a4"
+  std::string excluded;  // why it cannot be the loop; empty: it can
   std::uint64_t entries = 0;
   CycleStats period;
   std::uint64_t median_period_cycles = 0;

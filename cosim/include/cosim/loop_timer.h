@@ -21,12 +21,12 @@ struct LoopTiming {
   std::string source;
   char port = 'A';
   int bit = 0;
-  bool found = true;                // false: no loop; how_found says why
-  std::string how_found;            // why this source was taken as the loop (empty: not told)
+  bool found = true;                    // false: no loop; how_found says why
+  std::string how_found;                // why this source was taken as the loop (empty: not told)
   std::vector<std::string> considered;  // the other periodic candidates, one line each
   std::uint64_t edges = 0;
-  CycleStats period;                // between successive rising edges
-  std::uint64_t jitter_cycles = 0;  // max - min period
+  CycleStats period;                         // between successive rising edges
+  std::uint64_t jitter_cycles = 0;           // max - min period
   std::optional<ExecutionTiming> execution;  // a function or ISR: entry -> return
 };
 

@@ -39,8 +39,8 @@ struct MonteCarloParameter {
 // with that outcome is at least `rate`.
 struct MonteCarloRate {
   std::string name;
-  std::string outcome;  // OutcomeName's text
-  double rate = 0.0;        // fraction, 0..1
+  std::string outcome;       // OutcomeName's text
+  double rate = 0.0;         // fraction, 0..1
   double confidence = 0.95;  // fraction, in (0, 1)
   int source_line = 0;
 };
@@ -50,10 +50,10 @@ struct MonteCarloRate {
 // metric over the runs compared with a bound.
 struct MonteCarloQuantile {
   std::string name;
-  std::string metric;   // as expectations name it: "peak_angle"
+  std::string metric;     // as expectations name it: "peak_angle"
   double quantile = 0.5;  // in [0, 1]
-  std::string op;       // "<", "<=", ">", ">="
-  double bound = 0.0;   // in the summary metric's unit (peak_angle_deg: deg)
+  std::string op;         // "<", "<=", ">", ">="
+  double bound = 0.0;     // in the summary metric's unit (peak_angle_deg: deg)
   int source_line = 0;
 };
 

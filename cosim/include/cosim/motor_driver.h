@@ -107,7 +107,7 @@ class MotorDriver {
   std::uint64_t accounted_ = 0;
   bool accounted_changed_ = false;
   plant::BridgeMode start_mode_ = plant::BridgeMode::kCoast;  // at its start
-  ModeCycles booked_{};  // its time up to mode_since_
+  ModeCycles booked_{};                                       // its time up to mode_since_
   Cycles mode_since_{0};
   // The changed quantum before it.
   bool have_closed_ = false;

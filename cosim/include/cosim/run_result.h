@@ -44,8 +44,8 @@ struct FirmwareSite {
 // The firmware's encoder counter against the count the encoder part sent,
 // in the firmware's convention (counter_check.h fills it in).
 struct EncoderCheck {
-  bool available = false;          // the firmware has a usable counter symbol
-  std::string unavailable_reason;  // set when it has one that cannot be used (e.g. 2 bytes, undeclared)
+  bool available = false;             // the firmware has a usable counter symbol
+  std::string unavailable_reason;     // set when it has one that cannot be used (e.g. 2 bytes, undeclared)
   std::uint64_t samples_checked = 0;  // settled samples (no edge in flight) since the check started
   std::uint64_t mismatches = 0;       // ... at which the counter left the decoder's tolerance: lost edges
   std::optional<Cycles> first_mismatch;
@@ -66,8 +66,8 @@ struct EncoderCheck {
   std::optional<Cycles> synchronised;
   std::uint64_t samples_before_sync = 0;  // settled samples before that
   // The convention: declared, or fitted (scale 0: not determined yet).
-  int scale = 0;  // 1, 2, 4
-  int sign = 0;   // +1, -1
+  int scale = 0;                                // 1, 2, 4
+  int sign = 0;                                 // +1, -1
   std::int64_t offset_min = 0, offset_max = 0;  // the counter's value at power-on (a range for x1/x2)
   bool scale_declared = false, sign_declared = false, offset_declared = false;
   int candidates_left = 0;  // conventions still consistent when not determined
@@ -118,10 +118,10 @@ struct RunResult {
   std::uint64_t encoder_changes_dropped = 0;
   EncoderCheck encoder_check;
   std::uint64_t sonar_measurements = 0;
-  std::uint64_t sonar_ignored_triggers = 0;         // while the module was busy (ECHO high)
-  std::uint64_t sonar_early_triggers = 0;           // sooner than its echo cycle after an answered one (hcsr04.h)
+  std::uint64_t sonar_ignored_triggers = 0;          // while the module was busy (ECHO high)
+  std::uint64_t sonar_early_triggers = 0;            // sooner than its echo cycle after an answered one (hcsr04.h)
   std::uint64_t sonar_lockout_ignored_triggers = 0;  // idle, but inside its lockout: not answered
-  double sonar_min_cycle_s = 0.0;                   // that cycle
+  double sonar_min_cycle_s = 0.0;                    // that cycle
   std::optional<double> sonar_shortest_trigger_interval_s;  // from an answered trigger to the next one
   std::uint64_t watchdog_resets = 0;
   std::vector<FirmwareSite> watchdog_reset_sites;

@@ -122,8 +122,8 @@ struct PinStep {
   double bounce_s = 0.0;    // contact bounce after each change (0: a clean edge)
 };
 
-using StepAction = std::variant<HoldStep, ReleaseStep, DisturbStep, SerialWriteStep, WaitSerialStep,
-                                WaitUntilStep, SetStep, FaultStep, PinStep>;
+using StepAction = std::variant<HoldStep, ReleaseStep, DisturbStep, SerialWriteStep, WaitSerialStep, WaitUntilStep,
+                                SetStep, FaultStep, PinStep>;
 
 // `at` is absolute; `after` is relative to the end of the previous step
 // (wait_* steps end when their condition holds).
@@ -137,14 +137,14 @@ struct TimedStep {
 // --- expectations -------------------------------------------------------
 struct Expectation {
   enum class Kind {
-    kBound,           // condition holds over [from_s, to_s]
-    kMetric,          // a metric (metrics.h) compared with a threshold
-    kSerialSeen,      // a line matching pattern appeared
+    kBound,       // condition holds over [from_s, to_s]
+    kMetric,      // a metric (metrics.h) compared with a threshold
+    kSerialSeen,  // a line matching pattern appeared
     kSerialNotSeen,
-    kNoEncoderLoss,   // firmware's counter == edges sent at every sample
+    kNoEncoderLoss,  // firmware's counter == edges sent at every sample
     kNoWatchdogReset,
-    kOutcome,         // the run's outcome name equals `outcome`
-    kEndStopHits,     // the cart hit the end stops at most max_end_stop_hits times in the window
+    kOutcome,      // the run's outcome name equals `outcome`
+    kEndStopHits,  // the cart hit the end stops at most max_end_stop_hits times in the window
   } kind = Kind::kOutcome;
   std::string name;  // shown in JUnit
   Condition condition;
@@ -175,7 +175,7 @@ struct RecordingOptions {
   bool csv = true;
   bool vcd = false;
   bool serial_log = true;
-  bool plot = false;  // also draw <out>/<stem>.png, as `cosim run --plot` does
+  bool plot = false;       // also draw <out>/<stem>.png, as `cosim run --plot` does
   bool animation = false;  // also draw <out>/<stem>.mp4, as `cosim run --animate` does
   // SRAM variables of the firmware recorded as columns (read by ELF symbol).
   std::vector<std::string> firmware_symbols;
@@ -244,10 +244,10 @@ struct SweepTrend {
 // before the first other outcome lies in [a, b] (the values increasing): "the
 // largest push it recovers from is between a and b".
 struct SweepLimit {
-  std::string name;     // shown in JUnit
-  std::string outcome;  // OutcomeName's text
+  std::string name;              // shown in JUnit
+  std::string outcome;           // OutcomeName's text
   double low = 0.0, high = 0.0;  // in the unit the swept parameter's stored name ends with
-  std::string unit;     // SI, for messages
+  std::string unit;              // SI, for messages
   int source_line = 0;
 };
 

@@ -1,14 +1,15 @@
 #include "cosim/live/live_server.h"
 
-#include <algorithm>
-#include <deque>
-#include <stdexcept>
 // Boost 1.74's asio/awaitable.hpp uses std::exchange without <utility>.
 #include <utility>
+
+#include <algorithm>
 #include <boost/asio.hpp>
 #include <boost/beast/core.hpp>
 #include <boost/beast/http.hpp>
 #include <boost/beast/websocket.hpp>
+#include <deque>
+#include <stdexcept>
 
 namespace cosim::live {
 
@@ -26,11 +27,21 @@ std::string JsonString(std::string_view s) {
   for (const char ch : s) {
     const auto c = static_cast<unsigned char>(ch);
     switch (c) {
-      case '"': out += "\\\""; break;
-      case '\\': out += "\\\\"; break;
-      case '\n': out += "\\n"; break;
-      case '\r': out += "\\r"; break;
-      case '\t': out += "\\t"; break;
+      case '"':
+        out += "\\\"";
+        break;
+      case '\\':
+        out += "\\\\";
+        break;
+      case '\n':
+        out += "\\n";
+        break;
+      case '\r':
+        out += "\\r";
+        break;
+      case '\t':
+        out += "\\t";
+        break;
       default:
         if (c < 0x20 || c >= 0x7f) {
           static const char* hex = "0123456789abcdef";
@@ -62,11 +73,11 @@ struct LiveServer::Impl {
     std::string write_buffer;  // the message in flight
     std::deque<std::string> events;
     std::size_t event_bytes = 0;
-    std::string console;       // not yet sent
-    std::string frame;         // the newest frame not yet sent
+    std::string console;  // not yet sent
+    std::string frame;    // the newest frame not yet sent
     Clock::time_point last_frame{};
     Clock::time_point last_console{};
-    bool open = false;         // handshake done
+    bool open = false;  // handshake done
     bool writing = false;
     bool closed = false;
   };
@@ -83,8 +94,7 @@ struct LiveServer::Impl {
   };
   using RequestPtr = std::shared_ptr<Request>;
 
-  Impl(const LiveServerOptions& options_, std::string page_)
-      : options(options_), page(std::move(page_)), acceptor(io) {
+  Impl(const LiveServerOptions& options_, std::string page_) : options(options_), page(std::move(page_)), acceptor(io) {
     const std::string name = options.option_name + " " + options.endpoint.ToString();
     boost::system::error_code ec;
     tcp::endpoint endpoint;
@@ -158,7 +168,8 @@ struct LiveServer::Impl {
       auto session = std::make_shared<Session>(std::move(r->stream));
       sessions.push_back(session);
       ++stats.clients_accepted;
-      session->ws.set_option(websocket::stream_base::timeout{std::chrono::seconds(30), websocket::stream_base::none(), false});
+      session->ws.set_option(
+          websocket::stream_base::timeout{std::chrono::seconds(30), websocket::stream_base::none(), false});
       session->ws.read_message_max(options.max_message_bytes);
       session->ws.async_accept(r->request, [this, session](const boost::system::error_code& e) {
         if (e) {
@@ -204,7 +215,7 @@ struct LiveServer::Impl {
     if (s->closed) return;
     s->ws.async_read(s->read_buffer, [this, s](const boost::system::error_code& ec, std::size_t) {
       if (ec) {
-                Drop(s);
+        Drop(s);
         return;
       }
       ++stats.messages_received;

@@ -12,9 +12,12 @@ namespace cosim::live {
 
 std::string_view ForcePointName(ForcePoint point) noexcept {
   switch (point) {
-    case ForcePoint::kCart: return "cart";
-    case ForcePoint::kPendulumTip: return "tip";
-    case ForcePoint::kPendulumCom: return "com";
+    case ForcePoint::kCart:
+      return "cart";
+    case ForcePoint::kPendulumTip:
+      return "tip";
+    case ForcePoint::kPendulumCom:
+      return "com";
   }
   return "cart";
 }

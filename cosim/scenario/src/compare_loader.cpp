@@ -94,8 +94,8 @@ void ReadCompare(const YamlContext& ctx, const YAML::Node& node, const Scenario&
       compare.profile_relative = ReadFraction(ctx, profile.Get("relative"), "compare.profile.relative");
     }
     if (profile.Has("absolute")) {
-      compare.profile_absolute_s = ReadQuantity(ctx, profile.Get("absolute"), "compare.profile.absolute",
-                                                Dimension::kTime, 0.0, kInf, false);
+      compare.profile_absolute_s =
+          ReadQuantity(ctx, profile.Get("absolute"), "compare.profile.absolute", Dimension::kTime, 0.0, kInf, false);
     }
   }
 }

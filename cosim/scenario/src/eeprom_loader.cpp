@@ -8,7 +8,6 @@
 namespace cosim::detail {
 namespace {
 
-
 std::filesystem::path Resolve(const std::string& written, const std::filesystem::path& source_file) {
   std::filesystem::path path = written;
   if (path.is_relative()) path = source_file.parent_path() / path;
@@ -27,8 +26,9 @@ void ReadEeprom(const YamlContext& ctx, const YAML::Node& node, const std::files
       eeprom.initial = EepromConfig::Initial::kErased;
     } else if (written == "firmware" || written == "elf") {
       if (written == "elf" && firmware.extension() != ".elf") {
-        ctx.Fail(value, "expected `firmware` for `eeprom.initial` with a HEX firmware (its records at 0x810000), got "
-                        "`elf`");
+        ctx.Fail(value,
+                 "expected `firmware` for `eeprom.initial` with a HEX firmware (its records at 0x810000), got "
+                 "`elf`");
       }
       eeprom.initial = EepromConfig::Initial::kFirmware;
     } else {
@@ -38,9 +38,10 @@ void ReadEeprom(const YamlContext& ctx, const YAML::Node& node, const std::files
         try {
           ReadEepromFile(eeprom.initial_file, 4096, "atmega2560");
         } catch (const std::exception& e) {
-          ctx.Fail(value, "expected `erased`, `firmware` or an EEPROM file (raw 4096 bytes, or *.hex/*.eep) "
-                          "relative to the scenario for `eeprom.initial`, got " +
-                              Backticked(written) + " (" + e.what() + ")");
+          ctx.Fail(value,
+                   "expected `erased`, `firmware` or an EEPROM file (raw 4096 bytes, or *.hex/*.eep) "
+                   "relative to the scenario for `eeprom.initial`, got " +
+                       Backticked(written) + " (" + e.what() + ")");
         }
       }
     }

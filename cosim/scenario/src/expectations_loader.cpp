@@ -8,10 +8,9 @@
 namespace cosim::detail {
 namespace {
 
-
-const std::vector<std::string_view> kKinds = {
-    "signal", "metric", "serial_seen", "serial_not_seen", "no_encoder_loss", "no_watchdog_reset", "outcome",
-    "max_end_stop_hits"};
+const std::vector<std::string_view> kKinds = {"signal",          "metric",           "serial_seen",
+                                              "serial_not_seen", "no_encoder_loss",  "no_watchdog_reset",
+                                              "outcome",         "max_end_stop_hits"};
 const std::vector<std::string_view>& kOutcomes = OutcomeNames();
 
 }  // namespace
@@ -96,8 +95,10 @@ void ReadExpectations(const YamlContext& ctx, const YAML::Node& node, const Load
       kind = k;
     }
     if (kind.empty()) {
-      ctx.Fail(node[i], "expected one of signal, metric, serial_seen, serial_not_seen, no_encoder_loss, "
-                        "no_watchdog_reset, outcome, max_end_stop_hits in " + map.Where() + ", got none");
+      ctx.Fail(node[i],
+               "expected one of signal, metric, serial_seen, serial_not_seen, no_encoder_loss, "
+               "no_watchdog_reset, outcome, max_end_stop_hits in " +
+                   map.Where() + ", got none");
     }
     const bool takes_comparison = kind == "signal" || kind == "metric";
     if (!takes_comparison) {
@@ -107,11 +108,11 @@ void ReadExpectations(const YamlContext& ctx, const YAML::Node& node, const Load
     if (map.Has("reference") && kind != "metric") {
       ctx.Fail(map.KeyMark("reference"), "expected `reference` only with a `metric`, got it with `" + kind + "`");
     }
-    const bool firmware_only = kind == "serial_seen" || kind == "serial_not_seen" || kind == "no_encoder_loss" ||
-                               kind == "no_watchdog_reset";
+    const bool firmware_only =
+        kind == "serial_seen" || kind == "serial_not_seen" || kind == "no_encoder_loss" || kind == "no_watchdog_reset";
     if (facts.model_controller && firmware_only) {
-      ctx.Fail(map.KeyMark(kind), "expected a check a model controller run can make, got `" + kind +
-                                      "` (it needs firmware)");
+      ctx.Fail(map.KeyMark(kind),
+               "expected a check a model controller run can make, got `" + kind + "` (it needs firmware)");
     }
     ReadWindow(map, facts, e);
 
@@ -174,8 +175,7 @@ void ReadExpectations(const YamlContext& ctx, const YAML::Node& node, const Load
     }
     if (!names.insert(e.name).second) {
       ctx.Fail(map.Has("name") ? map.Get("name") : node[i],
-               "expected a name no other expectation has (JUnit shows each once), got a second " +
-                   Backticked(e.name));
+               "expected a name no other expectation has (JUnit shows each once), got a second " + Backticked(e.name));
     }
     expectations.push_back(std::move(e));
   }

@@ -20,8 +20,7 @@ struct LoadFacts {
 // to the scenario; `check_files`: the initial file is read now.
 void ReadEeprom(const YamlContext& ctx, const YAML::Node& node, const std::filesystem::path& source_file,
                 const std::filesystem::path& firmware, bool check_files, EepromConfig& eeprom);
-void ReadSteps(const YamlContext& ctx, const YAML::Node& node, const LoadFacts& facts,
-               std::vector<TimedStep>& steps);
+void ReadSteps(const YamlContext& ctx, const YAML::Node& node, const LoadFacts& facts, std::vector<TimedStep>& steps);
 void ReadExpectations(const YamlContext& ctx, const YAML::Node& node, const LoadFacts& facts,
                       std::vector<Expectation>& expectations);
 // `compare:` (compare_config.h); after `recording:`, whose firmware symbols name columns.
@@ -30,7 +29,7 @@ void ReadCompare(const YamlContext& ctx, const YAML::Node& node, const Scenario&
 // The reader `map` must allow those keys.
 Condition ReadCondition(const MapReader& map);
 // The operator keys ReadCondition accepts.
-inline constexpr std::array<std::string_view, 6> kConditionKeys{"below",   "above",     "at_most",
+inline constexpr std::array<std::string_view, 6> kConditionKeys{"below",    "above",     "at_most",
                                                                 "at_least", "abs_below", "abs_above"};
 // The operator key present in `map` (exactly one, else an error); "" if none is
 // allowed to be absent and none is there.

@@ -144,7 +144,6 @@ void EffortMeter::Add(double t, double abs_force_mean_n) noexcept {
   last_t_ = t;
 }
 
-
 // The span forms.
 
 double OvershootPercent(std::span<const double> y, Step step) {
@@ -200,6 +199,5 @@ double ControlEffort_n_s(std::span<const double> t, std::span<const double> abs_
   for (std::size_t i = 0; i < abs_force_mean_n.size(); ++i) m.Add(t[i], abs_force_mean_n[i]);
   return m.value();
 }
-
 
 }  // namespace cosim::metrics

@@ -1,7 +1,7 @@
 #include "cosim/mil_runner.h"
 
-#include <chrono>
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <limits>
 #include <numbers>
@@ -52,8 +52,8 @@ class MilRun final : private StepTarget {
                          : 0;
     total_steps_ = std::uint64_t(std::llround(scenario.duration_s / h_s_));
     const InitialState& i = scenario.initial;
-    y_ << i.cart_position_m, i.cart_velocity_m_per_s, i.theta_rad, i.theta_rate_rad_per_s, 0.0, 0.0, 0.0, 0.0, 0.0,
-        0.0, 0.0;
+    y_ << i.cart_position_m, i.cart_velocity_m_per_s, i.theta_rad, i.theta_rate_rad_per_s, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
+        0.0;
   }
 
   RunResult Run() {

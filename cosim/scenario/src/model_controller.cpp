@@ -66,7 +66,8 @@ double ModelController::Force(const ControllerState& c, const MeasuredState& m, 
   double force = 0.0;
   if (lqr_) {
     const double theta_ref_rad = AngleReference(c, m, setpoint_m) / config_.angle_units_per_rad;
-    const Eigen::Vector4d error(m.x_m - setpoint_m, m.x_dot_m_per_s, m.theta_rad - theta_ref_rad, m.theta_dot_rad_per_s);
+    const Eigen::Vector4d error(m.x_m - setpoint_m, m.x_dot_m_per_s, m.theta_rad - theta_ref_rad,
+                                m.theta_dot_rad_per_s);
     force = config_.lqr_angle_only ? -(k_[2] * error[2] + k_[3] * error[3]) : -k_.dot(error);
   } else {
     force = angle_.Output(c.angle, AngleError(c, m, setpoint_m));
@@ -75,7 +76,8 @@ double ModelController::Force(const ControllerState& c, const MeasuredState& m, 
   return std::clamp(force, -config_.force_limit_n, config_.force_limit_n);
 }
 
-ControllerState ModelController::Derivatives(const ControllerState& c, const MeasuredState& m, double setpoint_m) const {
+ControllerState ModelController::Derivatives(const ControllerState& c, const MeasuredState& m,
+                                             double setpoint_m) const {
   return {angle_.Derivatives(c.angle, AngleError(c, m, setpoint_m)),
           position_.Derivatives(c.position, PositionError(m, setpoint_m))};
 }

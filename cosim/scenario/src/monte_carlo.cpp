@@ -81,8 +81,8 @@ double DrawParameter(const MonteCarloParameter& p, double nominal, plant::Rng& r
   // an error, not silently moved (the loader checks absolute bounds; a
   // relative width only meets its nominal value here).
   if (!InRange(v, p.min, p.max, p.min_exclusive)) {
-    throw std::invalid_argument("monte_carlo: " + p.yaml_name + ": drew " + Number(v) + ", outside its range " +
-                                "[" + Number(p.min) + ", " + Number(p.max) + "] (a width too large for its nominal value " +
+    throw std::invalid_argument("monte_carlo: " + p.yaml_name + ": drew " + Number(v) + ", outside its range " + "[" +
+                                Number(p.min) + ", " + Number(p.max) + "] (a width too large for its nominal value " +
                                 Number(nominal) + "?)");
   }
   return v;

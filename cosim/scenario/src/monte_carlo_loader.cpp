@@ -15,7 +15,6 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 // Every run is planned (a Scenario each) before any runs: a bound on memory.
 constexpr std::uint64_t kMaxRuns = 100'000;
 
-
 bool IsPercent(const YAML::Node& node) { return node.IsScalar() && node.Scalar().find('%') != std::string::npos; }
 
 // A fraction written as a percentage ("99 %") or a plain number in [0, 1].
@@ -24,7 +23,8 @@ double ReadFraction(const YamlContext& ctx, const YAML::Node& node, const std::s
                                    : ReadQuantity(ctx, node, field, Dimension::kDimensionless);
   const bool ok = open_interval ? v > 0.0 && v < 1.0 : v >= 0.0 && v <= 1.0;
   if (!ok) {
-    ctx.Fail(node, "expected a fraction " + std::string(open_interval ? "in (0, 1) (0 % < c < 100 %)" : "in [0, 1] (0 % to 100 %)") +
+    ctx.Fail(node, "expected a fraction " +
+                       std::string(open_interval ? "in (0, 1) (0 % < c < 100 %)" : "in [0, 1] (0 % to 100 %)") +
                        " for " + Backticked(field) + ", got " + node.Scalar());
   }
   return v;
@@ -36,7 +36,8 @@ std::pair<double, bool> ReadWidth(const YamlContext& ctx, const YAML::Node& node
                                   const ResolvedParameter& r) {
   if (IsPercent(node)) {
     const double pct = ReadQuantity(ctx, node, field, Dimension::kPercent);
-    if (!(pct >= 0.0)) ctx.Fail(node, "expected a percentage >= 0 % for " + Backticked(field) + ", got " + node.Scalar());
+    if (!(pct >= 0.0))
+      ctx.Fail(node, "expected a percentage >= 0 % for " + Backticked(field) + ", got " + node.Scalar());
     return {pct / 100.0, true};
   }
   const double v = ReadQuantity(ctx, node, field, r.dimension) * r.store_scale;
@@ -81,7 +82,9 @@ MonteCarloParameter ReadParameter(const YamlContext& ctx, const YAML::Node& node
                             "`sweep:`'s to vary)");
   }
   const auto r = ResolveSweepParameter(p.yaml_name);
-  if (!r) ctx.Expected(param, "a parameter name (" + KnownSweepParameterNames() + ") for " + Backticked(map.Field("parameter")));
+  if (!r)
+    ctx.Expected(param,
+                 "a parameter name (" + KnownSweepParameterNames() + ") for " + Backticked(map.Field("parameter")));
   p.parameter = r->stored;
   CheckStep(ctx, param, p.parameter, steps);
   p.min = r->min * r->store_scale;
@@ -97,8 +100,8 @@ MonteCarloParameter ReadParameter(const YamlContext& ctx, const YAML::Node& node
     p.kind = MonteCarloParameter::Kind::kNormal;
     const MapReader normal(ctx, map.Get("normal"), map.Field("normal"), {"mean", "sigma"});
     if (normal.Has("mean")) p.mean = ReadValue(ctx, normal.Get("mean"), normal.Field("mean"), *r);
-    std::tie(p.sigma, p.sigma_relative) =
-        ReadWidth(ctx, normal.Require("sigma", "a standard deviation, e.g. `10 %` or `5 g`"), normal.Field("sigma"), *r);
+    std::tie(p.sigma, p.sigma_relative) = ReadWidth(
+        ctx, normal.Require("sigma", "a standard deviation, e.g. `10 %` or `5 g`"), normal.Field("sigma"), *r);
   } else if (map.Has("uniform")) {
     p.kind = MonteCarloParameter::Kind::kUniform;
     const YAML::Node u = map.Get("uniform");
@@ -107,13 +110,13 @@ MonteCarloParameter ReadParameter(const YamlContext& ctx, const YAML::Node& node
       if (u.size() != 2) ctx.Expected(u, "a range [low, high] for " + Backticked(field));
       p.low = ReadValue(ctx, u[0], field + "[0]", *r);
       p.high = ReadValue(ctx, u[1], field + "[1]", *r);
-      if (!(*p.low <= *p.high)) ctx.Fail(u, "expected low <= high in " + Backticked(field) + ", got " + u[0].Scalar() + " > " + u[1].Scalar());
+      if (!(*p.low <= *p.high))
+        ctx.Fail(u, "expected low <= high in " + Backticked(field) + ", got " + u[0].Scalar() + " > " + u[1].Scalar());
     } else {
       const MapReader uniform(ctx, u, field, {"mean", "plus_minus"});
       if (uniform.Has("mean")) p.mean = ReadValue(ctx, uniform.Get("mean"), uniform.Field("mean"), *r);
-      std::tie(p.half_width, p.half_width_relative) =
-          ReadWidth(ctx, uniform.Require("plus_minus", "a half width, e.g. `20 %` or `1 cm`"),
-                    uniform.Field("plus_minus"), *r);
+      std::tie(p.half_width, p.half_width_relative) = ReadWidth(
+          ctx, uniform.Require("plus_minus", "a half width, e.g. `20 %` or `1 cm`"), uniform.Field("plus_minus"), *r);
     }
   } else {
     p.kind = MonteCarloParameter::Kind::kChoice;
@@ -133,11 +136,14 @@ std::string OperatorOf(const MapReader& map) {
   std::string found;
   for (const auto& [key, symbol] : kOps) {
     if (!map.Has(key)) continue;
-    if (!found.empty()) map.ctx().Fail(map.KeyMark(key), "expected one comparison (below, at_most, above, at_least) in " + map.Where() + ", got a second");
+    if (!found.empty())
+      map.ctx().Fail(map.KeyMark(key),
+                     "expected one comparison (below, at_most, above, at_least) in " + map.Where() + ", got a second");
     found = key;
   }
   if (found.empty()) {
-    map.ctx().Fail(map.node(), "expected a comparison (below, at_most, above, at_least) in " + map.Where() + ", got none");
+    map.ctx().Fail(map.node(),
+                   "expected a comparison (below, at_most, above, at_least) in " + map.Where() + ", got none");
   }
   return found;
 }
@@ -153,14 +159,19 @@ void ReadExpectation(const YamlContext& ctx, const YAML::Node& node, const std::
     MonteCarloRate rate;
     rate.source_line = line;
     rate.outcome = ReadChoice(ctx, map.Get("outcome"), map.Field("outcome"), OutcomeNames());
-    rate.rate = ReadFraction(ctx, map.Require("rate_at_least", "a rate, e.g. `99 %`"), map.Field("rate_at_least"), false);
-    if (map.Has("confidence")) rate.confidence = ReadFraction(ctx, map.Get("confidence"), map.Field("confidence"), true);
+    rate.rate =
+        ReadFraction(ctx, map.Require("rate_at_least", "a rate, e.g. `99 %`"), map.Field("rate_at_least"), false);
+    if (map.Has("confidence"))
+      rate.confidence = ReadFraction(ctx, map.Get("confidence"), map.Field("confidence"), true);
     for (const char* key : {"metric", "quantile", "below", "at_most", "above", "at_least"}) {
-      if (map.Has(key)) ctx.Fail(map.KeyMark(key), "expected no " + Backticked(key) + " with `outcome` in " + map.Where() + ", got one");
+      if (map.Has(key))
+        ctx.Fail(map.KeyMark(key),
+                 "expected no " + Backticked(key) + " with `outcome` in " + map.Where() + ", got one");
     }
-    rate.name = map.Has("name") ? ReadString(ctx, map.Get("name"), map.Field("name"))
-                                : "outcome " + rate.outcome + " rate at least " + map.Get("rate_at_least").Scalar() +
-                                      " (Wilson, " + (map.Has("confidence") ? map.Get("confidence").Scalar() : "95 %") + ")";
+    rate.name = map.Has("name")
+                    ? ReadString(ctx, map.Get("name"), map.Field("name"))
+                    : "outcome " + rate.outcome + " rate at least " + map.Get("rate_at_least").Scalar() + " (Wilson, " +
+                          (map.Has("confidence") ? map.Get("confidence").Scalar() : "95 %") + ")";
     name = rate.name;
     mc.rates.push_back(std::move(rate));
   } else {
@@ -174,23 +185,27 @@ void ReadExpectation(const YamlContext& ctx, const YAML::Node& node, const std::
       for (const MetricSpec& s : Metrics()) known += (known.empty() ? "" : ", ") + std::string(s.name);
       ctx.Expected(m, "a metric (" + known + ") for " + Backticked(map.Field("metric")));
     }
-    q.quantile = ReadFraction(ctx, map.Require("quantile", "a quantile in [0, 1], e.g. 0.99"), map.Field("quantile"), false);
+    q.quantile =
+        ReadFraction(ctx, map.Require("quantile", "a quantile in [0, 1], e.g. 0.99"), map.Field("quantile"), false);
     for (const char* key : {"rate_at_least", "confidence"}) {
-      if (map.Has(key)) ctx.Fail(map.KeyMark(key), "expected no " + Backticked(key) + " with `metric` in " + map.Where() + ", got one");
+      if (map.Has(key))
+        ctx.Fail(map.KeyMark(key), "expected no " + Backticked(key) + " with `metric` in " + map.Where() + ", got one");
     }
     const std::string op = OperatorOf(map);
     q.op = op == "below" ? "<" : op == "at_most" ? "<=" : op == "above" ? ">" : ">=";
     q.bound = ReadQuantity(ctx, map.Get(op), map.Field(op), spec->dimension);
     // The summary metrics keep angles in degrees (verdict.h); the rest are SI.
     if (SummaryMetricName(q.metric).ends_with("_deg")) q.bound *= 180.0 / 3.14159265358979323846;
-    q.name = map.Has("name") ? ReadString(ctx, map.Get("name"), map.Field("name"))
-                             : q.metric + " quantile " + map.Get("quantile").Scalar() + " " + op + " " + map.Get(op).Scalar();
+    q.name = map.Has("name")
+                 ? ReadString(ctx, map.Get("name"), map.Field("name"))
+                 : q.metric + " quantile " + map.Get("quantile").Scalar() + " " + op + " " + map.Get(op).Scalar();
     name = q.name;
     mc.quantiles.push_back(std::move(q));
   }
   if (std::count(names.begin(), names.end(), name) > 0) {
     ctx.Fail(map.Has("name") ? map.Get("name") : node,
-             "expected a name no other Monte Carlo expectation has (JUnit shows each once), got a second " + Backticked(name));
+             "expected a name no other Monte Carlo expectation has (JUnit shows each once), got a second " +
+                 Backticked(name));
   }
   names.push_back(name);
 }
@@ -202,11 +217,14 @@ void ReadMonteCarlo(const YamlContext& ctx, const YAML::Node& node, const std::v
   const MapReader map(ctx, node, "monte_carlo", {"runs", "parameters", "expect", "worst_runs"});
   const YAML::Node runs = map.Require("runs", "the number of runs, e.g. 200");
   const std::uint64_t n = ReadUnsigned(ctx, runs, "monte_carlo.runs");
-  if (n < 1 || n > kMaxRuns) ctx.Fail(runs, "expected 1 to " + std::to_string(kMaxRuns) + " runs for `monte_carlo.runs`, got " + runs.Scalar());
+  if (n < 1 || n > kMaxRuns)
+    ctx.Fail(runs, "expected 1 to " + std::to_string(kMaxRuns) + " runs for `monte_carlo.runs`, got " + runs.Scalar());
   mc.runs = std::uint32_t(n);
   if (map.Has("worst_runs")) {
     const std::uint64_t w = ReadUnsigned(ctx, map.Get("worst_runs"), "monte_carlo.worst_runs");
-    if (w > 1000) ctx.Fail(map.Get("worst_runs"), "expected at most 1000 for `monte_carlo.worst_runs`, got " + map.Get("worst_runs").Scalar());
+    if (w > 1000)
+      ctx.Fail(map.Get("worst_runs"),
+               "expected at most 1000 for `monte_carlo.worst_runs`, got " + map.Get("worst_runs").Scalar());
     mc.worst_runs = std::uint32_t(w);
   }
   if (map.Has("parameters")) {
@@ -216,8 +234,8 @@ void ReadMonteCarlo(const YamlContext& ctx, const YAML::Node& node, const std::v
       MonteCarloParameter p = ReadParameter(ctx, list[i], "monte_carlo.parameters[" + std::to_string(i) + "]", steps);
       for (const MonteCarloParameter& other : mc.parameters) {
         if (other.parameter == p.parameter) {
-          ctx.Fail(list[i]["parameter"], "expected each parameter once in `monte_carlo.parameters`, got a second " +
-                                             Backticked(p.yaml_name));
+          ctx.Fail(list[i]["parameter"],
+                   "expected each parameter once in `monte_carlo.parameters`, got a second " + Backticked(p.yaml_name));
         }
       }
       mc.parameters.push_back(std::move(p));

@@ -39,8 +39,8 @@ std::vector<DescribedParameter> Parameters(const plant::PlantParams& plant, cons
   for (const Entry& e : Entries()) {
     const std::string stored(e.spec->stored_name);
     const double value = e.sensor ? SensorParameter(sensors, stored) : PlantParameter(plant, stored);
-    out.push_back({e.section + "." + std::string(e.spec->yaml_name), e.spec->dimension,
-                   value / e.spec->store_scale, source_of((e.sensor ? "sensors." : "plant.") + stored, e.sensor)});
+    out.push_back({e.section + "." + std::string(e.spec->yaml_name), e.spec->dimension, value / e.spec->store_scale,
+                   source_of((e.sensor ? "sensors." : "plant.") + stored, e.sensor)});
   }
   return out;
 }
@@ -252,8 +252,8 @@ std::string DescriptionJson(const RigDescription& d) {
   j += "\n  ],\n  \"derived\": {";
   const auto figures = Figures(d.derived);
   for (std::size_t i = 0; i < figures.size(); ++i) {
-    j += std::string(i == 0 ? "\n" : ",\n") + "    " + JsonString(figures[i].key) + ": {\"value\": " +
-         JsonNumber(figures[i].value) + ", \"unit\": " + JsonString(figures[i].unit) + "}";
+    j += std::string(i == 0 ? "\n" : ",\n") + "    " + JsonString(figures[i].key) +
+         ": {\"value\": " + JsonNumber(figures[i].value) + ", \"unit\": " + JsonString(figures[i].unit) + "}";
   }
   j += "\n  },\n  \"linear_models\": {";
   const auto models = Models(d);
@@ -288,8 +288,8 @@ std::string DescriptionRigFile(const RigDescription& d, const std::string& rig_n
       y += section + ":  # " + headings.at(section) + "\n";
     }
     const std::string unit = SiUnit(p.dimension);
-    y += "  " + p.name.substr(p.name.find('.') + 1) + ": " + RoundTrip(p.value_si) +
-         (unit.empty() ? "" : " " + unit) + "\n";
+    y += "  " + p.name.substr(p.name.find('.') + 1) + ": " + RoundTrip(p.value_si) + (unit.empty() ? "" : " " + unit) +
+         "\n";
   }
   return y;
 }

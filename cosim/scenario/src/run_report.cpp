@@ -16,7 +16,9 @@
 namespace cosim {
 namespace {
 
-std::string SuiteName(const RunReport& r) { return r.label.empty() ? r.scenario_name : r.scenario_name + "[" + r.label + "]"; }
+std::string SuiteName(const RunReport& r) {
+  return r.label.empty() ? r.scenario_name : r.scenario_name + "[" + r.label + "]";
+}
 
 void WriteFile(const std::filesystem::path& path, const std::string& text) {
   if (path.has_parent_path()) std::filesystem::create_directories(path.parent_path());
@@ -35,9 +37,9 @@ std::string EndStopHitsJson(const EndStopLog& log) {
   std::string j = "{\"count\": " + std::to_string(log.count) + ", \"first\": [";
   for (std::size_t k = 0; k < log.first.size(); ++k) {
     const EndStopHit& hit = log.first[k];
-    j += std::string(k == 0 ? "" : ", ") + "{\"t_s\": " + JsonNumber(hit.t_s) + ", \"stop\": " +
-         (hit.far_stop ? "\"far\"" : "\"near\"") + ", \"impact_speed_m_per_s\": " +
-         JsonNumber(hit.impact_speed_m_per_s) + "}";
+    j += std::string(k == 0 ? "" : ", ") + "{\"t_s\": " + JsonNumber(hit.t_s) +
+         ", \"stop\": " + (hit.far_stop ? "\"far\"" : "\"near\"") +
+         ", \"impact_speed_m_per_s\": " + JsonNumber(hit.impact_speed_m_per_s) + "}";
   }
   return j + "]}";
 }
@@ -140,8 +142,8 @@ std::string MonteCarloJson(const MonteCarloReport& mc) {
                   ",\n    \"scenario_seed\": " + std::to_string(mc.scenario_seed) + ",\n    \"run_draws\": [";
   for (std::size_t i = 0; i < mc.runs.size(); ++i) {
     const MonteCarloRunInfo& r = mc.runs[i];
-    j += std::string(i == 0 ? "\n" : ",\n") + "      {\"run\": " + std::to_string(r.run_number) + ", \"label\": " +
-         JsonString(r.label) + ", \"seed\": " + std::to_string(r.seed) + ", \"values\": {";
+    j += std::string(i == 0 ? "\n" : ",\n") + "      {\"run\": " + std::to_string(r.run_number) +
+         ", \"label\": " + JsonString(r.label) + ", \"seed\": " + std::to_string(r.seed) + ", \"values\": {";
     for (std::size_t k = 0; k < r.values.size(); ++k) {
       j += (k == 0 ? "" : ", ") + JsonString(r.values[k].first) + ": " + RoundTripNumber(r.values[k].second);
     }
@@ -159,8 +161,9 @@ std::string MonteCarloJson(const MonteCarloReport& mc) {
       for (const MonteCarloRunInfo& r : mc.runs) {
         if (r.run_number == w.run_number) seed = r.seed;
       }
-      j += std::string(k == 0 ? "" : ", ") + "{\"run\": " + std::to_string(w.run_number) + ", \"seed\": " +
-           std::to_string(seed) + ", \"outcome\": " + JsonString(w.outcome) + ", \"value\": " + JsonNumber(w.value) +
+      j += std::string(k == 0 ? "" : ", ") + "{\"run\": " + std::to_string(w.run_number) +
+           ", \"seed\": " + std::to_string(seed) + ", \"outcome\": " + JsonString(w.outcome) +
+           ", \"value\": " + JsonNumber(w.value) +
            ", \"command\": " + JsonString(mc.command + " --mc-run " + std::to_string(w.run_number)) + "}";
     }
     j += "]}";
@@ -187,9 +190,9 @@ namespace {
 std::string VersionPropertiesXml() {
   const BuildVersion& v = CosimBuildVersion();
   std::string x;
-  for (const auto& [name, value] : {std::pair{"cosim_version", v.project}, std::pair{"cosim_git_commit", v.git_commit},
-                                    std::pair{"simavr_version", v.simavr},
-                                    std::pair{"simavr_patch_series", v.simavr_patches}}) {
+  for (const auto& [name, value] :
+       {std::pair{"cosim_version", v.project}, std::pair{"cosim_git_commit", v.git_commit},
+        std::pair{"simavr_version", v.simavr}, std::pair{"simavr_patch_series", v.simavr_patches}}) {
     x += "      <property name=\"" + std::string(name) + "\" value=\"" + XmlEscape(std::string(value)) + "\"/>\n";
   }
   return x;
@@ -197,8 +200,9 @@ std::string VersionPropertiesXml() {
 
 std::string VersionJson() {
   const BuildVersion& v = CosimBuildVersion();
-  return "{\"version\": " + JsonString(std::string(v.project)) + ", \"git_commit\": " +
-         JsonString(std::string(v.git_commit)) + ", \"simavr\": " + JsonString(std::string(v.simavr)) +
+  return "{\"version\": " + JsonString(std::string(v.project)) +
+         ", \"git_commit\": " + JsonString(std::string(v.git_commit)) +
+         ", \"simavr\": " + JsonString(std::string(v.simavr)) +
          ", \"simavr_patch_series\": " + JsonString(std::string(v.simavr_patches)) + "}";
 }
 }  // namespace
@@ -237,8 +241,8 @@ std::string JUnitXml(const RunSet& set) {
     x += "    </properties>\n";
     if (fault) {
       x += "    <testcase classname=\"" + suite + "\" name=\"run\">\n";
-      x += "      <error type=\"" + std::string(OutcomeName(r.outcome)) + "\" message=\"" + XmlEscape(r.outcome_detail) +
-           "\"/>\n";
+      x += "      <error type=\"" + std::string(OutcomeName(r.outcome)) + "\" message=\"" +
+           XmlEscape(r.outcome_detail) + "\"/>\n";
       x += "    </testcase>\n";
     }
     x += TestcasesXml(suite, r.scenario_file, r.results);
@@ -265,9 +269,9 @@ std::string JUnitXml(const RunSet& set) {
 }
 
 std::string JsonSummary(const RunSet& set) {
-  std::string j = "{\n  \"cosim_version\": " + VersionJson() + ",\n  \"scenario\": " + JsonString(set.scenario_name) + ",\n  \"file\": " +
-                  JsonString(set.scenario_file.string()) + ",\n  \"exit_code\": " + std::to_string(CombinedExitCode(set)) +
-                  ",\n  \"runs\": [";
+  std::string j = "{\n  \"cosim_version\": " + VersionJson() + ",\n  \"scenario\": " + JsonString(set.scenario_name) +
+                  ",\n  \"file\": " + JsonString(set.scenario_file.string()) +
+                  ",\n  \"exit_code\": " + std::to_string(CombinedExitCode(set)) + ",\n  \"runs\": [";
   for (std::size_t i = 0; i < set.runs.size(); ++i) {
     const RunReport& r = set.runs[i];
     j += i == 0 ? "\n" : ",\n";
@@ -282,8 +286,8 @@ std::string JsonSummary(const RunSet& set) {
     j += "      \"csv\": " + JsonString(r.csv_path.string()) + ",\n";
     j += "      \"end_stop_hits\": " + EndStopHitsJson(r.end_stops) + ",\n";
     if (r.flash_bytes) {
-      j += "      \"firmware\": {\"flash_bytes\": " + std::to_string(*r.flash_bytes) + ", \"ram_bytes\": " +
-           (r.ram_bytes ? std::to_string(*r.ram_bytes) : std::string("null")) + "},\n";
+      j += "      \"firmware\": {\"flash_bytes\": " + std::to_string(*r.flash_bytes) +
+           ", \"ram_bytes\": " + (r.ram_bytes ? std::to_string(*r.ram_bytes) : std::string("null")) + "},\n";
     }
     j += "      \"metrics\": {";
     for (std::size_t k = 0; k < r.metrics.size(); ++k) {
@@ -291,7 +295,8 @@ std::string JsonSummary(const RunSet& set) {
       j += "        " + JsonString(r.metrics[k].name) + ": " + JsonNumber(r.metrics[k].value);
     }
     j += "\n      },\n      \"expectations\": [";
-    for (std::size_t k = 0; k < r.results.size(); ++k) j += (k == 0 ? "\n" : ",\n") + std::string(8, ' ') + ExpectationJson(r.results[k]);
+    for (std::size_t k = 0; k < r.results.size(); ++k)
+      j += (k == 0 ? "\n" : ",\n") + std::string(8, ' ') + ExpectationJson(r.results[k]);
     j += "\n      ],\n      \"notes\": [";
     for (std::size_t k = 0; k < r.notes.size(); ++k) j += (k == 0 ? "" : ", ") + JsonString(r.notes[k]);
     j += "]";
@@ -304,7 +309,8 @@ std::string JsonSummary(const RunSet& set) {
     j += "\n    }";
   }
   j += "\n  ],\n  \"sweep_trends\": [";
-  for (std::size_t k = 0; k < set.trends.size(); ++k) j += (k == 0 ? "\n" : ",\n") + std::string(4, ' ') + ExpectationJson(set.trends[k]);
+  for (std::size_t k = 0; k < set.trends.size(); ++k)
+    j += (k == 0 ? "\n" : ",\n") + std::string(4, ' ') + ExpectationJson(set.trends[k]);
   j += set.trends.empty() ? "]" : "\n  ]";
   // Only with a Monte Carlo, so every other summary is as it was.
   if (set.monte_carlo) j += MonteCarloJson(*set.monte_carlo);

@@ -3,10 +3,10 @@
 #include <algorithm>
 #include <charconv>
 #include <cmath>
-#include <limits>
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
+#include <limits>
 
 #include "cosim/counter_check.h"
 #include "cosim/elf_symbols.h"
@@ -14,8 +14,8 @@
 #include "cosim/mega_pins.h"
 #include "cosim/report_text.h"
 #include "cosim/rig_file.h"
-#include "cosim/utf8.h"
 #include "cosim/scenario_parameters.h"
+#include "cosim/utf8.h"
 #include "loader_sections.h"
 
 namespace cosim {
@@ -35,7 +35,6 @@ using detail::YamlContext;
 
 constexpr double kMegaCpuHz = 16'000'000.0;  // the Arduino Mega's crystal
 constexpr double kInf = std::numeric_limits<double>::infinity();
-
 
 // ${NAME} -> variables[NAME] or the environment; the first undefined is an error.
 std::string ExpandVariables(const YamlContext& ctx, const YAML::Node& node, const std::string& text,
@@ -114,7 +113,7 @@ std::filesystem::path ReadFirmware(const YamlContext& ctx, const YAML::Node& nod
   return path;
 }
 
-constexpr std::string_view kWiringSignals[] = {"encoder_a", "encoder_b", "motor_ena", "motor_in1",
+constexpr std::string_view kWiringSignals[] = {"encoder_a", "encoder_b",  "motor_ena", "motor_in1",
                                                "motor_in2", "sonar_trig", "sonar_echo"};
 
 std::string JoinedSignals(const std::vector<std::string_view>& names) {
@@ -125,6 +124,50 @@ std::string JoinedSignals(const std::vector<std::string_view>& names) {
 
 // Every firmware scenario says where its rig is wired: a firmware with other
 // pins must not run silently against the paper's.
+// A rig signal's key in `wiring` and where its pin goes.
+struct WiringSlot {
+  std::string_view key;
+  PinRef* pin;
+};
+
+// One `wiring` entry: an Arduino Mega pin other than UART0's, or `high` for ENA.
+void ReadWiringPin(const YamlContext& ctx, const MapReader& map, const WiringSlot& slot, Wiring& wiring) {
+  const YAML::Node value = map.Get(slot.key);
+  // The L298N module's ENA jumper: ENA tied to +5 V, speed by PWM on IN1/IN2.
+  if (slot.pin == &wiring.motor_ena && value.IsScalar() && value.Scalar() == "high") {
+    wiring.ena_jumpered = true;
+    return;
+  }
+  const auto pin = value.IsScalar() ? MegaPinByName(value.Scalar()) : std::nullopt;
+  if (!pin) {
+    ctx.Expected(value, std::string("an Arduino Mega pin (0-53 or A0-A15)") +
+                            (slot.pin == &wiring.motor_ena ? " or `high` (the ENA jumper)" : "") + " for " +
+                            Backticked(map.Field(slot.key)));
+  }
+  if (pin->arduino_pin <= 1) {
+    ctx.Expected(value,
+                 "a pin other than 0 and 1 (UART0 RX/TX, the serial port) for " + Backticked(map.Field(slot.key)));
+  }
+  *slot.pin = *pin;
+}
+
+// Two signals on one pin cannot both be driven/observed.
+void CheckPinsDistinct(const YamlContext& ctx, const MapReader& map, const YAML::Node& node,
+                       const std::vector<WiringSlot>& slots, const Wiring& wiring) {
+  for (std::size_t i = 0; i < slots.size(); ++i) {
+    for (std::size_t j = 0; j < i; ++j) {
+      const bool jumper =
+          wiring.ena_jumpered && (slots[i].pin == &wiring.motor_ena || slots[j].pin == &wiring.motor_ena);
+      if (jumper || slots[i].pin->arduino_pin != slots[j].pin->arduino_pin) continue;
+      const std::string_view key = map.Has(slots[i].key) ? slots[i].key : slots[j].key;
+      const std::string_view other = key == slots[i].key ? slots[j].key : slots[i].key;
+      const YAML::Node at = map.Has(key) ? map.Get(key) : node;
+      ctx.Fail(at, "expected a pin no other signal uses for " + Backticked(map.Field(key)) + ", got pin " +
+                       std::to_string(slots[i].pin->arduino_pin) + " (also " + std::string(other) + ")");
+    }
+  }
+}
+
 void ReadWiring(const YamlContext& ctx, const YAML::Node& node, Wiring& wiring) {
   if (node.IsScalar() && (node.Scalar() == "default" || node.Scalar() == "none")) {
     wiring = Wiring{};
@@ -132,41 +175,23 @@ void ReadWiring(const YamlContext& ctx, const YAML::Node& node, Wiring& wiring) 
     return;
   }
   if (!node.IsMap()) {
-    ctx.Expected(node, "a map naming the pin of every rig signal (" + JoinedSignals({std::begin(kWiringSignals), std::end(kWiringSignals)}) +
+    ctx.Expected(node, "a map naming the pin of every rig signal (" +
+                           JoinedSignals({std::begin(kWiringSignals), std::end(kWiringSignals)}) +
                            "), `default` (the paper firmware's pins) or `none` (no rig parts) for `wiring`");
   }
-  const MapReader map(ctx, node, "wiring",
-                      {"encoder_a", "encoder_b", "motor_ena", "motor_in1", "motor_in2", "sonar_trig",
-                       "sonar_echo", "ena_connected"});
-  struct Slot {
-    std::string_view key;
-    PinRef* pin;
-  };
-  const Slot slots[] = {{"encoder_a", &wiring.encoder_a},   {"encoder_b", &wiring.encoder_b},
-                        {"motor_ena", &wiring.motor_ena},   {"motor_in1", &wiring.motor_in1},
-                        {"motor_in2", &wiring.motor_in2},   {"sonar_trig", &wiring.sonar_trig},
-                        {"sonar_echo", &wiring.sonar_echo}};
-  for (const Slot& slot : slots) {
+  const MapReader map(
+      ctx, node, "wiring",
+      {"encoder_a", "encoder_b", "motor_ena", "motor_in1", "motor_in2", "sonar_trig", "sonar_echo", "ena_connected"});
+  const std::vector<WiringSlot> slots = {{"encoder_a", &wiring.encoder_a},  {"encoder_b", &wiring.encoder_b},
+                                         {"motor_ena", &wiring.motor_ena},  {"motor_in1", &wiring.motor_in1},
+                                         {"motor_in2", &wiring.motor_in2},  {"sonar_trig", &wiring.sonar_trig},
+                                         {"sonar_echo", &wiring.sonar_echo}};
+  for (const WiringSlot& slot : slots) {
     if (!map.Has(slot.key)) continue;
-    const YAML::Node value = map.Get(slot.key);
-    // The L298N module's ENA jumper: ENA tied to +5 V, speed by PWM on IN1/IN2.
-    if (slot.pin == &wiring.motor_ena && value.IsScalar() && value.Scalar() == "high") {
-      wiring.ena_jumpered = true;
-      continue;
-    }
-    const auto pin = value.IsScalar() ? MegaPinByName(value.Scalar()) : std::nullopt;
-    if (!pin) {
-      ctx.Expected(value, std::string("an Arduino Mega pin (0-53 or A0-A15)") +
-                              (slot.pin == &wiring.motor_ena ? " or `high` (the ENA jumper)" : "") + " for " +
-                              Backticked(map.Field(slot.key)));
-    }
-    if (pin->arduino_pin <= 1) {
-      ctx.Expected(value, "a pin other than 0 and 1 (UART0 RX/TX, the serial port) for " +
-                              Backticked(map.Field(slot.key)));
-    }
-    *slot.pin = *pin;
+    ReadWiringPin(ctx, map, slot, wiring);
   }
-  if (map.Has("ena_connected")) wiring.ena_connected = detail::ReadBool(ctx, map.Get("ena_connected"), "wiring.ena_connected");
+  if (map.Has("ena_connected"))
+    wiring.ena_connected = detail::ReadBool(ctx, map.Get("ena_connected"), "wiring.ena_connected");
   if (wiring.ena_jumpered && map.Has("ena_connected")) {
     ctx.Fail(map.Get("ena_connected"), "expected no `ena_connected` with `motor_ena: high` (the jumper ties ENA high)");
   }
@@ -179,18 +204,7 @@ void ReadWiring(const YamlContext& ctx, const YAML::Node& node, Wiring& wiring) 
                        " (name each pin, `motor_ena: high` for the ENA jumper; or `wiring: default` for the paper "
                        "firmware's pins)");
   }
-  // Two signals on one pin cannot both be driven/observed.
-  for (std::size_t i = 0; i < std::size(slots); ++i) {
-    for (std::size_t j = 0; j < i; ++j) {
-      const bool jumper = wiring.ena_jumpered && (slots[i].pin == &wiring.motor_ena || slots[j].pin == &wiring.motor_ena);
-      if (jumper || slots[i].pin->arduino_pin != slots[j].pin->arduino_pin) continue;
-      const std::string_view key = map.Has(slots[i].key) ? slots[i].key : slots[j].key;
-      const std::string_view other = key == slots[i].key ? slots[j].key : slots[i].key;
-      const YAML::Node at = map.Has(key) ? map.Get(key) : node;
-      ctx.Fail(at, "expected a pin no other signal uses for " + Backticked(map.Field(key)) + ", got pin " +
-                       std::to_string(slots[i].pin->arduino_pin) + " (also " + std::string(other) + ")");
-    }
-  }
+  CheckPinsDistinct(ctx, map, node, slots, wiring);
 }
 
 // A `pin` step presses an input no rig part uses: a wired signal is driven
@@ -198,10 +212,10 @@ void ReadWiring(const YamlContext& ctx, const YAML::Node& node, Wiring& wiring) 
 void CheckPinStepsUnwired(const YamlContext& ctx, const YAML::Node& steps, const Scenario& s) {
   const Wiring& w = s.wiring;
   if (!w.rig_attached) return;  // `wiring: none`: every pin is the scenario's
-  const std::pair<const char*, const PinRef*> wired[] = {
-      {"encoder_a", &w.encoder_a}, {"encoder_b", &w.encoder_b},   {"motor_ena", &w.motor_ena},
-      {"motor_in1", &w.motor_in1}, {"motor_in2", &w.motor_in2},   {"sonar_trig", &w.sonar_trig},
-      {"sonar_echo", &w.sonar_echo}};
+  const std::pair<const char*, const PinRef*> wired[] = {{"encoder_a", &w.encoder_a},  {"encoder_b", &w.encoder_b},
+                                                         {"motor_ena", &w.motor_ena},  {"motor_in1", &w.motor_in1},
+                                                         {"motor_in2", &w.motor_in2},  {"sonar_trig", &w.sonar_trig},
+                                                         {"sonar_echo", &w.sonar_echo}};
   for (std::size_t i = 0; i < s.steps.size(); ++i) {
     const auto* press = std::get_if<PinStep>(&s.steps[i].action);
     if (press == nullptr) continue;
@@ -286,29 +300,25 @@ void ReadInitial(const YamlContext& ctx, const YAML::Node& node, InitialState& i
   const MapReader map(ctx, node, "initial", {"cart_position", "cart_velocity", "theta", "theta_rate"});
   constexpr double kPi = 3.14159265358979323846;
   if (map.Has("cart_position")) {
-    initial.cart_position_m = detail::ReadQuantity(ctx, map.Get("cart_position"), "initial.cart_position",
-                                                   Dimension::kLength);
+    initial.cart_position_m =
+        detail::ReadQuantity(ctx, map.Get("cart_position"), "initial.cart_position", Dimension::kLength);
   }
   if (map.Has("cart_velocity")) {
-    initial.cart_velocity_m_per_s = detail::ReadQuantity(ctx, map.Get("cart_velocity"), "initial.cart_velocity",
-                                                         Dimension::kVelocity);
+    initial.cart_velocity_m_per_s =
+        detail::ReadQuantity(ctx, map.Get("cart_velocity"), "initial.cart_velocity", Dimension::kVelocity);
   }
   if (map.Has("theta")) {
     initial.theta_rad =
         detail::ReadQuantity(ctx, map.Get("theta"), "initial.theta", Dimension::kAngle, -kPi, kPi, false);
   }
   if (map.Has("theta_rate")) {
-    initial.theta_rate_rad_per_s = detail::ReadQuantity(ctx, map.Get("theta_rate"), "initial.theta_rate",
-                                                        Dimension::kAngularVelocity);
+    initial.theta_rate_rad_per_s =
+        detail::ReadQuantity(ctx, map.Get("theta_rate"), "initial.theta_rate", Dimension::kAngularVelocity);
   }
 }
 
-void ReadModel(const YamlContext& ctx, const YAML::Node& node, ModelControllerConfig& model) {
-  const MapReader map(ctx, node, "model",
-                      {"layout", "inner", "gains", "force_limit", "sample_time", "setpoint", "position_unit",
-                       "angle_unit", "lqr", "integration_step"});
-  if (map.Has("layout")) model.layout = detail::ReadChoice(ctx, map.Get("layout"), "model.layout", {"parallel", "series"});
-  if (map.Has("inner")) model.inner = detail::ReadChoice(ctx, map.Get("inner"), "model.inner", {"pid", "lqr"});
+// `model.gains`: every gain in its range, each derivative with its filter.
+void ReadModelGains(const YamlContext& ctx, const MapReader& map, ModelControllerConfig& model) {
   const YAML::Node gains = map.Require("gains", "the PID gains, e.g. {kp_angle: 204.26, ...}");
   const MapReader g(ctx, gains, "model.gains",
                     {"kp_angle", "ki_angle", "kd_angle", "n_angle", "kp_pos", "ki_pos", "kd_pos", "n_pos"});
@@ -323,10 +333,41 @@ void ReadModel(const YamlContext& ctx, const YAML::Node& node, ModelControllerCo
     const std::string kd = std::string("kd_") + loop;
     const std::string n = std::string("n_") + loop;
     if (model.gains.count(kd) != 0 && model.gains[kd] != 0.0 && model.gains.count(n) == 0) {
-      ctx.Fail(g.KeyMark(kd), "expected " + Backticked("model.gains." + n) + " (the derivative filter coefficient, > 0) with " +
-                                  Backticked("model.gains." + kd) + ", got none");
+      ctx.Fail(g.KeyMark(kd), "expected " + Backticked("model.gains." + n) +
+                                  " (the derivative filter coefficient, > 0) with " + Backticked("model.gains." + kd) +
+                                  ", got none");
     }
   }
+}
+
+// `model.lqr`: the LQR weights and which states it feeds back.
+void ReadModelLqr(const YamlContext& ctx, const YAML::Node& node, ModelControllerConfig& model) {
+  const MapReader lqr(ctx, node, "model.lqr", {"q_theta", "q_x", "r", "feedback"});
+  if (lqr.Has("feedback")) {
+    model.lqr_angle_only = detail::ReadChoice(ctx, lqr.Get("feedback"), "model.lqr.feedback",
+                                              {"all_states", "angle_only"}) == "angle_only";
+  }
+  if (lqr.Has("q_theta")) {
+    model.lqr_q_theta =
+        detail::ReadQuantity(ctx, lqr.Get("q_theta"), "model.lqr.q_theta", Dimension::kDimensionless, 0.0, kInf, false);
+  }
+  if (lqr.Has("q_x")) {
+    model.lqr_q_x =
+        detail::ReadQuantity(ctx, lqr.Get("q_x"), "model.lqr.q_x", Dimension::kDimensionless, 0.0, kInf, false);
+  }
+  if (lqr.Has("r")) {
+    model.lqr_r = detail::ReadQuantity(ctx, lqr.Get("r"), "model.lqr.r", Dimension::kDimensionless, 0.0, kInf, true);
+  }
+}
+
+void ReadModel(const YamlContext& ctx, const YAML::Node& node, ModelControllerConfig& model) {
+  const MapReader map(ctx, node, "model",
+                      {"layout", "inner", "gains", "force_limit", "sample_time", "setpoint", "position_unit",
+                       "angle_unit", "lqr", "integration_step"});
+  if (map.Has("layout"))
+    model.layout = detail::ReadChoice(ctx, map.Get("layout"), "model.layout", {"parallel", "series"});
+  if (map.Has("inner")) model.inner = detail::ReadChoice(ctx, map.Get("inner"), "model.inner", {"pid", "lqr"});
+  ReadModelGains(ctx, map, model);
   if (map.Has("force_limit")) {
     model.force_limit_n =
         detail::ReadQuantity(ctx, map.Get("force_limit"), "model.force_limit", Dimension::kForce, 0.0, kInf, true);
@@ -339,7 +380,8 @@ void ReadModel(const YamlContext& ctx, const YAML::Node& node, ModelControllerCo
     model.setpoint_m = detail::ReadQuantity(ctx, map.Get("setpoint"), "model.setpoint", Dimension::kLength);
   }
   if (map.Has("position_unit")) {
-    const std::string unit = detail::ReadChoice(ctx, map.Get("position_unit"), "model.position_unit", {"m", "cm", "mm"});
+    const std::string unit =
+        detail::ReadChoice(ctx, map.Get("position_unit"), "model.position_unit", {"m", "cm", "mm"});
     model.position_units_per_m = unit == "m" ? 1.0 : unit == "cm" ? 100.0 : 1000.0;
   }
   if (map.Has("angle_unit")) {
@@ -348,26 +390,10 @@ void ReadModel(const YamlContext& ctx, const YAML::Node& node, ModelControllerCo
   }
   if (map.Has("lqr")) {
     if (model.inner != "lqr") {
-      ctx.Fail(map.KeyMark("lqr"), "expected `model.inner: lqr` with an `lqr` section, got `model.inner: " +
-                                       model.inner + "`");
+      ctx.Fail(map.KeyMark("lqr"),
+               "expected `model.inner: lqr` with an `lqr` section, got `model.inner: " + model.inner + "`");
     }
-    const MapReader lqr(ctx, map.Get("lqr"), "model.lqr", {"q_theta", "q_x", "r", "feedback"});
-    if (lqr.Has("feedback")) {
-      model.lqr_angle_only =
-          detail::ReadChoice(ctx, lqr.Get("feedback"), "model.lqr.feedback", {"all_states", "angle_only"}) ==
-          "angle_only";
-    }
-    if (lqr.Has("q_theta")) {
-      model.lqr_q_theta = detail::ReadQuantity(ctx, lqr.Get("q_theta"), "model.lqr.q_theta", Dimension::kDimensionless,
-                                               0.0, kInf, false);
-    }
-    if (lqr.Has("q_x")) {
-      model.lqr_q_x =
-          detail::ReadQuantity(ctx, lqr.Get("q_x"), "model.lqr.q_x", Dimension::kDimensionless, 0.0, kInf, false);
-    }
-    if (lqr.Has("r")) {
-      model.lqr_r = detail::ReadQuantity(ctx, lqr.Get("r"), "model.lqr.r", Dimension::kDimensionless, 0.0, kInf, true);
-    }
+    ReadModelLqr(ctx, map.Get("lqr"), model);
   }
   if (map.Has("integration_step")) {
     model.integration_step_s = detail::ReadQuantity(ctx, map.Get("integration_step"), "model.integration_step",
@@ -396,18 +422,20 @@ std::int64_t ReadSignedWhole(const YamlContext& ctx, const YAML::Node& node, con
 // (encoder_counter_symbol: X is {symbol: X}); what is left out is fitted.
 void ReadEncoderCounter(const YamlContext& ctx, const YAML::Node& node, RecordingOptions& rec) {
   const MapReader map(ctx, node, "recording.encoder_counter", {"symbol", "scale", "sign", "offset", "bytes"});
-  rec.encoder_counter_symbol = detail::ReadString(
-      ctx, map.Require("symbol", "the firmware's counter variable, e.g. encoder_count"), "recording.encoder_counter.symbol");
+  rec.encoder_counter_symbol =
+      detail::ReadString(ctx, map.Require("symbol", "the firmware's counter variable, e.g. encoder_count"),
+                         "recording.encoder_counter.symbol");
   EncoderCounterConvention& c = rec.encoder_counter;
   if (map.Has("scale")) {
-    const std::string scale = detail::ReadChoice(ctx, map.Get("scale"), "recording.encoder_counter.scale",
-                                                 {"x1", "x2", "x4", "1", "2", "4"});
+    const std::string scale =
+        detail::ReadChoice(ctx, map.Get("scale"), "recording.encoder_counter.scale", {"x1", "x2", "x4", "1", "2", "4"});
     c.scale = scale.back() - '0';
   }
   if (map.Has("sign")) {
     const std::int64_t sign =
         ReadSignedWhole(ctx, map.Get("sign"), "recording.encoder_counter.sign", "+1 or -1 (-1: mirrored)");
-    if (sign != 1 && sign != -1) ctx.Expected(map.Get("sign"), "+1 or -1 (-1: mirrored) for `recording.encoder_counter.sign`");
+    if (sign != 1 && sign != -1)
+      ctx.Expected(map.Get("sign"), "+1 or -1 (-1: mirrored) for `recording.encoder_counter.sign`");
     c.sign = int(sign);
   }
   if (map.Has("offset")) {
@@ -452,8 +480,9 @@ void ReadRecording(const YamlContext& ctx, const YAML::Node& node, RecordingOpti
     }
   }
   if (map.Has("encoder_counter_symbol") && map.Has("encoder_counter")) {
-    ctx.Fail(map.KeyMark("encoder_counter"),
-             "expected one of `recording.encoder_counter_symbol` (its shorthand) and `recording.encoder_counter`, got both");
+    ctx.Fail(
+        map.KeyMark("encoder_counter"),
+        "expected one of `recording.encoder_counter_symbol` (its shorthand) and `recording.encoder_counter`, got both");
   }
   if (map.Has("encoder_counter_symbol")) {
     rec.encoder_counter_symbol =
@@ -485,11 +514,10 @@ void CheckSymbols(const YamlContext& ctx, const MapReader& top, const Scenario& 
   }
   if (needs_counter) {
     const std::string& spec = s.recording.encoder_counter_symbol;
-    const YAML::Node at = rec.IsDefined() && rec.IsMap() && rec["encoder_counter_symbol"].IsDefined()
-                              ? rec["encoder_counter_symbol"]
-                          : rec.IsDefined() && rec.IsMap() && rec["encoder_counter"].IsDefined()
-                              ? rec["encoder_counter"]
-                              : top.node();
+    const YAML::Node at =
+        rec.IsDefined() && rec.IsMap() && rec["encoder_counter_symbol"].IsDefined() ? rec["encoder_counter_symbol"]
+        : rec.IsDefined() && rec.IsMap() && rec["encoder_counter"].IsDefined()      ? rec["encoder_counter"]
+                                                                                    : top.node();
     EncoderCounterVariable counter;
     try {
       counter = ResolveEncoderCounter(symbols, spec, s.recording.encoder_counter);
@@ -539,7 +567,9 @@ void ReadSweepLimit(const YamlContext& ctx, const MapReader& map, int source_lin
   };
   l.low = bound(0);
   l.high = bound(1);
-  if (!(l.low <= l.high)) ctx.Fail(range, "expected low <= high in " + Backticked(map.Field("up_to")) + ", got " + range[0].Scalar() + " > " + range[1].Scalar());
+  if (!(l.low <= l.high))
+    ctx.Fail(range, "expected low <= high in " + Backticked(map.Field("up_to")) + ", got " + range[0].Scalar() + " > " +
+                        range[1].Scalar());
   for (std::size_t i = 1; i < sweep.values.size(); ++i) {
     if (!(*sweep.values[i].number > *sweep.values[i - 1].number)) {
       ctx.Fail(map.node(), "expected `sweep.values` in increasing order for a limit (" + Backticked("up_to") +
@@ -547,9 +577,9 @@ void ReadSweepLimit(const YamlContext& ctx, const MapReader& map, int source_lin
     }
   }
   l.unit = SiUnit(swept.dimension);
-  l.name = map.Has("name") ? detail::ReadString(ctx, map.Get("name"), map.Field("name"))
-                           : "outcome " + l.outcome + " up to a value in [" + range[0].Scalar() + ", " +
-                                 range[1].Scalar() + "]";
+  l.name = map.Has("name")
+               ? detail::ReadString(ctx, map.Get("name"), map.Field("name"))
+               : "outcome " + l.outcome + " up to a value in [" + range[0].Scalar() + ", " + range[1].Scalar() + "]";
   sweep.limits.push_back(std::move(l));
 }
 
@@ -595,7 +625,8 @@ void CheckSweptStep(const YamlContext& ctx, const YAML::Node& param, const std::
 YAML::Node RequireSweepValues(const YamlContext& ctx, const MapReader& map, const char* example) {
   const YAML::Node values = map.Require("values", example);
   detail::RequireList(ctx, values, "sweep.values");
-  if (values.size() < 2) ctx.Fail(values, "expected at least 2 values for `sweep.values`, got " + std::to_string(values.size()));
+  if (values.size() < 2)
+    ctx.Fail(values, "expected at least 2 values for `sweep.values`, got " + std::to_string(values.size()));
   return values;
 }
 
@@ -622,7 +653,8 @@ void ReadFirmwareValues(const YamlContext& ctx, const YAML::Node& values, const 
   for (std::size_t i = 0; i < values.size(); ++i) {
     const std::string written = detail::ReadString(ctx, values[i], ValueField(i));
     const std::filesystem::path path = ResolveFirmwarePath(ctx, values[i], written, file, options);
-    if (options.check_firmware_file) CheckFirmwareAt(ctx, values[i], " for " + Backticked(ValueField(i)), written, path);
+    if (options.check_firmware_file)
+      CheckFirmwareAt(ctx, values[i], " for " + Backticked(ValueField(i)), written, path);
     sweep.values.push_back(SweepValue{path.string(), {}});
   }
 }
@@ -650,8 +682,8 @@ void CheckSweptSerialStep(const YamlContext& ctx, const YAML::Node& param, std::
   }
   const auto* serial = std::get_if<SerialWriteStep>(&steps[index].action);
   if (serial == nullptr) {
-    ctx.Fail(param, "expected " + Backticked(step) + " to be a serial_write step for " +
-                        Backticked("sweep.parameter") + ", got another action");
+    ctx.Fail(param, "expected " + Backticked(step) + " to be a serial_write step for " + Backticked("sweep.parameter") +
+                        ", got another action");
   }
   if (serial->text.find(kSweptValuePlaceholder) == std::string::npos) {
     ctx.Fail(param, "expected a `${value}` in " + Backticked(step + ".serial_write") + " for the sweep to fill, got " +
@@ -660,7 +692,8 @@ void CheckSweptSerialStep(const YamlContext& ctx, const YAML::Node& param, std::
 }
 
 // Trends and limits order the runs by their values: every value must be a number.
-void RequireNumberValues(const YamlContext& ctx, const YAML::Node& expect, const YAML::Node& values, const Sweep& sweep) {
+void RequireNumberValues(const YamlContext& ctx, const YAML::Node& expect, const YAML::Node& values,
+                         const Sweep& sweep) {
   for (std::size_t i = 0; i < sweep.values.size(); ++i) {
     if (sweep.values[i].number) continue;
     ctx.Fail(expect, "expected numeric `sweep.values` for the sweep's trends and limits (`expect`), got " +
@@ -676,8 +709,7 @@ void ReadSweep(const YamlContext& ctx, const YAML::Node& node, const Scenario& s
   const std::string name = detail::ReadString(ctx, param, "sweep.parameter");
   sweep.kind = SweepKindOf(name);
   // What trends and limits read their bounds as: serial text's numbers are plain.
-  std::optional<ResolvedParameter> resolved =
-      ResolvedParameter{name, Dimension::kDimensionless, -kInf, kInf, false};
+  std::optional<ResolvedParameter> resolved = ResolvedParameter{name, Dimension::kDimensionless, -kInf, kInf, false};
   YAML::Node values;
   switch (sweep.kind) {
     case SweepKind::kNumber:
@@ -707,12 +739,15 @@ void ReadSweep(const YamlContext& ctx, const YAML::Node& node, const Scenario& s
     case SweepKind::kFirmware:
       sweep.parameter = name;
       if (s.controller == Scenario::Controller::kModel) {
-        ctx.Fail(param, "expected a firmware scenario for `sweep.parameter: firmware`, got `controller: model` "
-                        "(it runs no firmware)");
+        ctx.Fail(param,
+                 "expected a firmware scenario for `sweep.parameter: firmware`, got `controller: model` "
+                 "(it runs no firmware)");
       }
       if (!options.firmware_override.empty()) {
-        throw InputError("--firmware: expected none with `sweep: {parameter: firmware}` (the sweep names each "
-                         "run's file), got `" + options.firmware_override.string() + "`");
+        throw InputError(
+            "--firmware: expected none with `sweep: {parameter: firmware}` (the sweep names each "
+            "run's file), got `" +
+            options.firmware_override.string() + "`");
       }
       values = RequireSweepValues(ctx, map, "a list of firmware files, e.g. [a.elf, b.hex]");
       ReadFirmwareValues(ctx, values, s.source_file, options, sweep);
@@ -750,29 +785,13 @@ void CheckSweptFirmwareSymbols(const YamlContext& ctx, const MapReader& top, con
   }
 }
 
-Scenario ReadScenario(const YAML::Node& root, const std::filesystem::path& file, const LoadOptions& options) {
-  const YamlContext ctx(file.string());
-  if (!root.IsDefined() || root.IsNull()) {
-    ctx.Fail(YAML::Mark(), "expected a map of scenario fields (name, duration, ...), got an empty file");
-  }
-  if (!root.IsMap()) ctx.Expected(root, "a map of scenario fields (name, duration, ...)");
-  const MapReader top(ctx, root, "",
-                      {"name", "description", "controller", "firmware", "model", "wiring", "plant", "sensors",
-                       "initial", "eeprom", "duration", "quantum", "seed", "wall_clock_limit", "hang_timeout",
-                       "recording", "steps", "expect", "sweep", "compare", "monte_carlo"});
-  Scenario s;
-  s.source_file = file;
-  s.name = detail::ReadString(ctx, top.Require("name", "a short name for reports"), "name");
-  if (top.Has("description")) s.description = detail::ReadString(ctx, top.Get("description"), "description");
-
-  detail::LoadFacts facts;
-  facts.duration_s = detail::ReadQuantity(ctx, top.Require("duration", "a time, e.g. `10 s`"), "duration",
-                                          Dimension::kTime, 0.0, kMaxDuration_s, true);
-  s.duration_s = facts.duration_s;
-
-  const std::string controller = top.Has("controller")
-                                     ? detail::ReadChoice(ctx, top.Get("controller"), "controller", {"firmware", "model"})
-                                     : std::string("firmware");
+// `controller` with its `firmware` or `model`, and the `wiring` a firmware needs.
+void ReadControllerAndWiring(const YamlContext& ctx, const MapReader& top, const YAML::Node& root,
+                             const std::filesystem::path& file, const LoadOptions& options, detail::LoadFacts& facts,
+                             Scenario& s) {
+  const std::string controller =
+      top.Has("controller") ? detail::ReadChoice(ctx, top.Get("controller"), "controller", {"firmware", "model"})
+                            : std::string("firmware");
   if (controller == "model") {
     s.controller = Scenario::Controller::kModel;
     facts.model_controller = true;
@@ -785,28 +804,25 @@ Scenario ReadScenario(const YAML::Node& root, const std::filesystem::path& file,
     if (top.Has("model")) {
       ctx.Fail(top.KeyMark("model"), "expected `controller: model` with a `model` section, got `controller: firmware`");
     }
-    s.firmware = ReadFirmware(ctx, top.Require("firmware", "the ELF or HEX file, relative to this file"), file, options);
+    s.firmware =
+        ReadFirmware(ctx, top.Require("firmware", "the ELF or HEX file, relative to this file"), file, options);
   }
 
   if (s.controller == Scenario::Controller::kModel) {
-    if (top.Has("wiring")) ctx.Fail(top.KeyMark("wiring"), "expected no `wiring` with `controller: model` (it has no pins), got one");
+    if (top.Has("wiring"))
+      ctx.Fail(top.KeyMark("wiring"), "expected no `wiring` with `controller: model` (it has no pins), got one");
   } else if (top.Has("wiring")) {
     ReadWiring(ctx, top.Get("wiring"), s.wiring);
   } else {
-    ctx.Fail(root, "expected a `wiring` section naming the pin of every rig signal (" +
-                       JoinedSignals({std::begin(kWiringSignals), std::end(kWiringSignals)}) +
-                       "), or `wiring: default` (the paper firmware's pins) or `wiring: none` (no rig parts), got none");
+    ctx.Fail(root,
+             "expected a `wiring` section naming the pin of every rig signal (" +
+                 JoinedSignals({std::begin(kWiringSignals), std::end(kWiringSignals)}) +
+                 "), or `wiring: default` (the paper firmware's pins) or `wiring: none` (no rig parts), got none");
   }
-  if (top.Has("plant")) ReadPlant(ctx, top.Get("plant"), file, s);
-  if (top.Has("sensors")) ReadSensors(ctx, top.Get("sensors"), file, s);
-  if (top.Has("initial")) ReadInitial(ctx, top.Get("initial"), s.initial);
-  if (top.Has("eeprom")) {
-    if (s.controller == Scenario::Controller::kModel) {
-      ctx.Fail(top.KeyMark("eeprom"), "expected no `eeprom` with `controller: model` (there is no MCU), got one");
-    }
-    detail::ReadEeprom(ctx, top.Get("eeprom"), file, s.firmware, options.check_firmware_file, s.eeprom);
-  }
+}
 
+// `quantum`, `seed`, `wall_clock_limit` and `hang_timeout`.
+void ReadTiming(const YamlContext& ctx, const MapReader& top, Scenario& s) {
   if (top.Has("quantum")) {
     const YAML::Node q = top.Get("quantum");
     const double quantum_s = detail::ReadQuantity(ctx, q, "quantum", Dimension::kTime);
@@ -819,19 +835,17 @@ Scenario ReadScenario(const YAML::Node& root, const std::filesystem::path& file,
   }
   if (top.Has("seed")) s.seed = detail::ReadUnsigned(ctx, top.Get("seed"), "seed");
   if (top.Has("wall_clock_limit")) {
-    s.wall_clock_limit_s = detail::ReadQuantity(ctx, top.Get("wall_clock_limit"), "wall_clock_limit",
-                                                Dimension::kTime, 0.0, kInf, true);
+    s.wall_clock_limit_s =
+        detail::ReadQuantity(ctx, top.Get("wall_clock_limit"), "wall_clock_limit", Dimension::kTime, 0.0, kInf, true);
   }
   if (top.Has("hang_timeout")) {
     s.hang_timeout_s =
         detail::ReadQuantity(ctx, top.Get("hang_timeout"), "hang_timeout", Dimension::kTime, 0.0, kInf, true);
   }
-  if (top.Has("recording")) ReadRecording(ctx, top.Get("recording"), s.recording);
-  if (top.Has("compare")) detail::ReadCompare(ctx, top.Get("compare"), s, s.compare);
-  if (top.Has("steps")) {
-    detail::ReadSteps(ctx, top.Get("steps"), facts, s.steps);
-    CheckPinStepsUnwired(ctx, top.Get("steps"), s);
-  }
+}
+
+// An encoder fault needs an encoder attached.
+void CheckFaultsHaveTheirParts(const YamlContext& ctx, const MapReader& top, const Scenario& s) {
   if (!s.wiring.rig_attached) {
     const YAML::Node nodes = top.Get("steps");
     for (std::size_t i = 0; i < s.steps.size() && i < nodes.size(); ++i) {
@@ -840,14 +854,18 @@ Scenario ReadScenario(const YAML::Node& root, const std::filesystem::path& file,
       ctx.Fail(nodes[i], "expected no encoder fault with `wiring: none` (no encoder is attached), got one");
     }
   }
-  if (top.Has("expect")) detail::ReadExpectations(ctx, top.Get("expect"), facts, s.expectations);
+}
+
+// `sweep` or `monte_carlo`: many runs of the scenario.
+void ReadSweepOrMonteCarlo(const YamlContext& ctx, const MapReader& top, const LoadOptions& options, Scenario& s) {
   if (top.Has("sweep")) {
     s.sweep.emplace();
     ReadSweep(ctx, top.Get("sweep"), s, options, *s.sweep);
     // The runs of a sweep run side by side: one file cannot keep them all.
     if (!s.eeprom.keep_file.empty()) {
-      ctx.Fail(top.Get("eeprom")["keep"], "expected no `eeprom.keep` in a scenario with `sweep` (its runs would "
-                                          "write one file at once), got one");
+      ctx.Fail(top.Get("eeprom")["keep"],
+               "expected no `eeprom.keep` in a scenario with `sweep` (its runs would "
+               "write one file at once), got one");
     }
   }
   if (top.Has("monte_carlo")) {
@@ -858,6 +876,49 @@ Scenario ReadScenario(const YAML::Node& root, const std::filesystem::path& file,
       ctx.Fail(top.Get("eeprom")["keep"], "expected no `eeprom.keep` in a scenario with `monte_carlo`, got one");
     }
   }
+}
+
+Scenario ReadScenario(const YAML::Node& root, const std::filesystem::path& file, const LoadOptions& options) {
+  const YamlContext ctx(file.string());
+  if (!root.IsDefined() || root.IsNull()) {
+    ctx.Fail(YAML::Mark(), "expected a map of scenario fields (name, duration, ...), got an empty file");
+  }
+  if (!root.IsMap()) ctx.Expected(root, "a map of scenario fields (name, duration, ...)");
+  const MapReader top(
+      ctx, root, "", {"name",         "description", "controller", "firmware", "model",   "wiring",  "plant",
+                      "sensors",      "initial",     "eeprom",     "duration", "quantum", "seed",    "wall_clock_limit",
+                      "hang_timeout", "recording",   "steps",      "expect",   "sweep",   "compare", "monte_carlo"});
+  Scenario s;
+  s.source_file = file;
+  s.name = detail::ReadString(ctx, top.Require("name", "a short name for reports"), "name");
+  if (top.Has("description")) s.description = detail::ReadString(ctx, top.Get("description"), "description");
+
+  detail::LoadFacts facts;
+  facts.duration_s = detail::ReadQuantity(ctx, top.Require("duration", "a time, e.g. `10 s`"), "duration",
+                                          Dimension::kTime, 0.0, kMaxDuration_s, true);
+  s.duration_s = facts.duration_s;
+
+  ReadControllerAndWiring(ctx, top, root, file, options, facts, s);
+  if (top.Has("plant")) ReadPlant(ctx, top.Get("plant"), file, s);
+  if (top.Has("sensors")) ReadSensors(ctx, top.Get("sensors"), file, s);
+  if (top.Has("initial")) ReadInitial(ctx, top.Get("initial"), s.initial);
+  if (top.Has("eeprom")) {
+    if (s.controller == Scenario::Controller::kModel) {
+      ctx.Fail(top.KeyMark("eeprom"), "expected no `eeprom` with `controller: model` (there is no MCU), got one");
+    }
+    detail::ReadEeprom(ctx, top.Get("eeprom"), file, s.firmware, options.check_firmware_file, s.eeprom);
+  }
+
+  ReadTiming(ctx, top, s);
+  if (top.Has("recording")) ReadRecording(ctx, top.Get("recording"), s.recording);
+  if (top.Has("compare")) detail::ReadCompare(ctx, top.Get("compare"), s, s.compare);
+  if (top.Has("steps")) {
+    detail::ReadSteps(ctx, top.Get("steps"), facts, s.steps);
+    CheckPinStepsUnwired(ctx, top.Get("steps"), s);
+  }
+  CheckFaultsHaveTheirParts(ctx, top, s);
+  if (top.Has("expect")) detail::ReadExpectations(ctx, top.Get("expect"), facts, s.expectations);
+  ReadSweepOrMonteCarlo(ctx, top, options, s);
   CheckSerialPlaceholders(ctx, top.Get("steps"), s);
   if (options.check_firmware_file) {
     CheckSymbols(ctx, top, s);
@@ -879,8 +940,9 @@ void RequireUtf8(const std::string& text, const std::filesystem::path& file) {
 }
 
 ScenarioError TooLarge(const std::filesystem::path& file, const std::string& size) {
-  return ScenarioError(file.string(), 1, 1,
-                       "expected a scenario file of at most " + std::to_string(kMaxScenarioBytes) + " bytes, got " + size);
+  return ScenarioError(
+      file.string(), 1, 1,
+      "expected a scenario file of at most " + std::to_string(kMaxScenarioBytes) + " bytes, got " + size);
 }
 
 YAML::Node Parse(const std::string& text, const std::filesystem::path& file) {
@@ -906,7 +968,8 @@ namespace detail {
 
 std::string ReadCappedFile(const std::filesystem::path& file, std::string_view what) {
   std::ifstream in(file, std::ios::binary);
-  if (!in) throw ScenarioError(file.string(), 1, 1, "expected a readable " + std::string(what) + ", got none at this path");
+  if (!in)
+    throw ScenarioError(file.string(), 1, 1, "expected a readable " + std::string(what) + ", got none at this path");
   // Read at most one byte past the cap: a FIFO or /dev/zero has no size to ask.
   std::string text(kMaxScenarioBytes + 1, '\0');
   in.read(text.data(), std::streamsize(text.size()));

@@ -34,8 +34,7 @@ constexpr std::array kPlant{
     Rig({"pivot_coulomb_friction", "friction.pivot_coulomb_n_m", D::kTorque, 0.0, kInf, false}),
     // Widths of the smooth Coulomb step (plant/friction.h): numerical, not the rig's.
     ParameterSpec{"cart_coulomb_speed", "friction.cart_coulomb_speed_m_per_s", D::kVelocity, 0.0, kInf, true},
-    ParameterSpec{"pivot_coulomb_rate", "friction.pivot_coulomb_rate_rad_per_s", D::kAngularVelocity, 0.0, kInf,
-                  true},
+    ParameterSpec{"pivot_coulomb_rate", "friction.pivot_coulomb_rate_rad_per_s", D::kAngularVelocity, 0.0, kInf, true},
     Rig({"track_min", "track.min_cart_pos_m", D::kLength, -kInf, kInf, false}),
     Rig({"track_max", "track.max_cart_pos_m", D::kLength, -kInf, kInf, false}),
     Rig({"track_restitution", "track.restitution", D::kDimensionless, 0.0, 1.0, false}),
@@ -63,8 +62,8 @@ constexpr std::array kPlant{
 constexpr std::array kEncoder{
     ParameterSpec{"ppr", "encoder.pulses_per_rev", D::kDimensionless, 0.0, 100000.0, true, 1.0, true},
     ParameterSpec{"jitter", "encoder.edge_jitter_s", D::kTime, 0.0, 1e-3, false},
-    ParameterSpec{"phase_error", "encoder.b_phase_error_deg", D::kAngle, -1.5707963267948966, 1.5707963267948966,
-                  false, kRadToDeg},
+    ParameterSpec{"phase_error", "encoder.b_phase_error_deg", D::kAngle, -1.5707963267948966, 1.5707963267948966, false,
+                  kRadToDeg},
     ParameterSpec{"power_on_count", "encoder.power_on_count", D::kDimensionless, -1e9, 1e9, false, 1.0, true},
 };
 
@@ -132,8 +131,13 @@ std::optional<ResolvedParameter> FromTable(std::span<const ParameterSpec> table,
                                            std::string_view name) {
   for (const ParameterSpec& p : table) {
     if (p.yaml_name == name) {
-      return ResolvedParameter{std::string(prefix) + std::string(p.stored_name), p.dimension, p.min, p.max,
-                               p.min_exclusive, p.store_scale, p.integer};
+      return ResolvedParameter{std::string(prefix) + std::string(p.stored_name),
+                               p.dimension,
+                               p.min,
+                               p.max,
+                               p.min_exclusive,
+                               p.store_scale,
+                               p.integer};
     }
   }
   return std::nullopt;
@@ -187,8 +191,8 @@ std::optional<ResolvedParameter> ResolveParameter(std::string_view name) {
       if (g == name) {
         // Filter coefficients are rates (1/s) and must be positive.
         const bool filter = g.starts_with("n_");
-        return ResolvedParameter{"model.gains." + std::string(g), D::kDimensionless, filter ? 0.0 : -kInf,
-                                 kInf, filter};
+        return ResolvedParameter{"model.gains." + std::string(g), D::kDimensionless, filter ? 0.0 : -kInf, kInf,
+                                 filter};
       }
     }
     return std::nullopt;
@@ -250,9 +254,7 @@ std::optional<ResolvedParameter> ResolveSweepParameter(std::string_view name) {
   return ResolveParameter(name);
 }
 
-std::string KnownSweepParameterNames() {
-  return KnownParameterNames() + ", steps[<index>].disturb.<force|duration>";
-}
+std::string KnownSweepParameterNames() { return KnownParameterNames() + ", steps[<index>].disturb.<force|duration>"; }
 
 std::string KnownParameterNames() {
   std::string names;

@@ -48,9 +48,9 @@ std::string Num(double v) {
 }
 
 std::string Expectation(const ExpectationResult& e) {
-  return "{\"name\": " + Str(e.name) + ", \"passed\": " + (e.passed ? "true" : "false") + ", \"message\": " +
-         Str(e.message) + ", \"measured\": " + (e.measured ? Num(*e.measured) : "null") + ", \"unit\": " + Str(e.unit) +
-         ", \"line\": " + std::to_string(e.source_line) + "}";
+  return "{\"name\": " + Str(e.name) + ", \"passed\": " + (e.passed ? "true" : "false") +
+         ", \"message\": " + Str(e.message) + ", \"measured\": " + (e.measured ? Num(*e.measured) : "null") +
+         ", \"unit\": " + Str(e.unit) + ", \"line\": " + std::to_string(e.source_line) + "}";
 }
 
 std::string Strings(const std::vector<std::string>& list) {
@@ -62,25 +62,25 @@ std::string Strings(const std::vector<std::string>& list) {
 std::string OptionalWhole(const std::optional<std::uint64_t>& n) { return n ? std::to_string(*n) : "null"; }
 
 std::string Report(const RunReport& r) {
-  std::string j = "{\"scenario_name\": " + Str(r.scenario_name) + ", \"scenario_file\": " +
-                  Str(r.scenario_file.string()) + ", \"label\": " + Str(r.label) + ", \"controller\": " +
-                  Str(r.controller) + ", \"outcome\": " + Str(std::string(OutcomeName(r.outcome))) +
-                  ", \"outcome_detail\": " + Str(r.outcome_detail) + ", \"simulated_s\": " + Num(r.simulated_s) +
-                  ", \"wall_s\": " + Num(r.wall_s) + ",\n     \"results\": [";
+  std::string j =
+      "{\"scenario_name\": " + Str(r.scenario_name) + ", \"scenario_file\": " + Str(r.scenario_file.string()) +
+      ", \"label\": " + Str(r.label) + ", \"controller\": " + Str(r.controller) +
+      ", \"outcome\": " + Str(std::string(OutcomeName(r.outcome))) + ", \"outcome_detail\": " + Str(r.outcome_detail) +
+      ", \"simulated_s\": " + Num(r.simulated_s) + ", \"wall_s\": " + Num(r.wall_s) + ",\n     \"results\": [";
   for (std::size_t i = 0; i < r.results.size(); ++i) j += (i == 0 ? "" : ", ") + Expectation(r.results[i]);
   j += "],\n     \"metrics\": [";
   for (std::size_t i = 0; i < r.metrics.size(); ++i) {
     j += (i == 0 ? "" : ", ") + std::string("[") + Str(r.metrics[i].name) + ", " + Num(r.metrics[i].value) + "]";
   }
-  j += "], \"notes\": " + Strings(r.notes) + ", \"needs_elf\": " + Strings(r.needs_elf) + ", \"end_stops\": {\"count\": " +
-       std::to_string(r.end_stops.count) + ", \"first\": [";
+  j += "], \"notes\": " + Strings(r.notes) + ", \"needs_elf\": " + Strings(r.needs_elf) +
+       ", \"end_stops\": {\"count\": " + std::to_string(r.end_stops.count) + ", \"first\": [";
   for (std::size_t i = 0; i < r.end_stops.first.size(); ++i) {
     const EndStopHit& h = r.end_stops.first[i];
     j += std::string(i == 0 ? "" : ", ") + "[" + Num(h.t_s) + ", " + (h.far_stop ? "true" : "false") + ", " +
          Num(h.impact_speed_m_per_s) + "]";
   }
-  j += "]}, \"end_stops_checked\": " + std::string(r.end_stops_checked ? "true" : "false") + ", \"csv\": " +
-       Str(r.csv_path.string()) + ", \"exit_code\": " + std::to_string(r.exit_code) +
+  j += "]}, \"end_stops_checked\": " + std::string(r.end_stops_checked ? "true" : "false") +
+       ", \"csv\": " + Str(r.csv_path.string()) + ", \"exit_code\": " + std::to_string(r.exit_code) +
        ", \"flash_bytes\": " + OptionalWhole(r.flash_bytes) + ", \"ram_bytes\": " + OptionalWhole(r.ram_bytes) + "}";
   return j;
 }
@@ -207,12 +207,12 @@ std::string ShardFileName(const std::string& stem, std::uint32_t shard, std::uin
 std::string ShardJson(const ShardFile& s) {
   char hash[24];
   std::snprintf(hash, sizeof hash, "%016llx", static_cast<unsigned long long>(s.scenario_hash));
-  std::string j = "{\"format\": " + Str(std::string(kFormat)) + ",\n \"scenario_file\": " + Str(s.scenario_file.string()) +
-                  ",\n \"scenario_hash\": " + Str(hash) + ",\n \"seed\": " +
-                  (s.seed ? std::to_string(*s.seed) : "null") + ",\n \"duration_s\": " +
-                  (s.duration_s ? Num(*s.duration_s) : "null") + ",\n \"shard\": " + std::to_string(s.shard) +
-                  ",\n \"shards\": " + std::to_string(s.shards) + ",\n \"total_runs\": " + std::to_string(s.total_runs) +
-                  ",\n \"runs\": [";
+  std::string j = "{\"format\": " + Str(std::string(kFormat)) +
+                  ",\n \"scenario_file\": " + Str(s.scenario_file.string()) + ",\n \"scenario_hash\": " + Str(hash) +
+                  ",\n \"seed\": " + (s.seed ? std::to_string(*s.seed) : "null") +
+                  ",\n \"duration_s\": " + (s.duration_s ? Num(*s.duration_s) : "null") +
+                  ",\n \"shard\": " + std::to_string(s.shard) + ",\n \"shards\": " + std::to_string(s.shards) +
+                  ",\n \"total_runs\": " + std::to_string(s.total_runs) + ",\n \"runs\": [";
   for (std::size_t i = 0; i < s.runs.size(); ++i) {
     j += std::string(i == 0 ? "\n" : ",\n") + "  {\"index\": " + std::to_string(s.run_indices[i]) +
          ",\n   \"report\": " + Report(s.runs[i]) + "}";
@@ -234,10 +234,12 @@ ShardFile ReadShardFile(const std::filesystem::path& path) {
   try {
     root = YAML::LoadFile(path.string());
   } catch (const YAML::Exception& e) {
-    throw InputError(path.string() + ":" + std::to_string(e.mark.line + 1) + ": expected a shard file (JSON), got " + e.msg);
+    throw InputError(path.string() + ":" + std::to_string(e.mark.line + 1) + ": expected a shard file (JSON), got " +
+                     e.msg);
   }
   if (!root.IsMap() || !root["format"].IsDefined() || root["format"].Scalar() != kFormat) {
-    throw InputError(path.string() + ": expected a shard file (`format: " + std::string(kFormat) + "`), got another file");
+    throw InputError(path.string() + ": expected a shard file (`format: " + std::string(kFormat) +
+                     "`), got another file");
   }
   ShardFile s;
   s.scenario_file = r.String(root, "scenario_file");

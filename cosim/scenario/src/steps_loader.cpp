@@ -13,7 +13,6 @@ namespace {
 constexpr double kPi = 3.14159265358979323846;
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
-
 const std::vector<std::string_view> kActions = {"hold",       "release", "disturb", "serial_write", "wait_serial",
                                                 "wait_until", "set",     "fault",   "pin"};
 // What a model-in-the-loop run can do: there is no UART and no sensor to fault.
@@ -86,11 +85,11 @@ StepAction ReadWaitUntil(const YamlContext& ctx, const YAML::Node& node, const s
       ctx.Fail(pin_node, "expected a recorded signal for " + Backticked(map.Field("pin")) +
                              " (a model controller run has no pins), got a pin");
     }
-    if (map.Has("signal")) ctx.Fail(map.KeyMark("signal"), "expected either `pin` or `signal` in " + map.Where() + ", got both");
+    if (map.Has("signal"))
+      ctx.Fail(map.KeyMark("signal"), "expected either `pin` or `signal` in " + map.Where() + ", got both");
     const auto pin = pin_node.IsScalar() ? MegaPinByName(pin_node.Scalar()) : std::nullopt;
     if (!pin) ctx.Expected(pin_node, "an Arduino Mega pin (0-53 or A0-A15) for " + Backticked(map.Field("pin")));
-    const std::string level =
-        ReadChoice(ctx, map.Require("level", "high or low"), map.Field("level"), {"high", "low"});
+    const std::string level = ReadChoice(ctx, map.Require("level", "high or low"), map.Field("level"), {"high", "low"});
     w.condition.pin = *pin;
     w.condition.value = level == "high" ? 1.0 : 0.0;
   } else {
@@ -105,10 +104,11 @@ StepAction ReadSet(const YamlContext& ctx, const YAML::Node& node, const std::st
   const YAML::Node param = map.Require("parameter", "the dotted name of a parameter, e.g. plant.cart_mass");
   const std::string name = ReadString(ctx, param, map.Field("parameter"));
   const auto resolved = ResolveParameter(name);
-  if (!resolved) ctx.Expected(param, "a parameter name (" + KnownParameterNames() + ") for " + Backticked(map.Field("parameter")));
+  if (!resolved)
+    ctx.Expected(param, "a parameter name (" + KnownParameterNames() + ") for " + Backticked(map.Field("parameter")));
   if (resolved->stored.starts_with("initial.")) {
-    ctx.Expected(param, "a parameter that can change during the run (not initial.*) for " +
-                            Backticked(map.Field("parameter")));
+    ctx.Expected(
+        param, "a parameter that can change during the run (not initial.*) for " + Backticked(map.Field("parameter")));
   }
   SetStep set;
   set.parameter = resolved->stored;
@@ -140,7 +140,8 @@ StepAction ReadFault(const YamlContext& ctx, const YAML::Node& node, const std::
     only({"channel", "level"});
     f.kind = FaultKind::kEncoderChannelStuck;
     f.channel = ReadChoice(ctx, map.Require("channel", "A or B"), map.Field("channel"), {"A", "B"})[0];
-    if (map.Has("level")) f.stuck_level = ReadChoice(ctx, map.Get("level"), map.Field("level"), {"low", "high"}) == "high";
+    if (map.Has("level"))
+      f.stuck_level = ReadChoice(ctx, map.Get("level"), map.Field("level"), {"low", "high"}) == "high";
   } else if (kind == "sonar_dropout") {
     only({});
     f.kind = FaultKind::kSonarDropout;
@@ -160,8 +161,8 @@ StepAction ReadPin(const YamlContext& ctx, const YAML::Node& node, const std::st
   const auto pin = pin_node.IsScalar() ? MegaPinByName(pin_node.Scalar()) : std::nullopt;
   if (!pin) ctx.Expected(pin_node, "an Arduino Mega pin (0-53 or A0-A15) for " + Backticked(map.Field("pin")));
   if (pin->arduino_pin <= 1) {
-    ctx.Expected(pin_node, "a pin other than 0 and 1 (UART0 RX/TX, the serial port) for " +
-                               Backticked(map.Field("pin")));
+    ctx.Expected(pin_node,
+                 "a pin other than 0 and 1 (UART0 RX/TX, the serial port) for " + Backticked(map.Field("pin")));
   }
   PinStep p;
   p.pin = *pin;
@@ -222,6 +223,60 @@ Condition ReadCondition(const MapReader& map) {
   return c;
 }
 
+namespace {
+
+// A step's `at` (in time order after `last_at_s`, which it moves on) or `after`.
+void ReadStepTime(const YamlContext& ctx, const MapReader& map, const LoadFacts& facts, double& last_at_s,
+                  TimedStep& step) {
+  if (map.Has("at") && map.Has("after")) {
+    ctx.Fail(map.KeyMark("after"), "expected either `at` or `after` in " + map.Where() + ", got both");
+  }
+  if (map.Has("at")) {
+    step.anchor = TimedStep::Anchor::kAt;
+    step.time_s = ReadQuantity(ctx, map.Get("at"), map.Field("at"), Dimension::kTime, 0.0, facts.duration_s, false);
+    if (step.time_s < last_at_s) {
+      ctx.Expected(map.Get("at"), "steps in time order (`at` >= " + FormatSi(last_at_s, Dimension::kTime) +
+                                      ", the previous `at`) for " + Backticked(map.Field("at")));
+    }
+    last_at_s = step.time_s;
+  } else {
+    step.anchor = TimedStep::Anchor::kAfter;
+    if (map.Has("after")) {
+      step.time_s =
+          ReadQuantity(ctx, map.Get("after"), map.Field("after"), Dimension::kTime, 0.0, facts.duration_s, false);
+    }
+  }
+}
+
+// The one action a step names, which the controller must be able to do.
+std::string StepAction(const YamlContext& ctx, const YAML::Node& node, const MapReader& map, const LoadFacts& facts) {
+  std::string action;
+  for (std::string_view a : kActions) {
+    if (!map.Has(a)) continue;
+    if (!action.empty()) {
+      ctx.Fail(map.KeyMark(a),
+               "expected one action in " + map.Where() + ", got both `" + action + "` and `" + std::string(a) + "`");
+    }
+    action = a;
+  }
+  if (action.empty()) {
+    ctx.Fail(node,
+             "expected one action (hold, release, disturb, serial_write, wait_serial, wait_until, set, "
+             "fault, pin) in " +
+                 map.Where() + ", got none");
+  }
+  if (facts.model_controller &&
+      std::none_of(kModelActions.begin(), kModelActions.end(), [&](std::string_view a) { return a == action; })) {
+    ctx.Fail(map.KeyMark(action),
+             "expected a step a model controller run can do (hold, release, disturb, "
+             "wait_until, set), got `" +
+                 action + "` (it needs firmware)");
+  }
+  return action;
+}
+
+}  // namespace
+
 void ReadSteps(const YamlContext& ctx, const YAML::Node& node, const LoadFacts& facts, std::vector<TimedStep>& steps) {
   RequireList(ctx, node, "steps");
   std::vector<std::string_view> keys{"at", "after"};
@@ -232,42 +287,8 @@ void ReadSteps(const YamlContext& ctx, const YAML::Node& node, const LoadFacts& 
     const MapReader map(ctx, node[i], path, keys);
     TimedStep step;
     step.source_line = node[i].Mark().line + 1;
-    if (map.Has("at") && map.Has("after")) {
-      ctx.Fail(map.KeyMark("after"), "expected either `at` or `after` in " + map.Where() + ", got both");
-    }
-    if (map.Has("at")) {
-      step.anchor = TimedStep::Anchor::kAt;
-      step.time_s = ReadQuantity(ctx, map.Get("at"), map.Field("at"), Dimension::kTime, 0.0, facts.duration_s, false);
-      if (step.time_s < last_at_s) {
-        ctx.Expected(map.Get("at"), "steps in time order (`at` >= " + FormatSi(last_at_s, Dimension::kTime) +
-                                        ", the previous `at`) for " + Backticked(map.Field("at")));
-      }
-      last_at_s = step.time_s;
-    } else {
-      step.anchor = TimedStep::Anchor::kAfter;
-      if (map.Has("after")) {
-        step.time_s = ReadQuantity(ctx, map.Get("after"), map.Field("after"), Dimension::kTime, 0.0,
-                                   facts.duration_s, false);
-      }
-    }
-    std::string action;
-    for (std::string_view a : kActions) {
-      if (!map.Has(a)) continue;
-      if (!action.empty()) {
-        ctx.Fail(map.KeyMark(a), "expected one action in " + map.Where() + ", got both `" + action + "` and `" +
-                                     std::string(a) + "`");
-      }
-      action = a;
-    }
-    if (action.empty()) {
-      ctx.Fail(node[i], "expected one action (hold, release, disturb, serial_write, wait_serial, wait_until, set, "
-                        "fault, pin) in " + map.Where() + ", got none");
-    }
-    if (facts.model_controller &&
-        std::none_of(kModelActions.begin(), kModelActions.end(), [&](std::string_view a) { return a == action; })) {
-      ctx.Fail(map.KeyMark(action), "expected a step a model controller run can do (hold, release, disturb, "
-                                    "wait_until, set), got `" + action + "` (it needs firmware)");
-    }
+    ReadStepTime(ctx, map, facts, last_at_s, step);
+    const std::string action = StepAction(ctx, node[i], map, facts);
     const YAML::Node value = map.Get(action);
     const std::string field = map.Field(action);
     if (action == "hold") step.action = ReadHold(ctx, value, field);

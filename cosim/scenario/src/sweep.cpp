@@ -110,10 +110,14 @@ std::string FilenameSafe(std::string_view text) {
 // firmware file's stem, a seed's digits, serial text made filename-safe.
 std::string LabelValue(const Sweep& sweep, const SweepValue& value) {
   switch (sweep.kind) {
-    case SweepKind::kNumber: return RoundTrip(*value.number);
-    case SweepKind::kSeed: return value.text;
-    case SweepKind::kFirmware: return FilenameSafe(std::filesystem::path(value.text).stem().string());
-    case SweepKind::kSerialText: break;
+    case SweepKind::kNumber:
+      return RoundTrip(*value.number);
+    case SweepKind::kSeed:
+      return value.text;
+    case SweepKind::kFirmware:
+      return FilenameSafe(std::filesystem::path(value.text).stem().string());
+    case SweepKind::kSerialText:
+      break;
   }
   return FilenameSafe(value.text);
 }
@@ -121,7 +125,8 @@ std::string LabelValue(const Sweep& sweep, const SweepValue& value) {
 std::uint64_t SeedOf(const std::string& text) {
   std::uint64_t seed = 0;
   const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), seed);
-  if (ec != std::errc{} || end != text.data() + text.size()) throw std::invalid_argument("sweep: no seed '" + text + "'");
+  if (ec != std::errc{} || end != text.data() + text.size())
+    throw std::invalid_argument("sweep: no seed '" + text + "'");
   return seed;
 }
 
@@ -146,10 +151,16 @@ void FillSerialTemplate(Scenario& s, const std::string& parameter, const std::st
 
 void ApplySweepValue(Scenario& s, const Sweep& sweep, const SweepValue& value) {
   switch (sweep.kind) {
-    case SweepKind::kNumber: return ApplyParameter(s, sweep.parameter, *value.number);
-    case SweepKind::kSeed: s.seed = SeedOf(value.text); return;
-    case SweepKind::kFirmware: s.firmware = value.text; return;
-    case SweepKind::kSerialText: return FillSerialTemplate(s, sweep.parameter, value.text);
+    case SweepKind::kNumber:
+      return ApplyParameter(s, sweep.parameter, *value.number);
+    case SweepKind::kSeed:
+      s.seed = SeedOf(value.text);
+      return;
+    case SweepKind::kFirmware:
+      s.firmware = value.text;
+      return;
+    case SweepKind::kSerialText:
+      return FillSerialTemplate(s, sweep.parameter, value.text);
   }
 }
 
@@ -175,11 +186,16 @@ std::vector<SweepPoint> ExpandSweep(const Scenario& scenario) {
 
 std::string SummaryMetricName(const std::string& metric) {
   static constexpr const char* kNames[][2] = {
-      {"overshoot", "overshoot_percent"},   {"undershoot", "undershoot_m"},
-      {"rise_time", "rise_time_s"},         {"settling_time", "settling_time_s"},
-      {"steady_state_error", "steady_state_error_m"}, {"peak_angle", "peak_angle_deg"},
-      {"peak_force", "peak_force_n"},       {"max_cart_travel", "max_cart_travel_m"},
-      {"time_to_fall", "time_to_fall_s"},   {"control_effort", "control_effort_n_s"},
+      {"overshoot", "overshoot_percent"},
+      {"undershoot", "undershoot_m"},
+      {"rise_time", "rise_time_s"},
+      {"settling_time", "settling_time_s"},
+      {"steady_state_error", "steady_state_error_m"},
+      {"peak_angle", "peak_angle_deg"},
+      {"peak_force", "peak_force_n"},
+      {"max_cart_travel", "max_cart_travel_m"},
+      {"time_to_fall", "time_to_fall_s"},
+      {"control_effort", "control_effort_n_s"},
       {"saturation_time", "saturation_time_s"},
   };
   for (const auto& row : kNames) {
@@ -220,7 +236,8 @@ std::vector<ExpectationResult> EvaluateTrends(const Sweep& sweep,
       if (!ok) r.passed = false;
     }
     r.message = trend.metric + " " + list + " " + r.unit + " for " + LastPart(sweep.parameter) + " = ";
-    for (std::size_t i = 0; i < sweep.values.size(); ++i) r.message += (i == 0 ? "" : ", ") + Number(NumberOf(sweep.values[i]));
+    for (std::size_t i = 0; i < sweep.values.size(); ++i)
+      r.message += (i == 0 ? "" : ", ") + Number(NumberOf(sweep.values[i]));
     r.message += std::string(", expected strictly ") + (trend.increasing ? "increasing" : "decreasing");
     results.push_back(std::move(r));
   }
@@ -241,8 +258,8 @@ std::vector<ExpectationResult> EvaluateLimits(const Sweep& sweep, const std::vec
                                  limit.unit + " for " + LastPart(sweep.parameter);
     if (first_other == 0) {
       r.passed = false;
-      r.message = "outcome " + outcome_per_run.front() + " already at the first value " + Number(NumberOf(sweep.values[0])) +
-                  " " + limit.unit + expected;
+      r.message = "outcome " + outcome_per_run.front() + " already at the first value " +
+                  Number(NumberOf(sweep.values[0])) + " " + limit.unit + expected;
     } else if (first_other == n) {
       r.passed = false;
       r.message = "outcome " + limit.outcome + " at every value up to " + Number(NumberOf(sweep.values[n - 1])) + " " +
@@ -251,8 +268,8 @@ std::vector<ExpectationResult> EvaluateLimits(const Sweep& sweep, const std::vec
       const double last = NumberOf(sweep.values[first_other - 1]);
       r.passed = last >= limit.low && last <= limit.high;
       r.message = "outcome " + limit.outcome + " up to " + Number(last) + " " + limit.unit + " (" +
-                  Number(NumberOf(sweep.values[first_other])) + " " + limit.unit + ": " + outcome_per_run[first_other] + ")" +
-                  expected;
+                  Number(NumberOf(sweep.values[first_other])) + " " + limit.unit + ": " + outcome_per_run[first_other] +
+                  ")" + expected;
     }
     results.push_back(std::move(r));
   }

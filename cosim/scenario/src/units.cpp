@@ -12,7 +12,7 @@ namespace {
 struct Unit {
   std::string_view symbol;
   Dimension dimension;
-  double scale;   // SI = value * scale + offset
+  double scale;  // SI = value * scale + offset
   double offset;
 };
 
@@ -130,28 +130,50 @@ std::string Quoted(std::string_view s) { return "`" + std::string(s) + "`"; }
 
 std::string DimensionName(Dimension d) {
   switch (d) {
-    case Dimension::kDimensionless: return "a plain number";
-    case Dimension::kLength: return "a length";
-    case Dimension::kTime: return "a time";
-    case Dimension::kForce: return "a force";
-    case Dimension::kAngle: return "an angle";
-    case Dimension::kVoltage: return "a voltage";
-    case Dimension::kCurrent: return "a current";
-    case Dimension::kTemperature: return "a temperature";
-    case Dimension::kMass: return "a mass";
-    case Dimension::kVelocity: return "a velocity";
-    case Dimension::kAngularVelocity: return "an angular velocity";
-    case Dimension::kFrequency: return "a frequency";
-    case Dimension::kInertia: return "a moment of inertia";
-    case Dimension::kTorque: return "a torque";
-    case Dimension::kResistance: return "a resistance";
-    case Dimension::kInductance: return "an inductance";
-    case Dimension::kLinearDamping: return "a linear damping";
-    case Dimension::kRotaryDamping: return "a rotary damping";
-    case Dimension::kImpulse: return "an impulse";
-    case Dimension::kPercent: return "a percentage";
-    case Dimension::kAcceleration: return "an acceleration";
-    case Dimension::kTorqueConstant: return "a torque constant";
+    case Dimension::kDimensionless:
+      return "a plain number";
+    case Dimension::kLength:
+      return "a length";
+    case Dimension::kTime:
+      return "a time";
+    case Dimension::kForce:
+      return "a force";
+    case Dimension::kAngle:
+      return "an angle";
+    case Dimension::kVoltage:
+      return "a voltage";
+    case Dimension::kCurrent:
+      return "a current";
+    case Dimension::kTemperature:
+      return "a temperature";
+    case Dimension::kMass:
+      return "a mass";
+    case Dimension::kVelocity:
+      return "a velocity";
+    case Dimension::kAngularVelocity:
+      return "an angular velocity";
+    case Dimension::kFrequency:
+      return "a frequency";
+    case Dimension::kInertia:
+      return "a moment of inertia";
+    case Dimension::kTorque:
+      return "a torque";
+    case Dimension::kResistance:
+      return "a resistance";
+    case Dimension::kInductance:
+      return "an inductance";
+    case Dimension::kLinearDamping:
+      return "a linear damping";
+    case Dimension::kRotaryDamping:
+      return "a rotary damping";
+    case Dimension::kImpulse:
+      return "an impulse";
+    case Dimension::kPercent:
+      return "a percentage";
+    case Dimension::kAcceleration:
+      return "an acceleration";
+    case Dimension::kTorqueConstant:
+      return "a torque constant";
   }
   return "a quantity";
 }

@@ -305,6 +305,62 @@ void VerdictBuilder::OnSerialLine() {
   }
 }
 
+// The verdict of a check that no sample or line decided while the run went.
+ExpectationResult VerdictBuilder::AtEnd(const Check& c, const RunResult& run) const {
+  const Expectation& e = *c.e;
+  ExpectationResult r;
+  switch (e.kind) {
+    case Expectation::Kind::kBound:
+      if (c.checked == 0) {
+        r.message = "no samples in the window (the run ended at " + Number(end_s_) + " s)";
+      } else {
+        r.passed = true;
+        r.measured = c.worst;
+        r.message = "held at all " + std::to_string(c.checked) + " samples (" +
+                    BoundWorstName(e.condition.op, e.condition.signal) + " " + Number(c.worst) + ")";
+      }
+      break;
+    case Expectation::Kind::kMetric: {
+      if (!c.window) {
+        r.message = "no samples in the window";
+        break;
+      }
+      const MetricOut m = c.window->Value(e.metric);
+      const double threshold = DisplayThreshold(e.metric, e.condition.value);
+      r.measured = m.value;
+      r.unit = m.unit;
+      r.passed = Compare(e.condition.op, m.value, threshold);
+      r.message = e.metric + " " + Number(m.value) + " " + m.unit + ", expected " +
+                  std::string(CompareSymbol(e.condition.op)) + " " + Number(threshold) + " " + m.unit;
+      if (e.to_s && end_s_ + 1e-9 < *e.to_s) r.message += " (the run ended before the window did)";
+      break;
+    }
+    case Expectation::Kind::kSerialSeen:
+    case Expectation::Kind::kSerialNotSeen:
+      r.passed = e.kind == Expectation::Kind::kSerialNotSeen;
+      r.message = std::string(r.passed ? "not seen, as expected" : "never seen") + " (/" + e.pattern + "/)";
+      break;
+    case Expectation::Kind::kNoEncoderLoss:
+      r = EncoderLoss(run, scenario_.recording.encoder_counter_symbol);
+      break;
+    case Expectation::Kind::kNoWatchdogReset:
+      r.measured = double(run.watchdog_resets);
+      r.passed = run.watchdog_resets == 0;
+      r.message = std::to_string(run.watchdog_resets) + " watchdog resets";
+      break;
+    case Expectation::Kind::kEndStopHits:
+      r = EndStopHits(e, c.end_stop_hits, c.first_hits);
+      break;
+    case Expectation::Kind::kOutcome: {
+      const std::string actual(OutcomeName(run.outcome));
+      r.passed = actual == e.outcome;
+      r.message = "outcome " + actual + (run.detail.empty() ? "" : " (" + run.detail + ")") + ", expected " + e.outcome;
+      break;
+    }
+  }
+  return r;
+}
+
 std::vector<ExpectationResult> VerdictBuilder::Expectations(const RunResult& run) {
   if (line_open_) {  // the last line, unterminated
     line_open_ = false;
@@ -313,58 +369,7 @@ std::vector<ExpectationResult> VerdictBuilder::Expectations(const RunResult& run
   std::vector<ExpectationResult> results;
   for (const Check& c : checks_) {
     const Expectation& e = *c.e;
-    ExpectationResult r;
-    if (c.decided) {
-      r = *c.decided;
-    } else {
-      switch (e.kind) {
-        case Expectation::Kind::kBound:
-          if (c.checked == 0) {
-            r.message = "no samples in the window (the run ended at " + Number(end_s_) + " s)";
-          } else {
-            r.passed = true;
-            r.measured = c.worst;
-            r.message = "held at all " + std::to_string(c.checked) + " samples (" +
-                        BoundWorstName(e.condition.op, e.condition.signal) + " " + Number(c.worst) + ")";
-          }
-          break;
-        case Expectation::Kind::kMetric: {
-          if (!c.window) {
-            r.message = "no samples in the window";
-            break;
-          }
-          const MetricOut m = c.window->Value(e.metric);
-          const double threshold = DisplayThreshold(e.metric, e.condition.value);
-          r.measured = m.value;
-          r.unit = m.unit;
-          r.passed = Compare(e.condition.op, m.value, threshold);
-          r.message = e.metric + " " + Number(m.value) + " " + m.unit + ", expected " +
-                      std::string(CompareSymbol(e.condition.op)) + " " +
-                      Number(threshold) + " " + m.unit;
-          if (e.to_s && end_s_ + 1e-9 < *e.to_s) r.message += " (the run ended before the window did)";
-          break;
-        }
-        case Expectation::Kind::kSerialSeen:
-        case Expectation::Kind::kSerialNotSeen:
-          r.passed = e.kind == Expectation::Kind::kSerialNotSeen;
-          r.message = std::string(r.passed ? "not seen, as expected" : "never seen") + " (/" + e.pattern + "/)";
-          break;
-        case Expectation::Kind::kNoEncoderLoss: r = EncoderLoss(run, scenario_.recording.encoder_counter_symbol); break;
-        case Expectation::Kind::kNoWatchdogReset:
-          r.measured = double(run.watchdog_resets);
-          r.passed = run.watchdog_resets == 0;
-          r.message = std::to_string(run.watchdog_resets) + " watchdog resets";
-          break;
-        case Expectation::Kind::kEndStopHits: r = EndStopHits(e, c.end_stop_hits, c.first_hits); break;
-        case Expectation::Kind::kOutcome: {
-          const std::string actual(OutcomeName(run.outcome));
-          r.passed = actual == e.outcome;
-          r.message =
-              "outcome " + actual + (run.detail.empty() ? "" : " (" + run.detail + ")") + ", expected " + e.outcome;
-          break;
-        }
-      }
-    }
+    ExpectationResult r = c.decided ? *c.decided : AtEnd(c, run);
     r.name = e.name;
     r.source_line = e.source_line;
     results.push_back(std::move(r));

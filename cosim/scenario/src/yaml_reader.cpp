@@ -26,11 +26,16 @@ std::string JoinKeys(const List& keys) {
 std::string Describe(const YAML::Node& node) {
   if (!node.IsDefined()) return "none";
   switch (node.Type()) {
-    case YAML::NodeType::Null: return "nothing";
-    case YAML::NodeType::Map: return "a map";
-    case YAML::NodeType::Sequence: return "a list";
-    case YAML::NodeType::Scalar: return Backticked(node.Scalar());
-    case YAML::NodeType::Undefined: return "none";
+    case YAML::NodeType::Null:
+      return "nothing";
+    case YAML::NodeType::Map:
+      return "a map";
+    case YAML::NodeType::Sequence:
+      return "a list";
+    case YAML::NodeType::Scalar:
+      return Backticked(node.Scalar());
+    case YAML::NodeType::Undefined:
+      return "none";
   }
   return "something else";
 }
@@ -51,8 +56,7 @@ MapReader::MapReader(const YamlContext& ctx, const YAML::Node& node, std::string
     bool known = false;
     for (std::string_view a : allowed) known = known || a == name;
     if (!known) {
-      ctx.Fail(key, "expected one of the keys " + JoinKeys(allowed) + " in " + Where() + ", got " +
-                        Backticked(name));
+      ctx.Fail(key, "expected one of the keys " + JoinKeys(allowed) + " in " + Where() + ", got " + Backticked(name));
     }
     for (const std::string& seen : keys_) {
       if (seen == name) ctx.Fail(key, "expected each key once in " + Where() + ", got a second " + Backticked(name));
@@ -79,8 +83,7 @@ YAML::Node MapReader::Get(std::string_view key) const {
 
 YAML::Node MapReader::Require(std::string_view key, std::string_view expected) const {
   if (!Has(key)) {
-    ctx_.Fail(node_, "expected " + Backticked(key) + " (" + std::string(expected) + ") in " + Where() +
-                         ", got none");
+    ctx_.Fail(node_, "expected " + Backticked(key) + " (" + std::string(expected) + ") in " + Where() + ", got none");
   }
   return Get(key);
 }
@@ -134,12 +137,12 @@ double ReadQuantity(const YamlContext& ctx, const YAML::Node& node, std::string_
   }
 }
 
-double ReadQuantity(const YamlContext& ctx, const YAML::Node& node, std::string_view field, Dimension d,
-                    double min, double max, bool min_exclusive) {
+double ReadQuantity(const YamlContext& ctx, const YAML::Node& node, std::string_view field, Dimension d, double min,
+                    double max, bool min_exclusive) {
   const double value = ReadQuantity(ctx, node, field, d);
   if (!InRange(value, min, max, min_exclusive)) {
-    ctx.Expected(node, DimensionName(d) + " " + DescribeRange(min, max, min_exclusive, d) + " for " +
-                           Backticked(field));
+    ctx.Expected(node,
+                 DimensionName(d) + " " + DescribeRange(min, max, min_exclusive, d) + " for " + Backticked(field));
   }
   return value;
 }

@@ -77,8 +77,8 @@ bool ReadBool(const YamlContext& ctx, const YAML::Node& node, std::string_view f
 std::uint64_t ReadUnsigned(const YamlContext& ctx, const YAML::Node& node, std::string_view field);
 // A quantity of dimension d, SI; range-checked when min/max are given.
 double ReadQuantity(const YamlContext& ctx, const YAML::Node& node, std::string_view field, Dimension d);
-double ReadQuantity(const YamlContext& ctx, const YAML::Node& node, std::string_view field, Dimension d,
-                    double min, double max, bool min_exclusive);
+double ReadQuantity(const YamlContext& ctx, const YAML::Node& node, std::string_view field, Dimension d, double min,
+                    double max, bool min_exclusive);
 // A parameter value as stored (scenario_parameters.h): range-checked in SI,
 // whole if `integer`, then multiplied by store_scale.
 double ReadParameterValue(const YamlContext& ctx, const YAML::Node& node, std::string_view field, Dimension d,

@@ -6,24 +6,36 @@ namespace cosim {
 
 bool Compare(CompareOp op, double value, double threshold) noexcept {
   switch (op) {
-    case CompareOp::kBelow: return value < threshold;
-    case CompareOp::kAbove: return value > threshold;
-    case CompareOp::kAtMost: return value <= threshold;
-    case CompareOp::kAtLeast: return value >= threshold;
-    case CompareOp::kAbsBelow: return std::fabs(value) < threshold;
-    case CompareOp::kAbsAbove: return std::fabs(value) > threshold;
+    case CompareOp::kBelow:
+      return value < threshold;
+    case CompareOp::kAbove:
+      return value > threshold;
+    case CompareOp::kAtMost:
+      return value <= threshold;
+    case CompareOp::kAtLeast:
+      return value >= threshold;
+    case CompareOp::kAbsBelow:
+      return std::fabs(value) < threshold;
+    case CompareOp::kAbsAbove:
+      return std::fabs(value) > threshold;
   }
   return false;
 }
 
 std::string_view CompareSymbol(CompareOp op) noexcept {
   switch (op) {
-    case CompareOp::kBelow: return "<";
-    case CompareOp::kAbove: return ">";
-    case CompareOp::kAtMost: return "<=";
-    case CompareOp::kAtLeast: return ">=";
-    case CompareOp::kAbsBelow: return "abs<";
-    case CompareOp::kAbsAbove: return "abs>";
+    case CompareOp::kBelow:
+      return "<";
+    case CompareOp::kAbove:
+      return ">";
+    case CompareOp::kAtMost:
+      return "<=";
+    case CompareOp::kAtLeast:
+      return ">=";
+    case CompareOp::kAbsBelow:
+      return "abs<";
+    case CompareOp::kAbsAbove:
+      return "abs>";
   }
   return "?";
 }

@@ -6,7 +6,8 @@
 namespace cosim {
 
 void Disturbances::Push(const DisturbStep& step, Cycles now) {
-  const Cycles until = step.duration_s > 0.0 ? now + FromSeconds(step.duration_s, f_cpu_hz_) : Cycles{~std::uint64_t{0}};
+  const Cycles until =
+      step.duration_s > 0.0 ? now + FromSeconds(step.duration_s, f_cpu_hz_) : Cycles{~std::uint64_t{0}};
   acting_.push_back({until, step.point, step.force_n});
   next_end_ = std::min(next_end_, until);
 }
@@ -26,8 +27,8 @@ plant::Disturbance Disturbances::Sum() const noexcept {
       d.cart_force_n += a.force_n;
     } else {
       d.pendulum_force_n += a.force_n;
-      d.pendulum_point = a.point == ForcePoint::kPendulumTip ? plant::PendulumForcePoint::kTip
-                                                              : plant::PendulumForcePoint::kCom;
+      d.pendulum_point =
+          a.point == ForcePoint::kPendulumTip ? plant::PendulumForcePoint::kTip : plant::PendulumForcePoint::kCom;
     }
   }
   return d;

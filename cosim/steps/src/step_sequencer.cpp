@@ -77,13 +77,20 @@ void StepSequencer::Poll(Cycles now, StepTarget& target, std::vector<std::string
       std::visit(
           [&](const auto& a) {
             using T = std::decay_t<decltype(a)>;
-            if constexpr (std::is_same_v<T, HoldStep>) target.Hold(a.angle_rad, now);
-            else if constexpr (std::is_same_v<T, ReleaseStep>) target.Release(now);
-            else if constexpr (std::is_same_v<T, DisturbStep>) target.Disturb(a, now);
-            else if constexpr (std::is_same_v<T, SerialWriteStep>) target.SerialWrite(a.text, now);
-            else if constexpr (std::is_same_v<T, SetStep>) target.Set(a, now);
-            else if constexpr (std::is_same_v<T, FaultStep>) target.Fault(a, now);
-            else if constexpr (std::is_same_v<T, PinStep>) target.PressPin(a, now);
+            if constexpr (std::is_same_v<T, HoldStep>)
+              target.Hold(a.angle_rad, now);
+            else if constexpr (std::is_same_v<T, ReleaseStep>)
+              target.Release(now);
+            else if constexpr (std::is_same_v<T, DisturbStep>)
+              target.Disturb(a, now);
+            else if constexpr (std::is_same_v<T, SerialWriteStep>)
+              target.SerialWrite(a.text, now);
+            else if constexpr (std::is_same_v<T, SetStep>)
+              target.Set(a, now);
+            else if constexpr (std::is_same_v<T, FaultStep>)
+              target.Fault(a, now);
+            else if constexpr (std::is_same_v<T, PinStep>)
+              target.PressPin(a, now);
           },
           action);
       // Instant steps end when they were due (not at the quantum boundary

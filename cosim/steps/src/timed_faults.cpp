@@ -6,7 +6,8 @@
 namespace cosim {
 
 void TimedFaults::Begin(const FaultStep& step, Cycles now) {
-  const Cycles until = step.duration_s > 0.0 ? now + FromSeconds(step.duration_s, f_cpu_hz_) : Cycles{~std::uint64_t{0}};
+  const Cycles until =
+      step.duration_s > 0.0 ? now + FromSeconds(step.duration_s, f_cpu_hz_) : Cycles{~std::uint64_t{0}};
   acting_.push_back({until, step});
   next_end_ = std::min(next_end_, until);
 }

@@ -122,8 +122,7 @@ class Plant {
   // The step length in (0, h_s) at which a freewheel current from y_ reaches
   // zero, given the RK4 step over h_s that took it to current_end_a; y_end is
   // the RK4 state there.
-  double FlybackEnd_s(const Evaluation& e0, double h_s, double current_end_a, const Drive& stages,
-                      Stepped& end) const;
+  double FlybackEnd_s(const Evaluation& e0, double h_s, double current_end_a, const Drive& stages, Stepped& end) const;
   // The same without that step: Newton from the crossing the start state
   // predicts; none if it is not inside (0, h_s) or does not settle.
   std::optional<double> PredictedFlybackEnd_s(const Evaluation& e0, double h_s, const Drive& stages,

@@ -16,7 +16,8 @@ namespace plant {
 enum class ElectricalModel {
   /// Dynamic (a state, exponential RK4, sub-steps of at most half the time
   /// constant of the bridge drop's knee) unless that would mean sub-steps 8x shorter than the cosim's
-  /// 10 us quantum (or max_substep_s if shorter); then quasi-static. With the default motor (L/R_max = 72 us) it is dynamic.
+  /// 10 us quantum (or max_substep_s if shorter); then quasi-static. With the default motor (L/R_max = 72 us) it is
+  /// dynamic.
   kAuto,
   kDynamic,      ///< always a state; sub-steps shortened as needed for stability
   kQuasiStatic,  ///< L taken as 0: the current solves v(i) = R i + emf at every instant

@@ -21,6 +21,8 @@ inline avr_irq_t* PinIrq(avr_t* avr, char port, int bit) {
   return irq;
 }
 
-inline void DrivePin(avr_t* avr, char port, int bit, bool level) { avr_raise_irq(PinIrq(avr, port, bit), level ? 1 : 0); }
+inline void DrivePin(avr_t* avr, char port, int bit, bool level) {
+  avr_raise_irq(PinIrq(avr, port, bit), level ? 1 : 0);
+}
 
 }  // namespace simavr_probes

@@ -59,8 +59,8 @@ struct ResultRange {
 inline ResultRange ExpectedResult(std::int64_t width_us, std::int64_t isrs) {
   const std::int64_t pulse = width_us * kCyclesPerUs;
   const std::int64_t wraps = (isrs + 40) / 41;  // millis' fraction wraps every 41 or 42 overflows
-  const std::int64_t slowest = kFirstSampleCycles + (kWaitLoopCycles - 1) + (isrs - wraps) * kIsrCycles +
-                               wraps * kIsrCyclesWithFractionWrap;
+  const std::int64_t slowest =
+      kFirstSampleCycles + (kWaitLoopCycles - 1) + (isrs - wraps) * kIsrCycles + wraps * kIsrCyclesWithFractionWrap;
   const std::int64_t fastest = kFirstSampleCycles + isrs * kIsrCycles;
   return {CeilDiv(pulse - slowest, kCountLoopCycles) + 1, CeilDiv(pulse - fastest, kCountLoopCycles) + 1};
 }

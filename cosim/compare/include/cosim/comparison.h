@@ -20,12 +20,12 @@ namespace cosim {
 struct ComparedQuantity {
   ComparedQuantity() = default;
   ComparedQuantity(std::string kind_, std::string name_) : kind(std::move(kind_)), name(std::move(name_)) {}
-  std::string kind;     // signal, samples, columns, serial, outcome, metric, expectation, profile, size
-  std::string name;     // theta_deg, peak_angle, "TIMER1_COMPA duration max", flash
-  std::string summary;  // one line: how they differ, or "identical"
-  bool differs = false;   // any difference at all
-  bool checked = true;    // false: reported only, never exceeded
-  bool exceeded = false;  // beyond its tolerance
+  std::string kind;                   // signal, samples, columns, serial, outcome, metric, expectation, profile, size
+  std::string name;                   // theta_deg, peak_angle, "TIMER1_COMPA duration max", flash
+  std::string summary;                // one line: how they differ, or "identical"
+  bool differs = false;               // any difference at all
+  bool checked = true;                // false: reported only, never exceeded
+  bool exceeded = false;              // beyond its tolerance
   std::optional<double> parted_at_s;  // when it first went beyond the tolerance (signals, serial)
   // For the JSON, in order: "a", "b", "max_abs", ... (nullopt: null).
   std::vector<std::pair<std::string, std::optional<double>>> numbers;

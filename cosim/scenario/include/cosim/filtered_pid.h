@@ -31,7 +31,9 @@ class FilteredPid {
   explicit FilteredPid(PidGains gains) : g_(gains) {}
 
   // Controller output for error e with states s.
-  double Output(const PidState& s, double e) const { return g_.p * e + g_.i * s.integral + g_.d * g_.n * (e - s.filtered); }
+  double Output(const PidState& s, double e) const {
+    return g_.p * e + g_.i * s.integral + g_.d * g_.n * (e - s.filtered);
+  }
   // d/dt of the states for error e.
   PidState Derivatives(const PidState& s, double e) const { return {e, g_.n * (e - s.filtered)}; }
   // Exact update over h for e linear from e0 to e1.

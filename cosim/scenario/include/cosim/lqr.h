@@ -11,8 +11,8 @@
 namespace cosim {
 
 struct LqrSolution {
-  Eigen::MatrixXd p;  // the Riccati solution (symmetric, positive semidefinite)
-  Eigen::MatrixXd k;  // the gain, u = -K x
+  Eigen::MatrixXd p;      // the Riccati solution (symmetric, positive semidefinite)
+  Eigen::MatrixXd k;      // the gain, u = -K x
   double residual = 0.0;  // max |A'P + PA - PBR^-1B'P + Q|
 };
 

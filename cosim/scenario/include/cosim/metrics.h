@@ -42,13 +42,11 @@ double RiseTime_s(std::span<const double> t, std::span<const double> y, Step ste
 // band r +- 0.02 * B, where B = |r - y0| for a step, or, for a zero step (a
 // disturbance response), B = max_t |y - r|. 0 if y never leaves the band;
 // +inf if it is outside at the last sample.
-double SettlingTime_s(std::span<const double> t, std::span<const double> y, Step step,
-                      double band_fraction = 0.02);
+double SettlingTime_s(std::span<const double> t, std::span<const double> y, Step step, double band_fraction = 0.02);
 
 // |r - mean(y)| over the last `tail_s` seconds of the window (the whole
 // window if it is shorter), so sensor noise does not decide it.
-double SteadyStateError(std::span<const double> t, std::span<const double> y, double reference,
-                        double tail_s = 1.0);
+double SteadyStateError(std::span<const double> t, std::span<const double> y, double reference, double tail_s = 1.0);
 
 // max_t |y|: peak angle (y = theta, 0 upright) and peak force.
 double PeakAbs(std::span<const double> y);
@@ -196,6 +194,5 @@ class EffortMeter {
   double last_t_ = 0.0;
   double impulse_ = 0.0;
 };
-
 
 }  // namespace cosim::metrics

@@ -28,9 +28,9 @@ namespace cosim {
 struct MilOptions {
   std::filesystem::path out_dir;  // empty: no CSV
   std::string file_stem = "run";  // <out_dir>/<stem>.csv
-  bool keep_samples = true;  // RunResult::samples (memory grows with the run)
+  bool keep_samples = true;       // RunResult::samples (memory grows with the run)
   RecordingSink* sink = nullptr;  // sees every sample as it is made (recording_sink.h); not owned
-  bool stop_on_fall = false;  // end the run at the sample where the pendulum has fallen
+  bool stop_on_fall = false;      // end the run at the sample where the pendulum has fallen
   // Polled every simulated ms: nonzero (the signal's number) ends the run with outcome kInterrupted.
   std::function<int()> stop_requested;
 };

@@ -45,8 +45,8 @@ class ModelController {
   // Sampled mode: the states after h with the measurement going linearly
   // from m0 to m1 (errors are linear in it, but for the series layout's
   // angle error, which takes the position PID's outputs at both ends).
-  ControllerState Advance(const ControllerState& c, const MeasuredState& m0, const MeasuredState& m1,
-                          double setpoint_m, double h_s) const;
+  ControllerState Advance(const ControllerState& c, const MeasuredState& m0, const MeasuredState& m1, double setpoint_m,
+                          double h_s) const;
 
   void SetGain(const std::string& name, double value);  // "kp_angle", ... (keeps the states)
   void SetForceLimit(double limit_n) { config_.force_limit_n = limit_n; }

@@ -63,10 +63,10 @@ struct MonteCarloCheck {
   std::vector<WorstRun> worst;  // worst first
 };
 struct MonteCarloReport {
-  std::uint32_t runs_total = 0;   // the section's `runs`
-  std::uint32_t only_run = 0;     // --mc-run N: N (no checks evaluated), else 0
+  std::uint32_t runs_total = 0;  // the section's `runs`
+  std::uint32_t only_run = 0;    // --mc-run N: N (no checks evaluated), else 0
   std::uint64_t scenario_seed = 0;
-  std::string command;            // "cosim run <file>" for the reproduction lines
+  std::string command;  // "cosim run <file>" for the reproduction lines
   std::vector<MonteCarloRunInfo> runs;
   std::vector<MonteCarloCheck> checks;
 };

@@ -24,18 +24,18 @@ struct DescribedParameter {
 
 // Each figure in SI; the formulas are the README's ("cosim describe").
 struct DerivedFigures {
-  double reflected_rotor_mass_kg;     // J_rotor (N / r)^2
-  double effective_cart_mass_kg;      // cart + reflected rotor
-  double stall_force_n;               // N eta K_t (V / R) / r, at the supply voltage, bridge drop left out
-  double no_load_speed_m_per_s;       // (r / N) V K_t / (R b + K_t^2)
-  double electrical_time_constant_s;  // L / R
+  double reflected_rotor_mass_kg;        // J_rotor (N / r)^2
+  double effective_cart_mass_kg;         // cart + reflected rotor
+  double stall_force_n;                  // N eta K_t (V / R) / r, at the supply voltage, bridge drop left out
+  double no_load_speed_m_per_s;          // (r / N) V K_t / (R b + K_t^2)
+  double electrical_time_constant_s;     // L / R
   double pendulum_natural_frequency_hz;  // hanging, pivot held: sqrt(m g d / J_pivot) / 2 pi
   double pendulum_unstable_pole_per_s;   // upright, pivot held: sqrt(m g d / J_pivot)
   double voltage_unstable_pole_per_s;    // of the voltage model's A (cart free, motor shorted)
   double duty_unstable_pole_per_s;       // of the duty model's A (cart free, bridge braking)
-  double encoder_counts_per_rad;      // 4 ppr / 2 pi (x4 decoding)
-  double encoder_power_on_count;      // the firmware's count at the starting angle
-  double sonar_echo_us_per_cm;        // round trip: 2e-2 / c(T) * 1e6
+  double encoder_counts_per_rad;         // 4 ppr / 2 pi (x4 decoding)
+  double encoder_power_on_count;         // the firmware's count at the starting angle
+  double sonar_echo_us_per_cm;           // round trip: 2e-2 / c(T) * 1e6
   double track_min_m;
   double track_max_m;
   double sonar_distance_at_track_min_m;  // from the sonar face to the cart's face

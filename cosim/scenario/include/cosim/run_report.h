@@ -31,7 +31,7 @@ struct RunReport {
   double wall_s = 0.0;
   std::vector<ExpectationResult> results;
   std::vector<MetricValue> metrics;
-  std::vector<std::string> notes;  // run_notes.h
+  std::vector<std::string> notes;      // run_notes.h
   std::vector<std::string> needs_elf;  // RunResult::needs_elf (a HEX firmware)
   // The cart's end-stop hits over the whole run (the first EndStopLog::kKept
   // with their times), and whether an expectation limits them.

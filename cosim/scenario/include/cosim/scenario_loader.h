@@ -8,8 +8,8 @@
 // is not UTF-8, a file larger than kMaxScenarioBytes). The format is
 // documented in README.md ("How to write a scenario"), with full examples in
 // scenarios/examples/.
-#include <filesystem>
 #include <cstdint>
+#include <filesystem>
 #include <map>
 #include <stdexcept>
 #include <string>
@@ -28,8 +28,8 @@ class ScenarioError : public InputError {
  public:
   ScenarioError(const std::string& file, int line, int column, const std::string& what_was_wrong);
   const std::string& file() const noexcept { return file_; }
-  int line() const noexcept { return line_; }      // 1-based
-  int column() const noexcept { return column_; }  // 1-based
+  int line() const noexcept { return line_; }                     // 1-based
+  int column() const noexcept { return column_; }                 // 1-based
   const std::string& detail() const noexcept { return detail_; }  // without the location
 
  private:

@@ -15,7 +15,7 @@ namespace cosim {
 struct ExpectationResult {
   std::string name;
   bool passed = false;
-  std::string message;  // one line: what was measured against what was expected
+  std::string message;             // one line: what was measured against what was expected
   std::optional<double> measured;  // in `unit` (metrics and bounds), if any
   std::string unit;
   int source_line = 0;
@@ -23,7 +23,7 @@ struct ExpectationResult {
 
 // One metric of the summary, in the unit its name ends with.
 struct MetricValue {
-  std::string name;  // "overshoot_percent", "peak_angle_deg", ...
+  std::string name;    // "overshoot_percent", "peak_angle_deg", ...
   double value = 0.0;  // +inf: never (not settled / not fallen)
 };
 
@@ -54,6 +54,7 @@ class VerdictBuilder final : public RecordingSink {
  private:
   struct Check;
   void OnSerialLine();
+  ExpectationResult AtEnd(const Check& c, const RunResult& run) const;
 
   const Scenario& scenario_;
   std::vector<Check> checks_;  // one per expectation, in order

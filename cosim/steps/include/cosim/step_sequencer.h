@@ -46,8 +46,8 @@ class StepSequencer {
  private:
   struct Prepared {
     TimedStep step;
-    Cycles offset;                 // time_s in cycles
-    Cycles timeout;                // wait steps
+    Cycles offset;   // time_s in cycles
+    Cycles timeout;  // wait steps
     std::optional<std::regex> pattern;
   };
   void ScheduleCurrent() noexcept;

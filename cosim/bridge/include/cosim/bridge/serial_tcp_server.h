@@ -47,10 +47,10 @@ struct SerialTcpStats {
   std::uint64_t clients_refused = 0;  // beyond max_clients
   std::size_t clients_connected = 0;
   std::uint64_t bytes_from_firmware = 0;
-  std::uint64_t bytes_to_clients = 0;     // written to sockets, summed over clients
-  std::uint64_t bytes_dropped = 0;        // oldest bytes dropped from full client queues
-  std::uint64_t bytes_from_clients = 0;   // queued for the UART
-  std::uint64_t accept_attempts = 0;      // accept() rounds: polls, and at most one per 50 us of wall time per byte
+  std::uint64_t bytes_to_clients = 0;    // written to sockets, summed over clients
+  std::uint64_t bytes_dropped = 0;       // oldest bytes dropped from full client queues
+  std::uint64_t bytes_from_clients = 0;  // queued for the UART
+  std::uint64_t accept_attempts = 0;     // accept() rounds: polls, and at most one per 50 us of wall time per byte
 };
 
 class SerialTcpServer {

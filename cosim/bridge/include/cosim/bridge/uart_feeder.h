@@ -26,8 +26,8 @@ struct SerialInputRecord {
   Cycles arrived;    // handed to the feeder (simulated time of arrival)
   Cycles start_bit;  // the frame's start bit (when simavr received the byte)
   std::uint8_t value;
-  int source;        // who sent it (the TCP bridge's client id)
-  bool received;     // false: the firmware had the receiver disabled
+  int source;     // who sent it (the TCP bridge's client id)
+  bool received;  // false: the firmware had the receiver disabled
 };
 
 class UartFeeder {
@@ -58,8 +58,8 @@ class UartFeeder {
   std::vector<Pending> ring_;
   std::size_t head_ = 0;
   std::size_t count_ = 0;
-  bool sending_ = false;       // the timer is armed
-  Cycles line_free_;           // the previous frame's stop bit ends here
+  bool sending_ = false;  // the timer is armed
+  Cycles line_free_;      // the previous frame's stop bit ends here
   std::vector<SerialInputRecord> log_;
 };
 

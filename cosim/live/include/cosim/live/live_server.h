@@ -24,7 +24,7 @@
 namespace cosim::live {
 
 struct LiveServerOptions {
-  bridge::Endpoint endpoint;  // default 127.0.0.1, port 0 = any free port
+  bridge::Endpoint endpoint;           // default 127.0.0.1, port 0 = any free port
   std::string option_name = "--live";  // names the server in errors
   std::size_t max_clients = 16;
   std::chrono::milliseconds frame_interval{1000 / 60};  // at most 60 frames a second per client
@@ -37,11 +37,11 @@ struct LiveServerOptions {
 
 struct LiveServerStats {
   std::uint64_t http_requests = 0;
-  std::uint64_t clients_accepted = 0;   // WebSocket sessions
-  std::uint64_t clients_refused = 0;    // beyond max_clients
+  std::uint64_t clients_accepted = 0;  // WebSocket sessions
+  std::uint64_t clients_refused = 0;   // beyond max_clients
   std::size_t clients_connected = 0;
   std::uint64_t frames_sent = 0;
-  std::uint64_t frames_skipped = 0;     // replaced before a slow client could take them
+  std::uint64_t frames_skipped = 0;  // replaced before a slow client could take them
   std::uint64_t console_bytes_dropped = 0;
   std::uint64_t messages_received = 0;
 };

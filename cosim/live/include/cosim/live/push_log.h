@@ -14,9 +14,9 @@
 namespace cosim::live {
 
 struct PushRecord {
-  Cycles at;           // the wake the force starts at (a quantum boundary)
-  DisturbStep push;    // force, duration, point
-  std::string label;   // the button ("push tip"); no spaces
+  Cycles at;          // the wake the force starts at (a quantum boundary)
+  DisturbStep push;   // force, duration, point
+  std::string label;  // the button ("push tip"); no spaces
 };
 
 std::string_view ForcePointName(ForcePoint point) noexcept;  // cart, tip, com
