@@ -3,6 +3,7 @@
 # which never blocks.
 add_library(cosim_bridge STATIC
   src/endpoint.cpp
+  src/listen.cpp
   src/uart_feeder.cpp
   src/serial_tcp_server.cpp
   src/serial_replay.cpp)

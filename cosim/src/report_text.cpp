@@ -39,10 +39,13 @@ std::string XmlEscape(const std::string& raw) {
   return out;
 }
 
-std::string JsonString(const std::string& raw) {
-  const std::string s = ReplaceInvalidUtf8(raw);
-  std::string out = "\"";
-  for (char c : s) {
+std::string JsonQuoted(std::string_view s, HighBytes high) {
+  static constexpr char kHex[] = "0123456789abcdef";
+  std::string out;
+  out.reserve(s.size() + 2);
+  out += '"';
+  for (const char ch : s) {
+    const auto c = static_cast<unsigned char>(ch);
     switch (c) {
       case '"':
         out += "\\\"";
@@ -60,17 +63,20 @@ std::string JsonString(const std::string& raw) {
         out += "\\t";
         break;
       default:
-        if (static_cast<unsigned char>(c) < 0x20) {
-          char buffer[8];
-          std::snprintf(buffer, sizeof buffer, "\\u%04x", c);
-          out += buffer;
+        if (c < 0x20 || (high == HighBytes::kAsCodePoints && c >= 0x7f)) {
+          out += "\\u00";
+          out += kHex[c >> 4];
+          out += kHex[c & 15];
         } else {
-          out += c;
+          out += ch;
         }
     }
   }
-  return out + "\"";
+  out += '"';
+  return out;
 }
+
+std::string JsonString(const std::string& raw) { return JsonQuoted(ReplaceInvalidUtf8(raw), HighBytes::kAsIs); }
 
 std::string JsonNumber(double v) {
   if (!std::isfinite(v)) return "null";

@@ -9,6 +9,8 @@
 #include <chrono>
 #include <stdexcept>
 
+#include "cosim/bridge/listen.h"
+
 extern "C" {
 #include <simavr/avr_uart.h>
 }
@@ -80,24 +82,7 @@ struct SerialTcpServer::Impl {
   Impl(const Avr& avr_, const SerialTcpOptions& options_)
       : avr(avr_.raw()), options(options_), acceptor(io), feeder(avr_, options_.uart, options_.input_queue_bytes) {
     const std::string name = "--serial-tcp " + options.endpoint.ToString();
-    boost::system::error_code ec;
-    tcp::endpoint endpoint;
-    const auto address = asio::ip::make_address(options.endpoint.host, ec);
-    if (!ec) {
-      endpoint = tcp::endpoint(address, options.endpoint.port);
-    } else {
-      tcp::resolver resolver(io);
-      const auto results = resolver.resolve(options.endpoint.host, std::to_string(options.endpoint.port), ec);
-      if (ec || results.empty()) throw std::runtime_error(name + ": cannot resolve host: " + ec.message());
-      endpoint = *results.begin();
-    }
-    acceptor.open(endpoint.protocol(), ec);
-    if (!ec) acceptor.set_option(asio::socket_base::reuse_address(true), ec);
-    if (!ec) acceptor.bind(endpoint, ec);
-    if (!ec) acceptor.listen(asio::socket_base::max_listen_connections, ec);
-    if (!ec) acceptor.non_blocking(true, ec);
-    if (ec) throw std::runtime_error(name + ": " + ec.message());
-    bound_port = acceptor.local_endpoint().port();
+    bound_port = bridge::Listen(acceptor, options.endpoint, name);
 
     output_irq = avr_io_getirq(avr, AVR_IOCTL_UART_GETIRQ(options.uart), UART_IRQ_OUTPUT);
     if (output_irq == nullptr) throw std::runtime_error(name + ": MCU has no UART" + options.uart);

@@ -11,6 +11,9 @@
 #include <deque>
 #include <stdexcept>
 
+#include "cosim/bridge/listen.h"
+#include "cosim/report_text.h"
+
 namespace cosim::live {
 
 namespace asio = boost::asio;
@@ -20,42 +23,7 @@ namespace websocket = beast::websocket;
 using tcp = asio::ip::tcp;
 using Clock = std::chrono::steady_clock;
 
-std::string JsonString(std::string_view s) {
-  std::string out;
-  out.reserve(s.size() + 2);
-  out += '"';
-  for (const char ch : s) {
-    const auto c = static_cast<unsigned char>(ch);
-    switch (c) {
-      case '"':
-        out += "\\\"";
-        break;
-      case '\\':
-        out += "\\\\";
-        break;
-      case '\n':
-        out += "\\n";
-        break;
-      case '\r':
-        out += "\\r";
-        break;
-      case '\t':
-        out += "\\t";
-        break;
-      default:
-        if (c < 0x20 || c >= 0x7f) {
-          static const char* hex = "0123456789abcdef";
-          out += "\\u00";
-          out += hex[c >> 4];
-          out += hex[c & 15];
-        } else {
-          out += ch;
-        }
-    }
-  }
-  out += '"';
-  return out;
-}
+std::string JsonString(std::string_view s) { return JsonQuoted(s, HighBytes::kAsCodePoints); }
 
 namespace {
 
@@ -96,24 +64,7 @@ struct LiveServer::Impl {
 
   Impl(const LiveServerOptions& options_, std::string page_) : options(options_), page(std::move(page_)), acceptor(io) {
     const std::string name = options.option_name + " " + options.endpoint.ToString();
-    boost::system::error_code ec;
-    tcp::endpoint endpoint;
-    const auto address = asio::ip::make_address(options.endpoint.host, ec);
-    if (!ec) {
-      endpoint = tcp::endpoint(address, options.endpoint.port);
-    } else {
-      tcp::resolver resolver(io);
-      const auto results = resolver.resolve(options.endpoint.host, std::to_string(options.endpoint.port), ec);
-      if (ec || results.empty()) throw std::runtime_error(name + ": cannot resolve host: " + ec.message());
-      endpoint = *results.begin();
-    }
-    acceptor.open(endpoint.protocol(), ec);
-    if (!ec) acceptor.set_option(asio::socket_base::reuse_address(true), ec);
-    if (!ec) acceptor.bind(endpoint, ec);
-    if (!ec) acceptor.listen(asio::socket_base::max_listen_connections, ec);
-    if (!ec) acceptor.non_blocking(true, ec);
-    if (ec) throw std::runtime_error(name + ": " + ec.message());
-    bound_port = acceptor.local_endpoint().port();
+    bound_port = bridge::Listen(acceptor, options.endpoint, name);
   }
 
   ~Impl() { Shutdown(); }

@@ -12,6 +12,7 @@
 
 #include "cosim/atomic_file.h"
 #include "cosim/input_error.h"
+#include "cosim/report_text.h"
 #include "cosim/utf8.h"
 
 namespace cosim {
@@ -19,23 +20,7 @@ namespace {
 
 constexpr std::string_view kFormat = "cosim-shard-1";
 
-std::string Str(const std::string& raw) {
-  const std::string s = ReplaceInvalidUtf8(raw);
-  std::string out = "\"";
-  for (char c : s) {
-    if (c == '"' || c == '\\') {
-      out += '\\';
-      out += c;
-    } else if (static_cast<unsigned char>(c) < 0x20) {
-      char buffer[8];
-      std::snprintf(buffer, sizeof buffer, "\\u%04x", c);
-      out += buffer;
-    } else {
-      out += c;
-    }
-  }
-  return out + "\"";
-}
+std::string Str(const std::string& raw) { return JsonString(raw); }
 
 // Exact: the shortest text that reads back as the same double; the
 // infinities and NaN as strings (JSON has none).

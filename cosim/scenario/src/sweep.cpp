@@ -1,5 +1,6 @@
 #include "cosim/sweep.h"
 
+#include "cosim/metrics.h"
 #include "cosim/plant_config.h"
 #include "cosim/scenario_parameters.h"
 
@@ -185,21 +186,8 @@ std::vector<SweepPoint> ExpandSweep(const Scenario& scenario) {
 }
 
 std::string SummaryMetricName(const std::string& metric) {
-  static constexpr const char* kNames[][2] = {
-      {"overshoot", "overshoot_percent"},
-      {"undershoot", "undershoot_m"},
-      {"rise_time", "rise_time_s"},
-      {"settling_time", "settling_time_s"},
-      {"steady_state_error", "steady_state_error_m"},
-      {"peak_angle", "peak_angle_deg"},
-      {"peak_force", "peak_force_n"},
-      {"max_cart_travel", "max_cart_travel_m"},
-      {"time_to_fall", "time_to_fall_s"},
-      {"control_effort", "control_effort_n_s"},
-      {"saturation_time", "saturation_time_s"},
-  };
-  for (const auto& row : kNames) {
-    if (metric == row[0]) return row[1];
+  for (const metrics::SummaryMetric& m : metrics::kSummaryMetrics) {
+    if (metric == m.metric) return m.name;
   }
   return {};
 }

@@ -379,27 +379,12 @@ std::vector<ExpectationResult> VerdictBuilder::Expectations(const RunResult& run
 
 std::vector<MetricValue> VerdictBuilder::Summary() const {
   if (!summary_) return {};
-  struct Row {
-    const char* metric;
-    const char* name;
-  };
-  static constexpr Row kRows[] = {
-      {"overshoot", "overshoot_percent"},
-      {"undershoot", "undershoot_m"},
-      {"rise_time", "rise_time_s"},
-      {"settling_time", "settling_time_s"},
-      {"steady_state_error", "steady_state_error_m"},
-      {"peak_angle", "peak_angle_deg"},
-      {"peak_force", "peak_force_n"},
-      {"max_cart_travel", "max_cart_travel_m"},
-      {"time_to_fall", "time_to_fall_s"},
-      {"control_effort", "control_effort_n_s"},
-      {"saturation_time", "saturation_time_s"},
-  };
   std::vector<MetricValue> out;
   out.push_back({"window_start_s", summary_from_s_});
   out.push_back({"reference_m", summary_->reference()});
-  for (const Row& row : kRows) out.push_back({row.name, summary_->Value(row.metric).value});
+  for (const metrics::SummaryMetric& row : metrics::kSummaryMetrics) {
+    out.push_back({row.name, summary_->Value(row.metric).value});
+  }
   return out;
 }
 

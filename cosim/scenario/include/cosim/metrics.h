@@ -195,4 +195,24 @@ class EffortMeter {
   double impulse_ = 0.0;
 };
 
+// The run summary's metrics in report order: the name an expectation uses
+// and the name in the JSON summary, with its unit.
+struct SummaryMetric {
+  const char* metric;
+  const char* name;
+};
+inline constexpr SummaryMetric kSummaryMetrics[] = {
+    {"overshoot", "overshoot_percent"},
+    {"undershoot", "undershoot_m"},
+    {"rise_time", "rise_time_s"},
+    {"settling_time", "settling_time_s"},
+    {"steady_state_error", "steady_state_error_m"},
+    {"peak_angle", "peak_angle_deg"},
+    {"peak_force", "peak_force_n"},
+    {"max_cart_travel", "max_cart_travel_m"},
+    {"time_to_fall", "time_to_fall_s"},
+    {"control_effort", "control_effort_n_s"},
+    {"saturation_time", "saturation_time_s"},
+};
+
 }  // namespace cosim::metrics
