@@ -36,18 +36,6 @@ std::string Number(double v) {
   return buffer;
 }
 
-const char* PointName(ForcePoint p) {
-  switch (p) {
-    case ForcePoint::kCart:
-      return "cart";
-    case ForcePoint::kPendulumTip:
-      return "tip";
-    case ForcePoint::kPendulumCom:
-      return "com";
-  }
-  return "cart";
-}
-
 // The disturb steps in scenario order: the CSV's disturbance columns say when
 // each acts; this says where (the k-th onset of a pendulum force is the k-th
 // pendulum step).
@@ -56,7 +44,7 @@ std::string PushesJson(const Scenario& s) {
   for (const TimedStep& step : s.steps) {
     const auto* push = std::get_if<DisturbStep>(&step.action);
     if (push == nullptr) continue;
-    j += std::string(j.size() > 1 ? ", " : "") + "{\"point\": \"" + PointName(push->point) +
+    j += std::string(j.size() > 1 ? ", " : "") + "{\"point\": \"" + std::string(ForcePointName(push->point)) +
          "\", \"force_n\": " + Number(push->force_n) + ", \"duration_s\": " + Number(push->duration_s) + ", \"" +
          (step.anchor == TimedStep::Anchor::kAt ? "at_s" : "after_s") + "\": " + Number(step.time_s) +
          ", \"line\": " + std::to_string(step.source_line) + "}";

@@ -33,7 +33,7 @@ std::string Number(double v, const char* format = "%.9g") {
 }
 
 std::string Label(const DisturbStep& d) {
-  return "push " + std::string(live::ForcePointName(d.point)) + " " + Number(d.force_n, "%g") + " N " +
+  return "push " + std::string(ForcePointName(d.point)) + " " + Number(d.force_n, "%g") + " N " +
          Number(d.duration_s * 1e3, "%g") + " ms";
 }
 
@@ -120,7 +120,7 @@ void LiveView::Attach(Engine& engine) {
     const LiveButton& b = buttons_[i];
     hello += std::string(i ? "," : "") + "{\"label\":" + live::JsonString(b.label) +
              ",\"force_n\":" + Number(b.push.force_n) + ",\"duration_s\":" + Number(b.push.duration_s) +
-             ",\"point\":\"" + std::string(live::ForcePointName(b.push.point)) + "\"}";
+             ",\"point\":\"" + std::string(ForcePointName(b.push.point)) + "\"}";
   }
   hello += "]}";
   server_->SetGreeting({std::move(hello)});

@@ -27,12 +27,13 @@ ffmpeg for an .mp4 (nothing written), 5 no Pillow for a .gif.
 """
 import argparse
 import bisect
-import csv
 import json
 import math
 import os
 import shutil
 import sys
+
+from plot_run import read_columns  # installed beside this script
 
 CART_WIDTH_M = 0.08   # drawn size only: the plant's cart is a point mass
 CART_HEIGHT_M = 0.035
@@ -53,18 +54,8 @@ def fail(message, code=2):
 
 
 def read_csv(path):
-    with open(path, newline="") as f:
-        reader = csv.reader(f)
-        try:
-            header = next(reader)
-        except StopIteration:
-            raise ValueError(f"{path}: empty file")
-        columns = {name: [] for name in header}
-        for row in reader:
-            for name, value in zip(header, row):
-                columns[name].append(float(value))
-    for needed in ("time_s", "theta_deg", "cart_position_m", "force_n", "held",
-                   "disturbance_cart_n", "disturbance_pendulum_n"):
+    columns = read_columns(path)  # plot_run.py's reader: the same CSV, the same errors
+    for needed in ("held", "disturbance_cart_n", "disturbance_pendulum_n"):
         if needed not in columns:
             raise ValueError(f"{path}: no column {needed} (not a cosim recording?)")
     if not columns["time_s"]:

@@ -54,6 +54,27 @@ struct Wiring {
 
 // Where a disturbance force acts.
 enum class ForcePoint { kCart, kPendulumTip, kPendulumCom };
+inline constexpr ForcePoint kForcePoints[] = {ForcePoint::kCart, ForcePoint::kPendulumTip, ForcePoint::kPendulumCom};
+
+// The name scenarios, push logs and animations give it: cart, tip, com.
+constexpr std::string_view ForcePointName(ForcePoint point) noexcept {
+  switch (point) {
+    case ForcePoint::kCart:
+      return "cart";
+    case ForcePoint::kPendulumTip:
+      return "tip";
+    case ForcePoint::kPendulumCom:
+      return "com";
+  }
+  return "cart";
+}
+
+constexpr std::optional<ForcePoint> ForcePointNamed(std::string_view name) noexcept {
+  for (const ForcePoint point : kForcePoints) {
+    if (ForcePointName(point) == name) return point;
+  }
+  return std::nullopt;
+}
 
 // --- timed steps --------------------------------------------------------
 struct HoldStep {  // a hand holds the pendulum at an angle (0 = upright)

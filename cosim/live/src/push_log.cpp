@@ -10,18 +10,6 @@
 
 namespace cosim::live {
 
-std::string_view ForcePointName(ForcePoint point) noexcept {
-  switch (point) {
-    case ForcePoint::kCart:
-      return "cart";
-    case ForcePoint::kPendulumTip:
-      return "tip";
-    case ForcePoint::kPendulumCom:
-      return "com";
-  }
-  return "cart";
-}
-
 void WritePushLog(const std::filesystem::path& path, const std::vector<PushRecord>& records) {
   AtomicFile file(path);
   std::fputs("# cycle force_n duration_s point label\n", file.get());
@@ -46,12 +34,8 @@ std::vector<PushRecord> ReadPushLog(const std::filesystem::path& path) {
     std::string point, rest;
     bool ok = bool(fields >> cycle >> r.push.force_n >> r.push.duration_s >> point >> r.label) && !(fields >> rest) &&
               r.push.duration_s >= 0.0;
-    if (point == "cart") {
-      r.push.point = ForcePoint::kCart;
-    } else if (point == "tip") {
-      r.push.point = ForcePoint::kPendulumTip;
-    } else if (point == "com") {
-      r.push.point = ForcePoint::kPendulumCom;
+    if (const auto named = ForcePointNamed(point)) {
+      r.push.point = *named;
     } else {
       ok = false;
     }

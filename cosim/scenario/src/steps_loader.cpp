@@ -52,7 +52,7 @@ StepAction ReadDisturb(const YamlContext& ctx, const YAML::Node& node, const std
                               Dimension::kTime, 0.0, kInf, true);
   if (map.Has("point")) {
     const std::string p = ReadChoice(ctx, map.Get("point"), map.Field("point"), {"cart", "tip", "com"});
-    d.point = p == "cart" ? ForcePoint::kCart : p == "tip" ? ForcePoint::kPendulumTip : ForcePoint::kPendulumCom;
+    d.point = *ForcePointNamed(p);  // ReadChoice took one of the names
   }
   return d;
 }

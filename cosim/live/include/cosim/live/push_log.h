@@ -19,8 +19,6 @@ struct PushRecord {
   std::string label;  // the button ("push tip"); no spaces
 };
 
-std::string_view ForcePointName(ForcePoint point) noexcept;  // cart, tip, com
-
 void WritePushLog(const std::filesystem::path& path, const std::vector<PushRecord>& records);
 // Throws std::invalid_argument "FILE:LINE: expected ..., got '...'" for a
 // line that is not a record, or cycles that go back in time.
