@@ -18,8 +18,6 @@
 #include "cosim/scenario_loader.h"
 #include "cosim/shard_file.h"
 #include "load_defaults.h"
-#include "mc_histograms.h"
-#include "plot_invoker.h"
 #include "run_set_outputs.h"
 #include "sweep_runner.h"
 #include "verdict_printer.h"
@@ -193,16 +191,8 @@ int Merge(const MergeOptions& options) {
   if (!WriteReports(reports, set)) return kExitInvalidInput;
   std::printf("\njunit           %s\njson            %s\n", reports.junit.string().c_str(),
               reports.json.string().c_str());
-  if ((options.plot || scenario.recording.plot) && scenario.monte_carlo) {
-    DrawMonteCarloHistograms(reports.json, out_dir / stem);
-  } else if (options.plot || scenario.recording.plot) {
-    std::vector<std::filesystem::path> csvs;
-    std::vector<std::string> labels;
-    for (std::size_t i = 0; i < set.runs.size(); ++i) {
-      csvs.push_back(set.runs[i].csv_path);
-      labels.push_back(plans[i].label);
-    }
-    DrawRunsFigure(out_dir, stem, scenario.name, csvs, labels);
+  if (options.plot || scenario.recording.plot) {
+    DrawSetFigure(set, scenario.monte_carlo.has_value(), reports, out_dir, stem);
   }
   return PrintVerdict(set);
 }

@@ -29,8 +29,6 @@
 #include "debug_session.h"
 #include "live_session.h"
 #include "load_defaults.h"
-#include "mc_histograms.h"
-#include "plot_invoker.h"
 #include "run_set_outputs.h"
 #include "shard_option.h"
 #include "stale_outputs.h"
@@ -340,21 +338,13 @@ RunSet ReportRuns(const Scenario& scenario, const std::vector<PlannedRun>& plans
 // --plot and --animate: a Monte Carlo's figure is a histogram per metric,
 // anything else its runs' CSVs overlaid.
 void DrawFigures(const RunOptions& options, const Scenario& scenario, const std::vector<PlannedRun>& plans,
-                 const std::vector<RunOutcome>& outcomes, const std::filesystem::path& json,
+                 const std::vector<RunOutcome>& outcomes, const RunSet& set, const ReportPaths& reports,
                  const std::filesystem::path& out_dir, const std::string& stem) {
   // A signal during one figure leaves out the next.
   const auto running = [] { return StopSignal() == 0; };
-  const bool histograms = scenario.monte_carlo.has_value() && options.mc_run == 0;
-  const bool plot = options.plot || scenario.recording.plot;
-  if (histograms && plot && running()) DrawMonteCarloHistograms(json, out_dir / stem);
-  if (!histograms && plot && running()) {
-    std::vector<std::filesystem::path> csvs;
-    std::vector<std::string> labels;
-    for (std::size_t i = 0; i < plans.size(); ++i) {
-      csvs.push_back(outcomes[i].result.csv_path);
-      labels.push_back(plans[i].label);
-    }
-    DrawRunsFigure(out_dir, stem, scenario.name, csvs, labels);
+  if ((options.plot || scenario.recording.plot) && running()) {
+    const bool histograms = scenario.monte_carlo.has_value() && options.mc_run == 0;
+    DrawSetFigure(set, histograms, reports, out_dir, stem);
   }
   if ((options.animate || scenario.recording.animation) && running()) {
     const AnimationResult animated = MakeAnimation(out_dir, stem, scenario.name, plans, outcomes, options.animation);
@@ -430,7 +420,7 @@ int RunScenario(const RunOptions& options) {
   if (!WriteReports(reports, set)) return kExitInvalidInput;
   std::printf("%sjunit           %s\njson            %s\n", single ? "" : "\n", reports.junit.string().c_str(),
               reports.json.string().c_str());
-  DrawFigures(options, scenario, plans, outcomes, reports.json, out_dir, stem);
+  DrawFigures(options, scenario, plans, outcomes, set, reports, out_dir, stem);
   return FinalVerdict(options, scenario, set, out_dir);
 }
 

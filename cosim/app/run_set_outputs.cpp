@@ -4,6 +4,7 @@
 #include <exception>
 
 #include "command.h"
+#include "mc_histograms.h"
 #include "plot_invoker.h"
 
 namespace cosim::app {
@@ -25,15 +26,19 @@ bool WriteReports(const ReportPaths& paths, const RunSet& set) {
   }
 }
 
-void DrawRunsFigure(const std::filesystem::path& out_dir, const std::string& stem, const std::string& title,
-                    const std::vector<std::filesystem::path>& csvs, const std::vector<std::string>& labels) {
+void DrawSetFigure(const RunSet& set, bool histograms, const ReportPaths& reports, const std::filesystem::path& out_dir,
+                   const std::string& stem) {
+  if (histograms) {
+    DrawMonteCarloHistograms(reports.json, out_dir / stem);
+    return;
+  }
   PlotRequest request;
   request.png = out_dir / (stem + ".png");
-  request.title = title;
-  for (std::size_t i = 0; i < csvs.size(); ++i) {
-    if (csvs[i].empty()) continue;
-    request.csvs.push_back(csvs[i]);
-    request.labels.push_back(labels[i]);
+  request.title = set.scenario_name;
+  for (const RunReport& run : set.runs) {
+    if (run.csv_path.empty()) continue;
+    request.csvs.push_back(run.csv_path);
+    request.labels.push_back(run.label);
   }
   const PlotResult plotted = request.csvs.empty()
                                  ? PlotResult{false, "no CSV recorded (recording.csv: false); no figure written"}

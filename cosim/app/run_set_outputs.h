@@ -22,10 +22,11 @@ ReportPaths ReportPathsFor(const std::filesystem::path& out_dir, const std::stri
 // Writes both reports; false after the one-line error on stderr.
 bool WriteReports(const ReportPaths& paths, const RunSet& set);
 
-// --plot: <out>/<stem>.png of every run that recorded a CSV, labelled; a
+// --plot: a Monte Carlo's histogram per metric (drawn from its JSON report),
+// any other set's runs that recorded a CSV overlaid in <out>/<stem>.png; a
 // one-line message on stderr when there is nothing to draw or drawing failed.
-void DrawRunsFigure(const std::filesystem::path& out_dir, const std::string& stem, const std::string& title,
-                    const std::vector<std::filesystem::path>& csvs, const std::vector<std::string>& labels);
+void DrawSetFigure(const RunSet& set, bool histograms, const ReportPaths& reports, const std::filesystem::path& out_dir,
+                   const std::string& stem);
 
 // Prints the `verdict` line of the set and returns its exit code.
 int PrintVerdict(const RunSet& set);

@@ -20,8 +20,6 @@ namespace {
 
 constexpr std::string_view kFormat = "cosim-shard-1";
 
-std::string Str(const std::string& raw) { return JsonString(raw); }
-
 // Exact: the shortest text that reads back as the same double; the
 // infinities and NaN as strings (JSON has none).
 std::string Num(double v) {
@@ -33,29 +31,30 @@ std::string Num(double v) {
 }
 
 std::string Expectation(const ExpectationResult& e) {
-  return "{\"name\": " + Str(e.name) + ", \"passed\": " + (e.passed ? "true" : "false") +
-         ", \"message\": " + Str(e.message) + ", \"measured\": " + (e.measured ? Num(*e.measured) : "null") +
-         ", \"unit\": " + Str(e.unit) + ", \"line\": " + std::to_string(e.source_line) + "}";
+  return "{\"name\": " + JsonString(e.name) + ", \"passed\": " + (e.passed ? "true" : "false") +
+         ", \"message\": " + JsonString(e.message) + ", \"measured\": " + (e.measured ? Num(*e.measured) : "null") +
+         ", \"unit\": " + JsonString(e.unit) + ", \"line\": " + std::to_string(e.source_line) + "}";
 }
 
 std::string Strings(const std::vector<std::string>& list) {
   std::string j = "[";
-  for (std::size_t i = 0; i < list.size(); ++i) j += (i == 0 ? "" : ", ") + Str(list[i]);
+  for (std::size_t i = 0; i < list.size(); ++i) j += (i == 0 ? "" : ", ") + JsonString(list[i]);
   return j + "]";
 }
 
 std::string OptionalWhole(const std::optional<std::uint64_t>& n) { return n ? std::to_string(*n) : "null"; }
 
 std::string Report(const RunReport& r) {
-  std::string j =
-      "{\"scenario_name\": " + Str(r.scenario_name) + ", \"scenario_file\": " + Str(r.scenario_file.string()) +
-      ", \"label\": " + Str(r.label) + ", \"controller\": " + Str(r.controller) +
-      ", \"outcome\": " + Str(std::string(OutcomeName(r.outcome))) + ", \"outcome_detail\": " + Str(r.outcome_detail) +
-      ", \"simulated_s\": " + Num(r.simulated_s) + ", \"wall_s\": " + Num(r.wall_s) + ",\n     \"results\": [";
+  std::string j = "{\"scenario_name\": " + JsonString(r.scenario_name) +
+                  ", \"scenario_file\": " + JsonString(r.scenario_file.string()) +
+                  ", \"label\": " + JsonString(r.label) + ", \"controller\": " + JsonString(r.controller) +
+                  ", \"outcome\": " + JsonString(std::string(OutcomeName(r.outcome))) +
+                  ", \"outcome_detail\": " + JsonString(r.outcome_detail) + ", \"simulated_s\": " + Num(r.simulated_s) +
+                  ", \"wall_s\": " + Num(r.wall_s) + ",\n     \"results\": [";
   for (std::size_t i = 0; i < r.results.size(); ++i) j += (i == 0 ? "" : ", ") + Expectation(r.results[i]);
   j += "],\n     \"metrics\": [";
   for (std::size_t i = 0; i < r.metrics.size(); ++i) {
-    j += (i == 0 ? "" : ", ") + std::string("[") + Str(r.metrics[i].name) + ", " + Num(r.metrics[i].value) + "]";
+    j += (i == 0 ? "" : ", ") + std::string("[") + JsonString(r.metrics[i].name) + ", " + Num(r.metrics[i].value) + "]";
   }
   j += "], \"notes\": " + Strings(r.notes) + ", \"needs_elf\": " + Strings(r.needs_elf) +
        ", \"end_stops\": {\"count\": " + std::to_string(r.end_stops.count) + ", \"first\": [";
@@ -65,7 +64,7 @@ std::string Report(const RunReport& r) {
          Num(h.impact_speed_m_per_s) + "]";
   }
   j += "]}, \"end_stops_checked\": " + std::string(r.end_stops_checked ? "true" : "false") +
-       ", \"csv\": " + Str(r.csv_path.string()) + ", \"exit_code\": " + std::to_string(r.exit_code) +
+       ", \"csv\": " + JsonString(r.csv_path.string()) + ", \"exit_code\": " + std::to_string(r.exit_code) +
        ", \"flash_bytes\": " + OptionalWhole(r.flash_bytes) + ", \"ram_bytes\": " + OptionalWhole(r.ram_bytes) + "}";
   return j;
 }
@@ -192,8 +191,9 @@ std::string ShardFileName(const std::string& stem, std::uint32_t shard, std::uin
 std::string ShardJson(const ShardFile& s) {
   char hash[24];
   std::snprintf(hash, sizeof hash, "%016llx", static_cast<unsigned long long>(s.scenario_hash));
-  std::string j = "{\"format\": " + Str(std::string(kFormat)) +
-                  ",\n \"scenario_file\": " + Str(s.scenario_file.string()) + ",\n \"scenario_hash\": " + Str(hash) +
+  std::string j = "{\"format\": " + JsonString(std::string(kFormat)) +
+                  ",\n \"scenario_file\": " + JsonString(s.scenario_file.string()) +
+                  ",\n \"scenario_hash\": " + JsonString(hash) +
                   ",\n \"seed\": " + (s.seed ? std::to_string(*s.seed) : "null") +
                   ",\n \"duration_s\": " + (s.duration_s ? Num(*s.duration_s) : "null") +
                   ",\n \"shard\": " + std::to_string(s.shard) + ",\n \"shards\": " + std::to_string(s.shards) +
