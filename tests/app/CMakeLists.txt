@@ -446,6 +446,12 @@ add_test(NAME cli.firmware_monte_carlo_shards_merge_equal_whole
          COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/check_mc_shards.sh $<TARGET_FILE:cosim>
                  ${_data}/firmware_monte_carlo.yaml ${_out}/mc_shards_firmware)
 set_tests_properties(cli.firmware_monte_carlo_shards_merge_equal_whole PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)
+# And with a firmware unlike ours (foreign_rig: other pins, Timer1 PWM at 4 kHz,
+# a Timer3-driven loop, a counter from 0 with the other sign).
+add_test(NAME cli.foreign_rig_monte_carlo_shards_merge_equal_whole
+         COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/check_mc_shards.sh $<TARGET_FILE:cosim>
+                 ${_data}/foreign_rig_monte_carlo.yaml ${_out}/mc_shards_foreign_rig)
+set_tests_properties(cli.foreign_rig_monte_carlo_shards_merge_equal_whole PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)
 # The README's Slurm recipe, with a stand-in sbatch that runs the array here.
 add_test(NAME cli.slurm_array_merge_equals_whole
          COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/check_slurm_array.sh $<TARGET_FILE:cosim>
