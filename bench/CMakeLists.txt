@@ -4,7 +4,7 @@ file(GLOB _benches CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/*_bench.cpp")
 foreach(src IN LISTS _benches)
   get_filename_component(name "${src}" NAME_WE)
   add_executable(${name} ${src})
-  target_link_libraries(${name} PRIVATE benchmark::benchmark cosim::core cosim::plant cosim_test_support)
+  target_link_libraries(${name} PRIVATE benchmark::benchmark cosim::lockstep cosim::profile cosim::plant cosim_test_support)
 endforeach()
 
 # Benchmarks with their own build rules (e.g. one source linked against two

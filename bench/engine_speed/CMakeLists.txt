@@ -2,7 +2,7 @@
 # ELF in the same patched simavr with no parts attached, in one run:
 #   cmake --build <build> --target engine_speed
 add_executable(engine_speed_bench engine_speed_bench.cpp)
-target_link_libraries(engine_speed_bench PRIVATE cosim::core)
+target_link_libraries(engine_speed_bench PRIVATE cosim::lockstep cosim::profile)
 target_compile_definitions(engine_speed_bench PRIVATE
   ENGINE_SPEED_ELF="${CMAKE_BINARY_DIR}/firmware/pendulum/pendulum_firmware.elf")
 # --sample names functions with dladdr: export the executable's symbols

@@ -1,7 +1,7 @@
 #pragma once
 // One ATmega2560 running one fixture ELF (simavr_probes::ElfMcu: simavr's C
 // API only, since the report is built against stock and patched simavr and
-// cosim::core links only the patched one), not paced to the wall clock, with
+// cosim::emulator links only the patched one), not paced to the wall clock, with
 // everything simavr logs kept at full verbosity: the report lists it.
 #include <cstdarg>
 #include <cstdint>

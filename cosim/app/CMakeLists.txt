@@ -1,7 +1,7 @@
 find_package(CLI11 REQUIRED)
 file(GLOB _app_sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/*.cpp")
 add_executable(cosim ${_app_sources})
-target_link_libraries(cosim PRIVATE cosim::core CLI11::CLI11)
+target_link_libraries(cosim PRIVATE cosim::lockstep cosim::profile CLI11::CLI11)
 # `cosim run` loads scenarios; ${COSIM_FIRMWARE_DIR} in them defaults to this build's firmware.
 target_link_libraries(cosim PRIVATE cosim::scenario)
 # --serial-tcp (debug_session.cpp), --live (live_session.cpp).

@@ -9,4 +9,4 @@ add_library(cosim_bridge STATIC
   src/serial_replay.cpp)
 add_library(cosim::bridge ALIAS cosim_bridge)
 target_include_directories(cosim_bridge PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/include")
-target_link_libraries(cosim_bridge PUBLIC cosim::core PRIVATE Boost::headers Threads::Threads)
+target_link_libraries(cosim_bridge PUBLIC cosim::parts cosim::emulator cosim::base PRIVATE Boost::headers Threads::Threads)

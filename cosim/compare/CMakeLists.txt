@@ -7,5 +7,5 @@ file(GLOB _compare_sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/src/*.
 add_library(cosim_compare STATIC ${_compare_sources})
 add_library(cosim::compare ALIAS cosim_compare)
 target_include_directories(cosim_compare PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/include")
-# cosim::core for AtomicFile, InputError, the report escaping and CompareConfig.
-target_link_libraries(cosim_compare PUBLIC cosim::core PRIVATE yaml-cpp)
+# cosim::base for AtomicFile, InputError, the report escaping and CompareConfig.
+target_link_libraries(cosim_compare PUBLIC cosim::base PRIVATE yaml-cpp)

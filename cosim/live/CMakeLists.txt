@@ -15,4 +15,4 @@ add_library(cosim_live STATIC
   "${_page_cpp}")
 add_library(cosim::live ALIAS cosim_live)
 target_include_directories(cosim_live PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/include")
-target_link_libraries(cosim_live PUBLIC cosim::bridge cosim::core PRIVATE Boost::headers Threads::Threads)
+target_link_libraries(cosim_live PUBLIC cosim::bridge cosim::base PRIVATE Boost::headers Threads::Threads)

@@ -7,4 +7,5 @@ include(CosimVersion)
 add_library(cosim_scenario STATIC ${_scenario_sources} "${PROJECT_BINARY_DIR}/generated/build_version.cpp")
 add_library(cosim::scenario ALIAS cosim_scenario)
 target_include_directories(cosim_scenario PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/include")
-target_link_libraries(cosim_scenario PUBLIC cosim::core cosim::plant Eigen3::Eigen Threads::Threads PRIVATE yaml-cpp cosim::compare)
+target_link_libraries(cosim_scenario PUBLIC cosim::base cosim::image cosim::record cosim::steps cosim::plant Eigen3::Eigen Threads::Threads
+                      PRIVATE yaml-cpp cosim::compare)

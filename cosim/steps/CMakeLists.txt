@@ -6,6 +6,6 @@
 file(GLOB _steps_sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp")
 add_library(cosim_steps STATIC ${_steps_sources})
 add_library(cosim::steps ALIAS cosim_steps)
-# cosim/include for the plain data the steps act on (scenario.h, cycles.h).
-target_include_directories(cosim_steps PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/include" "${PROJECT_SOURCE_DIR}/cosim/include")
-target_link_libraries(cosim_steps PUBLIC cosim::plant)
+target_include_directories(cosim_steps PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/include")
+# cosim::base for the plain data the steps act on (scenario.h, cycles.h).
+target_link_libraries(cosim_steps PUBLIC cosim::base cosim::plant)

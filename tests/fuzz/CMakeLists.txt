@@ -44,6 +44,6 @@ function(_cosim_fuzz_target name)
 endfunction()
 
 _cosim_fuzz_target(scenario_loader SOURCES scenario_loader_fuzz.cpp LIBS cosim::scenario)
-_cosim_fuzz_target(firmware_file SOURCES firmware_file_fuzz.cpp LIBS cosim::core DEPENDS avr_fixtures)
+_cosim_fuzz_target(firmware_file SOURCES firmware_file_fuzz.cpp LIBS cosim::lockstep cosim::profile DEPENDS avr_fixtures)
 _cosim_fuzz_target(serial_commands SOURCES serial_commands_fuzz.cpp "${_fw_dir}/src/command_parser.cpp"
                    INCLUDES "${_fw_dir}")

@@ -1,5 +1,5 @@
 file(GLOB _tests CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp")
 add_executable(profiler_tests ${_tests})
-target_link_libraries(profiler_tests PRIVATE cosim::core cosim_test_support GTest::gtest_main)
+target_link_libraries(profiler_tests PRIVATE cosim::lockstep cosim::profile cosim_test_support GTest::gtest_main)
 add_dependencies(profiler_tests avr_fixtures pendulum_firmware)
 gtest_discover_tests(profiler_tests DISCOVERY_TIMEOUT 60)

@@ -1,6 +1,6 @@
 file(GLOB _tests CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp")
 add_executable(scenario_tests ${_tests})
-target_link_libraries(scenario_tests PRIVATE cosim::scenario cosim_test_support GTest::gtest_main)
+target_link_libraries(scenario_tests PRIVATE cosim::scenario cosim::lockstep cosim_test_support GTest::gtest_main)
 # The loader tests copy fixture ELFs; scenarios/ names the paper's firmware.
 add_dependencies(scenario_tests avr_fixtures pendulum_firmware)
 gtest_discover_tests(scenario_tests DISCOVERY_TIMEOUT 60)

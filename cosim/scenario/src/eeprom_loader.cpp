@@ -2,7 +2,7 @@
 // it is kept at the end (cosim/eeprom_image.h).
 #include <filesystem>
 
-#include "cosim/eeprom_image.h"
+#include "cosim/eeprom_file.h"
 #include "loader_sections.h"
 
 namespace cosim::detail {

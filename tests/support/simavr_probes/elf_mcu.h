@@ -2,7 +2,7 @@
 // One ATmega2560 at 16 MHz running one ELF, owned (RAII over simavr's avr_t
 // and the firmware buffers), on simavr's C API alone: these probes build
 // against stock and patched simavr alike, for the before/after benches that
-// cannot use cosim::Avr (cosim::core links only the patched one).
+// cannot use cosim::Avr (cosim::emulator links only the patched one).
 #include <cstdint>
 #include <cstdlib>
 #include <filesystem>

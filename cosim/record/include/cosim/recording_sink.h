@@ -7,7 +7,7 @@
 #include "cosim/end_stop_hit.h"
 #include "cosim/sample.h"
 #include "cosim/saturation.h"
-#include "cosim/serial_port.h"
+#include "cosim/serial_bytes.h"
 
 namespace cosim {
 

@@ -14,7 +14,7 @@
 #include <vector>
 
 #include "cosim/atomic_file.h"
-#include "cosim/serial_port.h"
+#include "cosim/serial_bytes.h"
 
 namespace cosim {
 

@@ -11,28 +11,6 @@ extern "C" {
 
 namespace cosim {
 
-std::vector<SerialLine> SplitLines(const std::vector<SerialByte>& bytes, bool include_partial) {
-  std::vector<SerialLine> lines;
-  SerialLine current;
-  bool open = false;
-  for (const SerialByte& b : bytes) {
-    if (!open) {
-      current.cycle = b.cycle;
-      current.text.clear();
-      open = true;
-    }
-    if (b.value == '\n') {
-      if (!current.text.empty() && current.text.back() == '\r') current.text.pop_back();
-      lines.push_back(current);
-      open = false;
-    } else {
-      current.text.push_back(char(b.value));
-    }
-  }
-  if (open && include_partial) lines.push_back(current);
-  return lines;
-}
-
 SerialPort::SerialPort(Avr& avr, char uart) : avr_(avr.raw()), uart_(uart) {
   for (avr_io_t* io = avr_->io_port; io != nullptr; io = io->next) {
     if (io->kind != nullptr && std::strcmp(io->kind, "uart") == 0 && reinterpret_cast<avr_uart_t*>(io)->name == uart) {

@@ -6,13 +6,9 @@
 #include <vector>
 
 #include "cosim/avr.h"
+#include "cosim/serial_bytes.h"
 
 namespace cosim {
-
-struct UartByte {
-  Cycles cycle;
-  std::uint8_t value;
-};
 
 class UartCapture {
  public:
@@ -22,7 +18,7 @@ class UartCapture {
   UartCapture(const UartCapture&) = delete;
   UartCapture& operator=(const UartCapture&) = delete;
 
-  const std::vector<UartByte>& bytes() const noexcept { return bytes_; }
+  const std::vector<SerialByte>& bytes() const noexcept { return bytes_; }
   std::string text() const;
 
  private:
@@ -30,7 +26,7 @@ class UartCapture {
 
   avr_t* avr_;
   avr_irq_t* irq_;
-  std::vector<UartByte> bytes_;
+  std::vector<SerialByte> bytes_;
 };
 
 }  // namespace cosim

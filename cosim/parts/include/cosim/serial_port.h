@@ -8,25 +8,11 @@
 #include <vector>
 
 #include "cosim/avr.h"
+#include "cosim/serial_bytes.h"
 
 struct avr_uart_t;
 
 namespace cosim {
-
-struct SerialByte {
-  Cycles cycle;
-  std::uint8_t value;
-};
-
-// A line of text, stamped with the cycle of its first byte.
-struct SerialLine {
-  Cycles cycle;
-  std::string text;  // without the line end
-};
-
-// Splits bytes into lines at '\n' (a '\r' before it is dropped); a last
-// unterminated line is included if `include_partial`.
-std::vector<SerialLine> SplitLines(const std::vector<SerialByte>& bytes, bool include_partial = true);
 
 class SerialPort {
  public:
