@@ -220,12 +220,52 @@ void ProfileHook::OnIsrReturned(const IsrEvent& e) noexcept {
 
 namespace cosim::app {
 
-// The candidates for loop_detection.h's rule, from what the run recorded.
-LoopTiming ProfileHook::DetectLoop() const {
-  const std::uint32_t f = engine_.avr().f_cpu_hz();
-  const bool arduino_millis = engine_.symbols().Find("timer0_millis").has_value();
-  std::vector<const FunctionCalls*> calls = calls_->MainLineCalls();
+namespace {
 
+// The loop's timing once the rule chose a timer ISR or a function: its
+// execution from the call tracker.
+void FillChosenLoop(const LoopCandidate& c, const std::vector<const FunctionCalls*>& calls, LoopTiming& loop) {
+  if (c.kind == LoopCandidate::Kind::kTimerIsr) {
+    loop.source = c.name + " ISR" + (c.detail.empty() ? "" : ", " + c.detail);
+    for (const FunctionCalls* fc : calls) {
+      if (!fc->main_line && !c.detail.empty() && fc->function == c.detail) loop.execution = CallTracker::Execution(*fc);
+    }
+  } else {
+    loop.source = "entries into " + c.name + ", " + c.detail;
+    for (const FunctionCalls* fc : calls) {
+      if (fc->main_line && fc->function == c.name && "called from " + fc->called_from == c.detail) {
+        loop.execution = CallTracker::Execution(*fc);
+      }
+    }
+  }
+  loop.edges = c.entries;
+  loop.period = c.period;
+  loop.jitter_cycles = c.period.count ? c.period.max_cycles - c.period.min_cycles : 0;
+}
+
+// Main-line functions by call site as loop candidates.
+std::vector<LoopCandidate> FunctionCandidates(const std::vector<const FunctionCalls*>& calls, std::uint64_t slack) {
+  std::vector<LoopCandidate> functions;
+  for (const FunctionCalls* fc : calls) {
+    if (!fc->main_line) continue;
+    LoopCandidate c;
+    c.kind = LoopCandidate::Kind::kFunction;
+    c.name = fc->function;
+    c.detail = "called from " + fc->called_from;
+    c.entries = fc->entries;
+    c.depth = fc->depth;
+    c.work_cycles = fc->execution.Summary().mean_cycles;
+    Shape(fc->periods, kFunctionPeriodTolerance, slack, c);
+    functions.push_back(std::move(c));
+  }
+  return functions;
+}
+
+}  // namespace
+
+// The timer ISRs as loop candidates (the Arduino core's millis() tick excluded).
+std::vector<LoopCandidate> ProfileHook::IsrCandidates() const {
+  const bool arduino_millis = engine_.symbols().Find("timer0_millis").has_value();
   std::vector<LoopCandidate> isrs;
   for (const VectorTiming& v : report_.profile.vectors) {
     if (v.name.rfind("TIMER", 0) != 0 || std::size_t(v.vector) >= handler_starts_.size()) continue;
@@ -239,20 +279,14 @@ LoopTiming ProfileHook::DetectLoop() const {
     if (v.name == "TIMER0_OVF" && arduino_millis) c.excluded = "the Arduino core's millis() tick";
     isrs.push_back(std::move(c));
   }
-  std::vector<LoopCandidate> functions;
+  return isrs;
+}
+
+// The candidates for loop_detection.h's rule, from what the run recorded.
+LoopTiming ProfileHook::DetectLoop() const {
+  const std::uint32_t f = engine_.avr().f_cpu_hz();
+  const std::vector<const FunctionCalls*> calls = calls_->MainLineCalls();
   const auto slack = static_cast<std::uint64_t>(kMillisTickSlack_s * f);
-  for (const FunctionCalls* fc : calls) {
-    if (!fc->main_line) continue;
-    LoopCandidate c;
-    c.kind = LoopCandidate::Kind::kFunction;
-    c.name = fc->function;
-    c.detail = "called from " + fc->called_from;
-    c.entries = fc->entries;
-    c.depth = fc->depth;
-    c.work_cycles = fc->execution.Summary().mean_cycles;
-    Shape(fc->periods, kFunctionPeriodTolerance, slack, c);
-    functions.push_back(std::move(c));
-  }
   LoopCandidate pin;
   pin.kind = LoopCandidate::Kind::kPin;
   const LoopTiming trig = trig_.Summary();
@@ -261,43 +295,18 @@ LoopTiming ProfileHook::DetectLoop() const {
   pin.entries = trig.edges;
   Shape(trig_.periods(), kFunctionPeriodTolerance, slack, pin);
 
-  const LoopDetection d = DetectControlLoop(isrs, functions, pin, f);
+  const LoopDetection d = DetectControlLoop(IsrCandidates(), FunctionCandidates(calls, slack), pin, f);
   LoopTiming loop;
-  loop.how_found = d.reason;
-  loop.considered = d.considered;
-  if (!d.chosen) {
+  if (d.chosen && d.chosen->kind == LoopCandidate::Kind::kPin) {
+    loop = trig;
+  } else if (d.chosen) {
+    FillChosenLoop(*d.chosen, calls, loop);
+  } else {
     loop.found = false;
     loop.source = "none";
-    return loop;
   }
-  const LoopCandidate& c = *d.chosen;
-  switch (c.kind) {
-    case LoopCandidate::Kind::kPin:
-      loop = trig;
-      loop.how_found = d.reason;
-      loop.considered = d.considered;
-      return loop;
-    case LoopCandidate::Kind::kTimerIsr: {
-      loop.source = c.name + " ISR" + (c.detail.empty() ? "" : ", " + c.detail);
-      for (const FunctionCalls* fc : calls) {
-        if (!fc->main_line && !c.detail.empty() && fc->function == c.detail) {
-          loop.execution = CallTracker::Execution(*fc);
-        }
-      }
-      break;
-    }
-    case LoopCandidate::Kind::kFunction:
-      loop.source = "entries into " + c.name + ", " + c.detail;
-      for (const FunctionCalls* fc : calls) {
-        if (fc->main_line && fc->function == c.name && "called from " + fc->called_from == c.detail) {
-          loop.execution = CallTracker::Execution(*fc);
-        }
-      }
-      break;
-  }
-  loop.edges = c.entries;
-  loop.period = c.period;
-  loop.jitter_cycles = c.period.count ? c.period.max_cycles - c.period.min_cycles : 0;
+  loop.how_found = d.reason;
+  loop.considered = d.considered;
   return loop;
 }
 

@@ -20,6 +20,7 @@
 #include "cosim/engine.h"
 #include "cosim/isr_profiler.h"
 #include "cosim/isr_report.h"
+#include "cosim/loop_detection.h"
 #include "cosim/loop_timer.h"
 #include "cosim/sram_variable.h"
 
@@ -50,6 +51,7 @@ class ProfileHook final : public EngineHook, private IsrObserver {
   void OnIsrReturned(const IsrEvent& e) noexcept override;
   int VcdId(int vector) const noexcept;
   LoopTiming DetectLoop() const;
+  std::vector<LoopCandidate> IsrCandidates() const;
 
   Engine& engine_;
   IsrProfiler profiler_;

@@ -46,6 +46,30 @@ std::filesystem::path OnlyFile(const std::filesystem::path& dir, const std::stri
   return found.empty() ? std::filesystem::path() : found.front();
 }
 
+// The firmware's lines with their times, as the "serial" list of the page's run message.
+std::string SerialLinesJson(const std::filesystem::path& serial_log) {
+  std::string json;
+  std::string line;
+  std::size_t lines = 0;
+  if (!serial_log.empty()) {
+    std::ifstream log(serial_log);
+    while (std::getline(log, line)) {
+      if (line.empty() || line[0] == '#') continue;
+      std::istringstream fields(line);
+      unsigned long long cycle = 0;
+      double t = 0.0;
+      std::string dir;
+      if (!(fields >> cycle >> t >> dir)) continue;
+      std::string text;
+      std::getline(fields, text);
+      if (!text.empty() && text[0] == ' ') text.erase(0, 1);
+      json += std::string(lines++ ? "," : "") + "{\"t\":" + Number(t) +
+              ",\"text\":" + live::JsonString((dir == ">fw" ? "> " : "") + text + "\n") + "}";
+    }
+  }
+  return json;
+}
+
 // The CSV's frames, decimated, and the firmware's lines with their times, as
 // the page's "run" message; the track from the cart's travel.
 std::string RunMessage(const std::filesystem::path& csv, const std::filesystem::path& serial_log, double& x_lo,
@@ -91,25 +115,7 @@ std::string RunMessage(const std::filesystem::path& csv, const std::filesystem::
     }
     json += "}";
   }
-  json += "],\"serial\":[";
-  std::size_t lines = 0;
-  if (!serial_log.empty()) {
-    std::ifstream log(serial_log);
-    while (std::getline(log, line)) {
-      if (line.empty() || line[0] == '#') continue;
-      std::istringstream fields(line);
-      unsigned long long cycle = 0;
-      double t = 0.0;
-      std::string dir;
-      if (!(fields >> cycle >> t >> dir)) continue;
-      std::string text;
-      std::getline(fields, text);
-      if (!text.empty() && text[0] == ' ') text.erase(0, 1);
-      json += std::string(lines++ ? "," : "") + "{\"t\":" + Number(t) +
-              ",\"text\":" + live::JsonString((dir == ">fw" ? "> " : "") + text + "\n") + "}";
-    }
-  }
-  json += "]}";
+  json += "],\"serial\":[" + SerialLinesJson(serial_log) + "]}";
   return json;
 }
 

@@ -84,12 +84,10 @@ std::string Joined(const std::vector<std::string>& names) {
   return s;
 }
 
-}  // namespace
-
-std::vector<ComparedQuantity> CompareRecordings(const std::filesystem::path& a_csv, const std::filesystem::path& b_csv,
-                                                const CompareConfig& config) {
-  CsvReader a(a_csv), b(b_csv);
-  std::vector<ComparedQuantity> out;
+// The columns both recordings have, with their tolerances; a quantity
+// naming the ones only one has.
+std::vector<ColumnStats> MatchColumns(const CsvReader& a, const CsvReader& b, const CompareConfig& config,
+                                      std::vector<ComparedQuantity>& out) {
   std::map<std::string, std::size_t> b_index;
   for (std::size_t i = 1; i < b.columns().size(); ++i) b_index[b.columns()[i]] = i;
   std::vector<ColumnStats> stats;
@@ -120,9 +118,30 @@ std::vector<ComparedQuantity> CompareRecordings(const std::filesystem::path& a_c
                 (only_b.empty() ? std::string() : "only in B: " + Joined(only_b));
     out.push_back(std::move(q));
   }
+  return stats;
+}
 
-  std::size_t rows = 0;
-  double last_t_s = 0.0;
+// How far the two recordings ran side by side, and beyond.
+struct RowCounts {
+  std::size_t rows = 0, extra_a = 0, extra_b = 0;
+  double last_t_s = 0.0, end_a_s = 0.0, end_b_s = 0.0;
+};
+
+void FoldRow(const CsvReader& a, const CsvReader& b, double t_s, std::vector<ColumnStats>& stats) {
+  for (ColumnStats& s : stats) {
+    const double delta = b.values()[s.index_b] - a.values()[s.index_a];
+    const double magnitude = std::isnan(delta) ? INFINITY : std::abs(delta);
+    if (magnitude > s.max_abs) {
+      s.max_abs = magnitude;
+      s.max_at_s = t_s;
+    }
+    s.sum_squares += std::isfinite(delta) ? delta * delta : 0.0;
+    if (!s.parted_at_s && s.tolerance && magnitude > *s.tolerance) s.parted_at_s = t_s;
+  }
+}
+
+RowCounts StreamRows(CsvReader& a, CsvReader& b, std::vector<ColumnStats>& stats) {
+  RowCounts n;
   bool more_a = a.Next(), more_b = b.Next();
   for (; more_a && more_b; more_a = a.Next(), more_b = b.Next()) {
     const double t_s = a.values()[0];
@@ -132,67 +151,71 @@ std::vector<ComparedQuantity> CompareRecordings(const std::filesystem::path& a_c
                        std::to_string(a.line()) + "), got t = " + std::to_string(b.values()[0]) +
                        " s: record both runs at one sample period");
     }
-    ++rows;
-    last_t_s = t_s;
-    for (ColumnStats& s : stats) {
-      const double delta = b.values()[s.index_b] - a.values()[s.index_a];
-      const double magnitude = std::isnan(delta) ? INFINITY : std::abs(delta);
-      if (magnitude > s.max_abs) {
-        s.max_abs = magnitude;
-        s.max_at_s = t_s;
-      }
-      s.sum_squares += std::isfinite(delta) ? delta * delta : 0.0;
-      if (!s.parted_at_s && s.tolerance && magnitude > *s.tolerance) s.parted_at_s = t_s;
-    }
+    ++n.rows;
+    n.last_t_s = t_s;
+    FoldRow(a, b, t_s, stats);
   }
   // Counting the rows left over (one of the runs ended sooner).
-  std::size_t extra_a = 0, extra_b = 0;
-  double end_a_s = last_t_s, end_b_s = last_t_s;
-  for (; more_a; more_a = a.Next()) ++extra_a, end_a_s = a.values()[0];
-  for (; more_b; more_b = b.Next()) ++extra_b, end_b_s = b.values()[0];
-  {
-    ComparedQuantity q{"samples", "samples"};
-    q.numbers = {{"a", double(rows + extra_a)}, {"b", double(rows + extra_b)}};
-    q.differs = q.exceeded = extra_a != extra_b;
-    if (q.differs) {
-      q.summary = "A has " + std::to_string(rows + extra_a) + " samples to t = " + detail::Seconds(end_a_s) + ", B " +
-                  std::to_string(rows + extra_b) + " to t = " + detail::Seconds(end_b_s) + " (compared up to " +
-                  detail::Seconds(last_t_s) + ")";
-      q.parted_at_s = last_t_s;
-    } else {
-      q.summary = std::to_string(rows) + " samples each, to t = " + detail::Seconds(last_t_s);
-    }
-    out.push_back(std::move(q));
+  n.end_a_s = n.end_b_s = n.last_t_s;
+  for (; more_a; more_a = a.Next()) ++n.extra_a, n.end_a_s = a.values()[0];
+  for (; more_b; more_b = b.Next()) ++n.extra_b, n.end_b_s = b.values()[0];
+  return n;
+}
+
+ComparedQuantity SamplesQuantity(const RowCounts& n) {
+  ComparedQuantity q{"samples", "samples"};
+  q.numbers = {{"a", double(n.rows + n.extra_a)}, {"b", double(n.rows + n.extra_b)}};
+  q.differs = q.exceeded = n.extra_a != n.extra_b;
+  if (q.differs) {
+    q.summary = "A has " + std::to_string(n.rows + n.extra_a) + " samples to t = " + detail::Seconds(n.end_a_s) +
+                ", B " + std::to_string(n.rows + n.extra_b) + " to t = " + detail::Seconds(n.end_b_s) +
+                " (compared up to " + detail::Seconds(n.last_t_s) + ")";
+    q.parted_at_s = n.last_t_s;
+  } else {
+    q.summary = std::to_string(n.rows) + " samples each, to t = " + detail::Seconds(n.last_t_s);
   }
-  for (const ColumnStats& s : stats) {
-    const std::string_view unit = ColumnUnit(s.name);
-    ComparedQuantity q{"signal", s.name};
-    const double rms = rows > 0 ? std::sqrt(s.sum_squares / double(rows)) : 0.0;
-    q.differs = s.max_abs > 0.0;
-    q.checked = s.tolerance.has_value();
-    q.exceeded = s.parted_at_s.has_value();
-    q.parted_at_s = s.parted_at_s;
-    q.numbers = {{"max_abs", s.max_abs},
-                 {"max_at_s", q.differs ? std::optional(s.max_at_s) : std::nullopt},
-                 {"rms", rms},
-                 {"tolerance", s.tolerance},
-                 {"parted_at_s", s.parted_at_s}};
-    if (!q.differs) {
-      q.summary = "identical";
-    } else {
-      q.summary = "max " + detail::WithUnit(s.max_abs, unit) + " at " + detail::Seconds(s.max_at_s) + ", rms " +
-                  detail::WithUnit(rms, unit);
-      if (!s.tolerance) {
-        q.summary += " (not checked)";
-      } else if (s.parted_at_s) {
-        q.summary +=
-            "; beyond " + detail::WithUnit(*s.tolerance, unit) + " from t = " + detail::Seconds(*s.parted_at_s);
-      } else {
-        q.summary += "; within " + detail::WithUnit(*s.tolerance, unit);
-      }
-    }
-    out.push_back(std::move(q));
+  return q;
+}
+
+ComparedQuantity SignalQuantity(const ColumnStats& s, std::size_t rows) {
+  const std::string_view unit = ColumnUnit(s.name);
+  ComparedQuantity q{"signal", s.name};
+  const double rms = rows > 0 ? std::sqrt(s.sum_squares / double(rows)) : 0.0;
+  q.differs = s.max_abs > 0.0;
+  q.checked = s.tolerance.has_value();
+  q.exceeded = s.parted_at_s.has_value();
+  q.parted_at_s = s.parted_at_s;
+  q.numbers = {{"max_abs", s.max_abs},
+               {"max_at_s", q.differs ? std::optional(s.max_at_s) : std::nullopt},
+               {"rms", rms},
+               {"tolerance", s.tolerance},
+               {"parted_at_s", s.parted_at_s}};
+  if (!q.differs) {
+    q.summary = "identical";
+    return q;
   }
+  q.summary = "max " + detail::WithUnit(s.max_abs, unit) + " at " + detail::Seconds(s.max_at_s) + ", rms " +
+              detail::WithUnit(rms, unit);
+  if (!s.tolerance) {
+    q.summary += " (not checked)";
+  } else if (s.parted_at_s) {
+    q.summary += "; beyond " + detail::WithUnit(*s.tolerance, unit) + " from t = " + detail::Seconds(*s.parted_at_s);
+  } else {
+    q.summary += "; within " + detail::WithUnit(*s.tolerance, unit);
+  }
+  return q;
+}
+
+}  // namespace
+
+std::vector<ComparedQuantity> CompareRecordings(const std::filesystem::path& a_csv, const std::filesystem::path& b_csv,
+                                                const CompareConfig& config) {
+  CsvReader a(a_csv), b(b_csv);
+  std::vector<ComparedQuantity> out;
+  std::vector<ColumnStats> stats = MatchColumns(a, b, config, out);
+  const RowCounts n = StreamRows(a, b, stats);
+  out.push_back(SamplesQuantity(n));
+  for (const ColumnStats& s : stats) out.push_back(SignalQuantity(s, n.rows));
   return out;
 }
 

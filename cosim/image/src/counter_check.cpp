@@ -24,6 +24,22 @@ std::string Range(std::int64_t lo, std::int64_t hi) {
 
 std::string Signed(int sign) { return sign > 0 ? "+1" : "-1"; }
 
+// The signed type a counter of this many bytes is read as; null for a size no integer has.
+const char* IntegerTypeOfSize(std::uint32_t bytes) {
+  switch (bytes) {
+    case 1:
+      return "i8";
+    case 2:
+      return "i16";
+    case 4:
+      return "i32";
+    case 8:
+      return "i64";
+    default:
+      return nullptr;
+  }
+}
+
 }  // namespace
 
 EncoderCounterVariable ResolveEncoderCounter(const ElfSymbols& symbols, const std::string& spec,
@@ -44,24 +60,13 @@ EncoderCounterVariable ResolveEncoderCounter(const ElfSymbols& symbols, const st
   if (typed) variable = ResolveFirmwareVariable(symbols, spec);  // a bad type is the user's to fix
   std::uint32_t bytes = symbol->size_bytes;
   if (!typed) {
-    switch (bytes) {
-      case 1:
-        variable = ResolveFirmwareVariable(symbols, name + ":i8");
-        break;
-      case 2:
-        variable = ResolveFirmwareVariable(symbols, name + ":i16");
-        break;
-      case 4:
-        variable = ResolveFirmwareVariable(symbols, name + ":i32");
-        break;
-      case 8:
-        variable = ResolveFirmwareVariable(symbols, name + ":i64");
-        break;
-      default:
-        out.unusable =
-            "encoder counter `" + name + "` is " + std::to_string(bytes) + " bytes in the ELF: not an integer counter";
-        return out;
+    const char* type = IntegerTypeOfSize(bytes);
+    if (type == nullptr) {
+      out.unusable =
+          "encoder counter `" + name + "` is " + std::to_string(bytes) + " bytes in the ELF: not an integer counter";
+      return out;
     }
+    variable = ResolveFirmwareVariable(symbols, name + ":" + type);
   } else {
     const std::string type = spec.substr(spec.find(':') + 1);
     if (type == "f32") {
@@ -253,7 +258,11 @@ CounterCheck::Reading CounterCheck::Observe(Cycles now, std::int64_t firmware, s
   min_count_ = have_count_range_ ? std::min(min_count_, count_sent_x4) : count_sent_x4;
   max_count_ = have_count_range_ ? std::max(max_count_, count_sent_x4) : count_sent_x4;
   have_count_range_ = true;
+  return Fit(now, value, count_sent_x4);
+}
 
+// A settled sample against the surviving conventions.
+CounterCheck::Reading CounterCheck::Fit(Cycles now, std::int64_t value, std::int64_t count_sent_x4) noexcept {
   const auto fits = [&](const Candidate& c) { return !c.have_offset || value - c.sign * c.decoded == c.offset; };
   bool any = false;
   for (const Candidate& c : candidates_) any = any || (c.alive && fits(c));
@@ -325,6 +334,68 @@ std::string DescribeConvention(const EncoderCheck& c) {
   return text + " (declared " + d + "; fitted " + f + ")";
 }
 
+namespace {
+
+// Why nothing could be judged, if so: the counter never written, written
+// once and left, too little movement, no settled sample.
+std::optional<std::string> NothingToJudge(const EncoderCheck& c, std::uint64_t edges_sent, const std::string& name,
+                                          double f_cpu_hz) {
+  if (!c.first_written) {
+    return edges_sent > 0 ? name + " never changed from its value at reset (" + std::to_string(c.value_at_reset) +
+                                ") while " + std::to_string(edges_sent) +
+                                " encoder edges were sent: it is not the firmware's encoder counter, or the "
+                                "firmware does not count the wired encoder pins"
+                          : "no encoder edge was sent and " + name + " was never written: nothing was checked";
+  }
+  constexpr std::int64_t kJudgeableRange_x4 = 8;  // two quadrature cycles: every decoder counts in them
+  if (c.changes_after_written == 0 && c.count_range_after_written_x4 >= kJudgeableRange_x4) {
+    return name + " was written once (at " + Seconds(*c.first_written, f_cpu_hz) +
+           " s) and never changed while the encoder sent edges: it is not the firmware's encoder counter, or "
+           "the firmware does not count the wired encoder pins";
+  }
+  if (c.changes_after_written == 0 && c.count_range_after_written_x4 > 0) {
+    return "too few encoder edges to judge " + name + ": after it was first written (at " +
+           Seconds(*c.first_written, f_cpu_hz) + " s) the count ranged over " +
+           std::to_string(c.count_range_after_written_x4) +
+           " x4 counts, less than two quadrature cycles, which an x1 or x2 decoder need not see";
+  }
+  if (c.samples_checked == 0) {
+    return "no settled sample after " + name + " was first written (at " + Seconds(*c.first_written, f_cpu_hz) +
+           " s): nothing was checked";
+  }
+  return std::nullopt;
+}
+
+// No convention fits: what the counter and the count did, and what was declared.
+std::string ConventionMismatchMessage(const EncoderCheck& c, const std::string& name, double f_cpu_hz) {
+  std::string allowed;
+  if (c.scale_declared || c.sign_declared || c.offset_declared) allowed = " allowed by the declaration";
+  std::string message = "scale/sign mismatch (not lost edges): no x1/x2/x4, +/- convention" + allowed + " fits " +
+                        name + ": it went " + std::to_string(c.fit_first_firmware) + " -> " +
+                        std::to_string(c.fit_last_firmware) + " while the plant's x4 count went " +
+                        std::to_string(c.fit_first_sent) + " -> " + std::to_string(c.fit_last_sent);
+  if (c.fit_last_sent != c.fit_first_sent) {
+    char ratio[32];
+    std::snprintf(
+        ratio, sizeof ratio, "%.3g",
+        4.0 * double(c.fit_last_firmware - c.fit_first_firmware) / double(c.fit_last_sent - c.fit_first_sent));
+    message += std::string(" (") + ratio + " counts per quadrature cycle)";
+  }
+  if (c.scale_declared || c.sign_declared || c.offset_declared) {
+    std::string declared;
+    if (c.scale_declared) declared += " scale";
+    if (c.sign_declared) declared += " sign";
+    if (c.offset_declared) declared += " zero (its value at power-on)";
+    message += "; declared:" + declared;
+  }
+  message += " (at " + Seconds(*c.convention_mismatch_at, f_cpu_hz) +
+             " s; a firmware that counts an edge later than the settle time, e.g. with interrupts off, looks "
+             "the same)";
+  return message;
+}
+
+}  // namespace
+
 CounterVerdict JudgeCounter(const EncoderCheck& c, std::uint64_t edges_sent, const std::string& symbol,
                             double f_cpu_hz) {
   CounterVerdict v;
@@ -334,57 +405,12 @@ CounterVerdict JudgeCounter(const EncoderCheck& c, std::uint64_t edges_sent, con
                                              : c.unavailable_reason;
     return v;
   }
-  if (!c.first_written) {
-    v.message = edges_sent > 0 ? name + " never changed from its value at reset (" + std::to_string(c.value_at_reset) +
-                                     ") while " + std::to_string(edges_sent) +
-                                     " encoder edges were sent: it is not the firmware's encoder counter, or the "
-                                     "firmware does not count the wired encoder pins"
-                               : "no encoder edge was sent and " + name + " was never written: nothing was checked";
-    return v;
-  }
-  constexpr std::int64_t kJudgeableRange_x4 = 8;  // two quadrature cycles: every decoder counts in them
-  if (c.changes_after_written == 0 && c.count_range_after_written_x4 >= kJudgeableRange_x4) {
-    v.message = name + " was written once (at " + Seconds(*c.first_written, f_cpu_hz) +
-                " s) and never changed while the encoder sent edges: it is not the firmware's encoder counter, or "
-                "the firmware does not count the wired encoder pins";
-    return v;
-  }
-  if (c.changes_after_written == 0 && c.count_range_after_written_x4 > 0) {
-    v.message = "too few encoder edges to judge " + name + ": after it was first written (at " +
-                Seconds(*c.first_written, f_cpu_hz) + " s) the count ranged over " +
-                std::to_string(c.count_range_after_written_x4) +
-                " x4 counts, less than two quadrature cycles, which an x1 or x2 decoder need not see";
-    return v;
-  }
-  if (c.samples_checked == 0) {
-    v.message = "no settled sample after " + name + " was first written (at " + Seconds(*c.first_written, f_cpu_hz) +
-                " s): nothing was checked";
+  if (std::optional<std::string> why = NothingToJudge(c, edges_sent, name, f_cpu_hz)) {
+    v.message = std::move(*why);
     return v;
   }
   if (c.convention_mismatch) {
-    std::string allowed;
-    if (c.scale_declared || c.sign_declared || c.offset_declared) allowed = " allowed by the declaration";
-    v.message = "scale/sign mismatch (not lost edges): no x1/x2/x4, +/- convention" + allowed + " fits " + name +
-                ": it went " + std::to_string(c.fit_first_firmware) + " -> " + std::to_string(c.fit_last_firmware) +
-                " while the plant's x4 count went " + std::to_string(c.fit_first_sent) + " -> " +
-                std::to_string(c.fit_last_sent);
-    if (c.fit_last_sent != c.fit_first_sent) {
-      char ratio[32];
-      std::snprintf(
-          ratio, sizeof ratio, "%.3g",
-          4.0 * double(c.fit_last_firmware - c.fit_first_firmware) / double(c.fit_last_sent - c.fit_first_sent));
-      v.message += std::string(" (") + ratio + " counts per quadrature cycle)";
-    }
-    if (c.scale_declared || c.sign_declared || c.offset_declared) {
-      std::string declared;
-      if (c.scale_declared) declared += " scale";
-      if (c.sign_declared) declared += " sign";
-      if (c.offset_declared) declared += " zero (its value at power-on)";
-      v.message += "; declared:" + declared;
-    }
-    v.message += " (at " + Seconds(*c.convention_mismatch_at, f_cpu_hz) +
-                 " s; a firmware that counts an edge later than the settle time, e.g. with interrupts off, looks "
-                 "the same)";
+    v.message = ConventionMismatchMessage(c, name, f_cpu_hz);
     return v;
   }
   if (c.mismatches > 0) {

@@ -121,6 +121,45 @@ std::size_t CallTracker::InnerIsrDepth(const Frame& frame, const Function& f) co
   return std::min(depth, isr_cycles_by_depth_.size() - 1);
 }
 
+// The timed function entered (--profile-loop FUNCTION): its period.
+void CallTracker::CountTimedEntry(const Frame& frame, Cycles start) noexcept {
+  if (frame.recursive) {
+    ++timed_.counts.recursive_entries;
+  } else {
+    if (timed_.have_entry) timed_.periods.Add((start - timed_.last_entry).count);
+    timed_.have_entry = true;
+    timed_.last_entry = start;
+    ++timed_.entries;
+  }
+}
+
+// A main-line function entered at its call site (an ISR handler as a whole).
+void CallTracker::CountMainLineEntry(int function, const Function& f, Frame& frame, Cycles start) noexcept {
+  FunctionCalls* calls = nullptr;
+  try {
+    calls = &main_line_[{function, f.is_vector ? 0u : CallSite(sp_before_)}];
+  } catch (...) {
+    calls = nullptr;  // out of memory: this call site goes unrecorded
+  }
+  if (calls != nullptr) {
+    if (calls->entries == 0 && !calls->has_entry) {
+      calls->function = f.name;
+      calls->main_line = !f.is_vector;
+      if (!f.is_vector) calls->called_from = symbols_.Describe(CallSite(sp_before_));
+      calls->depth = static_cast<int>(frames_.size());
+    }
+    if (frame.recursive) {
+      ++calls->counts.recursive_entries;
+    } else {
+      if (calls->has_entry) calls->periods.Add((start - calls->last_entry).count);
+      calls->has_entry = true;
+      calls->last_entry = start;
+      ++calls->entries;
+      frame.calls = calls;
+    }
+  }
+}
+
 void CallTracker::Enter(int function, Cycles start) noexcept {
   Function& f = functions_[std::size_t(function)];
   const std::uint16_t return_sp = static_cast<std::uint16_t>(sp_before_ + avr_->address_size);
@@ -153,42 +192,9 @@ void CallTracker::Enter(int function, Cycles start) noexcept {
   }
   frame.isr_cycles_at_entry = isr_cycles_by_depth_[InnerIsrDepth(frame, f)];
   frame.timed = function == timed_function_;
-  if (frame.timed) {
-    if (frame.recursive) {
-      ++timed_.counts.recursive_entries;
-    } else {
-      if (timed_.have_entry) timed_.periods.Add((start - timed_.last_entry).count);
-      timed_.have_entry = true;
-      timed_.last_entry = start;
-      ++timed_.entries;
-    }
-  }
+  if (frame.timed) CountTimedEntry(frame, start);
   // Main-line functions by call site; ISR handlers as a whole.
-  if (track_main_line_ && (open_isr_frames_ == 0 || f.is_vector)) {
-    FunctionCalls* calls = nullptr;
-    try {
-      calls = &main_line_[{function, f.is_vector ? 0u : CallSite(sp_before_)}];
-    } catch (...) {
-      calls = nullptr;  // out of memory: this call site goes unrecorded
-    }
-    if (calls != nullptr) {
-      if (calls->entries == 0 && !calls->has_entry) {
-        calls->function = f.name;
-        calls->main_line = !f.is_vector;
-        if (!f.is_vector) calls->called_from = symbols_.Describe(CallSite(sp_before_));
-        calls->depth = static_cast<int>(frames_.size());
-      }
-      if (frame.recursive) {
-        ++calls->counts.recursive_entries;
-      } else {
-        if (calls->has_entry) calls->periods.Add((start - calls->last_entry).count);
-        calls->has_entry = true;
-        calls->last_entry = start;
-        ++calls->entries;
-        frame.calls = calls;
-      }
-    }
-  }
+  if (track_main_line_ && (open_isr_frames_ == 0 || f.is_vector)) CountMainLineEntry(function, f, frame, start);
   try {
     frames_.push_back(frame);
   } catch (...) {

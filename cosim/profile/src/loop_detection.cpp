@@ -59,12 +59,12 @@ void Shape(const CycleHistogram& periods, double relative, std::uint64_t absolut
   out.steady_share = double(periods.CountBetween(lo, out.median_period_cycles + slack)) / double(out.period.count);
 }
 
-LoopDetection DetectControlLoop(const std::vector<LoopCandidate>& timer_isrs,
-                                const std::vector<LoopCandidate>& functions,
-                                const std::optional<LoopCandidate>& trig_pin, std::uint32_t f_cpu_hz) {
-  LoopDetection d;
-  const auto min_function_period = static_cast<std::uint64_t>(kMinFunctionPeriod_s * f_cpu_hz);
+namespace {
 
+// The steady timer ISRs not excluded, the most work first (the excluded are
+// noted in d.considered).
+std::vector<const LoopCandidate*> SteadyIsrs(const std::vector<LoopCandidate>& timer_isrs, std::uint32_t f_cpu_hz,
+                                             LoopDetection& d) {
   std::vector<const LoopCandidate*> isrs;
   for (const LoopCandidate& c : timer_isrs) {
     if (!Steady(c)) continue;
@@ -74,58 +74,55 @@ LoopDetection DetectControlLoop(const std::vector<LoopCandidate>& timer_isrs,
       d.considered.push_back(Describe(c, f_cpu_hz));
   }
   std::sort(isrs.begin(), isrs.end(), MoreWork);
+  return isrs;
+}
 
-  std::vector<const LoopCandidate*> steady_functions;
+// The steady functions run outside ISRs, the most frequent first; at one
+// period (within 2 %), the most work per call.
+std::vector<const LoopCandidate*> SteadyFunctions(const std::vector<LoopCandidate>& functions,
+                                                  std::uint64_t min_function_period) {
+  std::vector<const LoopCandidate*> steady;
   for (const LoopCandidate& c : functions) {
-    if (Steady(c) && c.median_period_cycles >= min_function_period && c.excluded.empty())
-      steady_functions.push_back(&c);
+    if (Steady(c) && c.median_period_cycles >= min_function_period && c.excluded.empty()) steady.push_back(&c);
   }
-  // The most frequent first; at one period (within 2 %), the most work per call.
-  std::sort(steady_functions.begin(), steady_functions.end(), [](const LoopCandidate* a, const LoopCandidate* b) {
+  std::sort(steady.begin(), steady.end(), [](const LoopCandidate* a, const LoopCandidate* b) {
     if (!SamePeriod(*a, *b)) return a->median_period_cycles < b->median_period_cycles;
     return MoreWork(a, b);
   });
+  return steady;
+}
 
-  if (!isrs.empty()) {
-    const LoopCandidate& isr = *isrs.front();
-    const LoopCandidate* paced = nullptr;
-    for (const LoopCandidate* f : steady_functions) {
-      if (SamePeriod(*f, isr) && f->work_cycles > isr.work_cycles && (!paced || MoreWork(f, paced))) paced = f;
-    }
-    if (paced) {
-      d.chosen = *paced;
-      d.reason = "a function run outside ISRs at the period of the timer ISR " + isr.name +
-                 ", with more work per call: the ISR paces it, the function is the loop";
-    } else {
-      d.chosen = isr;
-      d.reason = isrs.size() == 1 ? "the only timer ISR entered at a steady period"
-                                  : "of the timer ISRs entered at a steady period, the one with the most work per call";
-      if (!steady_functions.empty()) d.reason += " (a timer ISR comes before functions run outside ISRs)";
-    }
-    for (std::size_t i = 1; i < isrs.size(); ++i) d.considered.push_back(Describe(*isrs[i], f_cpu_hz));
-    for (std::size_t i = 0; i < steady_functions.size() && i < 4; ++i) {
-      if (steady_functions[i] != paced) d.considered.push_back(Describe(*steady_functions[i], f_cpu_hz));
-    }
-    return d;
+// A timer ISR ran steadily: it, or the function it paces, is the loop.
+LoopDetection ChooseFromIsrs(const std::vector<const LoopCandidate*>& isrs,
+                             const std::vector<const LoopCandidate*>& steady_functions, std::uint32_t f_cpu_hz,
+                             LoopDetection d) {
+  const LoopCandidate& isr = *isrs.front();
+  const LoopCandidate* paced = nullptr;
+  for (const LoopCandidate* f : steady_functions) {
+    if (SamePeriod(*f, isr) && f->work_cycles > isr.work_cycles && (!paced || MoreWork(f, paced))) paced = f;
   }
+  if (paced) {
+    d.chosen = *paced;
+    d.reason = "a function run outside ISRs at the period of the timer ISR " + isr.name +
+               ", with more work per call: the ISR paces it, the function is the loop";
+  } else {
+    d.chosen = isr;
+    d.reason = isrs.size() == 1 ? "the only timer ISR entered at a steady period"
+                                : "of the timer ISRs entered at a steady period, the one with the most work per call";
+    if (!steady_functions.empty()) d.reason += " (a timer ISR comes before functions run outside ISRs)";
+  }
+  for (std::size_t i = 1; i < isrs.size(); ++i) d.considered.push_back(Describe(*isrs[i], f_cpu_hz));
+  for (std::size_t i = 0; i < steady_functions.size() && i < 4; ++i) {
+    if (steady_functions[i] != paced) d.considered.push_back(Describe(*steady_functions[i], f_cpu_hz));
+  }
+  return d;
+}
 
-  std::string no_isr = "no timer ISR ran at a steady period";
-  for (const LoopCandidate& c : timer_isrs) {
-    if (Steady(c) && !c.excluded.empty()) no_isr += " but " + c.name + " (" + c.excluded + ")";
-  }
-  if (!steady_functions.empty()) {
-    d.chosen = *steady_functions.front();
-    d.reason = no_isr + "; of the functions run outside ISRs at a steady period of 100 us or more, the most frequent" +
-               (steady_functions.size() > 1 && SamePeriod(*steady_functions[0], *steady_functions[1])
-                    ? ", and of those at that period the one with the most work per call"
-                    : "");
-    for (std::size_t i = 1; i < steady_functions.size() && i < 5; ++i) {
-      d.considered.push_back(Describe(*steady_functions[i], f_cpu_hz));
-    }
-    return d;
-  }
-
-  // Nothing steady: the closest misses, for the reader to judge.
+// Nothing steady: the TRIG pin as a fallback, else none, with the closest
+// misses for the reader to judge.
+LoopDetection NothingSteady(const std::vector<LoopCandidate>& functions, const std::optional<LoopCandidate>& trig_pin,
+                            std::uint64_t min_function_period, const std::string& no_isr, std::uint32_t f_cpu_hz,
+                            LoopDetection d) {
   std::vector<const LoopCandidate*> misses;
   for (const LoopCandidate& c : functions) {
     if (c.period.count >= kMinPeriods && c.median_period_cycles >= min_function_period) misses.push_back(&c);
@@ -146,6 +143,35 @@ LoopDetection DetectControlLoop(const std::vector<LoopCandidate>& timer_isrs,
     if (trig_pin && trig_pin->period.count > 0) d.considered.push_back(Describe(*trig_pin, f_cpu_hz));
   }
   for (std::size_t i = 0; i < misses.size() && i < 4; ++i) d.considered.push_back(Describe(*misses[i], f_cpu_hz));
+  return d;
+}
+
+}  // namespace
+
+LoopDetection DetectControlLoop(const std::vector<LoopCandidate>& timer_isrs,
+                                const std::vector<LoopCandidate>& functions,
+                                const std::optional<LoopCandidate>& trig_pin, std::uint32_t f_cpu_hz) {
+  LoopDetection d;
+  const auto min_function_period = static_cast<std::uint64_t>(kMinFunctionPeriod_s * f_cpu_hz);
+  const std::vector<const LoopCandidate*> isrs = SteadyIsrs(timer_isrs, f_cpu_hz, d);
+  const std::vector<const LoopCandidate*> steady_functions = SteadyFunctions(functions, min_function_period);
+  if (!isrs.empty()) return ChooseFromIsrs(isrs, steady_functions, f_cpu_hz, std::move(d));
+
+  std::string no_isr = "no timer ISR ran at a steady period";
+  for (const LoopCandidate& c : timer_isrs) {
+    if (Steady(c) && !c.excluded.empty()) no_isr += " but " + c.name + " (" + c.excluded + ")";
+  }
+  if (steady_functions.empty()) {
+    return NothingSteady(functions, trig_pin, min_function_period, no_isr, f_cpu_hz, std::move(d));
+  }
+  d.chosen = *steady_functions.front();
+  d.reason = no_isr + "; of the functions run outside ISRs at a steady period of 100 us or more, the most frequent" +
+             (steady_functions.size() > 1 && SamePeriod(*steady_functions[0], *steady_functions[1])
+                  ? ", and of those at that period the one with the most work per call"
+                  : "");
+  for (std::size_t i = 1; i < steady_functions.size() && i < 5; ++i) {
+    d.considered.push_back(Describe(*steady_functions[i], f_cpu_hz));
+  }
   return d;
 }
 

@@ -70,6 +70,111 @@ std::string DefaultName(const Expectation& e, const std::string& what) {
   return name;
 }
 
+// The one kind of check an entry names, and whether the rest of it fits that kind.
+std::string ReadKind(const YamlContext& ctx, const YAML::Node& entry, const MapReader& map, const LoadFacts& facts) {
+  std::string kind;
+  for (std::string_view k : kKinds) {
+    if (!map.Has(k)) continue;
+    if (!kind.empty()) {
+      ctx.Fail(map.KeyMark(k), "expected one kind of check in " + map.Where() + ", got both `" + kind + "` and `" +
+                                   std::string(k) + "`");
+    }
+    kind = k;
+  }
+  if (kind.empty()) {
+    ctx.Fail(entry,
+             "expected one of signal, metric, serial_seen, serial_not_seen, no_encoder_loss, "
+             "no_watchdog_reset, outcome, max_end_stop_hits in " +
+                 map.Where() + ", got none");
+  }
+  const bool takes_comparison = kind == "signal" || kind == "metric";
+  if (!takes_comparison) {
+    const std::string op = ReadOperatorKey(map, false);
+    if (!op.empty()) ctx.Fail(map.KeyMark(op), "expected no comparison for a `" + kind + "` check, got `" + op + "`");
+  }
+  if (map.Has("reference") && kind != "metric") {
+    ctx.Fail(map.KeyMark("reference"), "expected `reference` only with a `metric`, got it with `" + kind + "`");
+  }
+  const bool firmware_only =
+      kind == "serial_seen" || kind == "serial_not_seen" || kind == "no_encoder_loss" || kind == "no_watchdog_reset";
+  if (facts.model_controller && firmware_only) {
+    ctx.Fail(map.KeyMark(kind),
+             "expected a check a model controller run can make, got `" + kind + "` (it needs firmware)");
+  }
+  return kind;
+}
+
+// The check itself, by kind; returns what it checks, for its default name.
+std::string ReadCheck(const YamlContext& ctx, const MapReader& map, const std::string& kind, Expectation& e) {
+  std::string what;
+  if (kind == "signal") {
+    e.kind = Expectation::Kind::kBound;
+    e.condition = ReadCondition(map);
+    const std::string op = ReadOperatorKey(map, true);
+    what = map.Get("signal").Scalar() + " " + op + " " + map.Get(op).Scalar();
+  } else if (kind == "metric") {
+    e.kind = Expectation::Kind::kMetric;
+    const YAML::Node m = map.Get("metric");
+    const std::string metric = ReadString(ctx, m, map.Field("metric"));
+    const MetricSpec* spec = FindMetric(metric);
+    if (spec == nullptr) {
+      std::string known;
+      for (const MetricSpec& s : Metrics()) known += (known.empty() ? "" : ", ") + std::string(s.name);
+      ctx.Expected(m, "a metric (" + known + ") for " + Backticked(map.Field("metric")));
+    }
+    e.metric = metric;
+    const std::string op = ReadOperatorKey(map, true);
+    e.condition.op = ReadCompareOp(map, op);
+    e.condition.value = ReadQuantity(ctx, map.Get(op), map.Field(op), spec->dimension);
+    if (map.Has("reference")) {
+      e.reference_m = ReadQuantity(ctx, map.Get("reference"), map.Field("reference"), Dimension::kLength);
+    }
+    what = metric + " " + op + " " + map.Get(op).Scalar();
+  } else if (kind == "serial_seen" || kind == "serial_not_seen") {
+    e.kind = kind == "serial_seen" ? Expectation::Kind::kSerialSeen : Expectation::Kind::kSerialNotSeen;
+    const YAML::Node p = map.Get(kind);
+    e.pattern = ReadString(ctx, p, map.Field(kind));
+    try {
+      std::regex re(e.pattern, std::regex::ECMAScript);
+    } catch (const std::regex_error& err) {
+      ctx.Fail(p, "expected an ECMAScript regular expression for " + Backticked(map.Field(kind)) + ", got " +
+                      Backticked(e.pattern) + " (" + err.what() + ")");
+    }
+    what = kind + " /" + e.pattern + "/";
+  } else if (kind == "no_encoder_loss" || kind == "no_watchdog_reset") {
+    e.kind = kind == "no_encoder_loss" ? Expectation::Kind::kNoEncoderLoss : Expectation::Kind::kNoWatchdogReset;
+    const YAML::Node v = map.Get(kind);
+    if (!(v.IsScalar() && v.Scalar() == "true")) ctx.Expected(v, "true for " + Backticked(map.Field(kind)));
+    what = kind;
+  } else if (kind == "max_end_stop_hits") {
+    // A count, not a comparison: `max_end_stop_hits: 0` is "never hits a stop".
+    e.kind = Expectation::Kind::kEndStopHits;
+    e.max_end_stop_hits = ReadUnsigned(ctx, map.Get(kind), map.Field(kind));
+    what = "at most " + std::to_string(e.max_end_stop_hits) + " end-stop hits";
+  } else {
+    e.kind = Expectation::Kind::kOutcome;
+    e.outcome = ReadChoice(ctx, map.Get("outcome"), map.Field("outcome"), kOutcomes);
+    what = "outcome " + e.outcome;
+  }
+
+  return what;
+}
+
+// The entry's name (given, or made from what it checks), unique in the list.
+void ReadName(const YamlContext& ctx, const YAML::Node& entry, const MapReader& map, const std::string& what,
+              std::set<std::string>& names, Expectation& e) {
+  if (map.Has("name")) {
+    e.name = ReadString(ctx, map.Get("name"), map.Field("name"));
+    if (e.name.empty()) ctx.Expected(map.Get("name"), "a non-empty name for " + Backticked(map.Field("name")));
+  } else {
+    e.name = DefaultName(e, what);
+  }
+  if (!names.insert(e.name).second) {
+    ctx.Fail(map.Has("name") ? map.Get("name") : entry,
+             "expected a name no other expectation has (JUnit shows each once), got a second " + Backticked(e.name));
+  }
+}
+
 }  // namespace
 
 void ReadExpectations(const YamlContext& ctx, const YAML::Node& node, const LoadFacts& facts,
@@ -84,99 +189,10 @@ void ReadExpectations(const YamlContext& ctx, const YAML::Node& node, const Load
     const MapReader map(ctx, node[i], path, keys);
     Expectation e;
     e.source_line = node[i].Mark().line + 1;
-
-    std::string kind;
-    for (std::string_view k : kKinds) {
-      if (!map.Has(k)) continue;
-      if (!kind.empty()) {
-        ctx.Fail(map.KeyMark(k), "expected one kind of check in " + map.Where() + ", got both `" + kind + "` and `" +
-                                     std::string(k) + "`");
-      }
-      kind = k;
-    }
-    if (kind.empty()) {
-      ctx.Fail(node[i],
-               "expected one of signal, metric, serial_seen, serial_not_seen, no_encoder_loss, "
-               "no_watchdog_reset, outcome, max_end_stop_hits in " +
-                   map.Where() + ", got none");
-    }
-    const bool takes_comparison = kind == "signal" || kind == "metric";
-    if (!takes_comparison) {
-      const std::string op = ReadOperatorKey(map, false);
-      if (!op.empty()) ctx.Fail(map.KeyMark(op), "expected no comparison for a `" + kind + "` check, got `" + op + "`");
-    }
-    if (map.Has("reference") && kind != "metric") {
-      ctx.Fail(map.KeyMark("reference"), "expected `reference` only with a `metric`, got it with `" + kind + "`");
-    }
-    const bool firmware_only =
-        kind == "serial_seen" || kind == "serial_not_seen" || kind == "no_encoder_loss" || kind == "no_watchdog_reset";
-    if (facts.model_controller && firmware_only) {
-      ctx.Fail(map.KeyMark(kind),
-               "expected a check a model controller run can make, got `" + kind + "` (it needs firmware)");
-    }
+    const std::string kind = ReadKind(ctx, node[i], map, facts);
     ReadWindow(map, facts, e);
-
-    std::string what;
-    if (kind == "signal") {
-      e.kind = Expectation::Kind::kBound;
-      e.condition = ReadCondition(map);
-      const std::string op = ReadOperatorKey(map, true);
-      what = map.Get("signal").Scalar() + " " + op + " " + map.Get(op).Scalar();
-    } else if (kind == "metric") {
-      e.kind = Expectation::Kind::kMetric;
-      const YAML::Node m = map.Get("metric");
-      const std::string metric = ReadString(ctx, m, map.Field("metric"));
-      const MetricSpec* spec = FindMetric(metric);
-      if (spec == nullptr) {
-        std::string known;
-        for (const MetricSpec& s : Metrics()) known += (known.empty() ? "" : ", ") + std::string(s.name);
-        ctx.Expected(m, "a metric (" + known + ") for " + Backticked(map.Field("metric")));
-      }
-      e.metric = metric;
-      const std::string op = ReadOperatorKey(map, true);
-      e.condition.op = ReadCompareOp(map, op);
-      e.condition.value = ReadQuantity(ctx, map.Get(op), map.Field(op), spec->dimension);
-      if (map.Has("reference")) {
-        e.reference_m = ReadQuantity(ctx, map.Get("reference"), map.Field("reference"), Dimension::kLength);
-      }
-      what = metric + " " + op + " " + map.Get(op).Scalar();
-    } else if (kind == "serial_seen" || kind == "serial_not_seen") {
-      e.kind = kind == "serial_seen" ? Expectation::Kind::kSerialSeen : Expectation::Kind::kSerialNotSeen;
-      const YAML::Node p = map.Get(kind);
-      e.pattern = ReadString(ctx, p, map.Field(kind));
-      try {
-        std::regex re(e.pattern, std::regex::ECMAScript);
-      } catch (const std::regex_error& err) {
-        ctx.Fail(p, "expected an ECMAScript regular expression for " + Backticked(map.Field(kind)) + ", got " +
-                        Backticked(e.pattern) + " (" + err.what() + ")");
-      }
-      what = kind + " /" + e.pattern + "/";
-    } else if (kind == "no_encoder_loss" || kind == "no_watchdog_reset") {
-      e.kind = kind == "no_encoder_loss" ? Expectation::Kind::kNoEncoderLoss : Expectation::Kind::kNoWatchdogReset;
-      const YAML::Node v = map.Get(kind);
-      if (!(v.IsScalar() && v.Scalar() == "true")) ctx.Expected(v, "true for " + Backticked(map.Field(kind)));
-      what = kind;
-    } else if (kind == "max_end_stop_hits") {
-      // A count, not a comparison: `max_end_stop_hits: 0` is "never hits a stop".
-      e.kind = Expectation::Kind::kEndStopHits;
-      e.max_end_stop_hits = ReadUnsigned(ctx, map.Get(kind), map.Field(kind));
-      what = "at most " + std::to_string(e.max_end_stop_hits) + " end-stop hits";
-    } else {
-      e.kind = Expectation::Kind::kOutcome;
-      e.outcome = ReadChoice(ctx, map.Get("outcome"), map.Field("outcome"), kOutcomes);
-      what = "outcome " + e.outcome;
-    }
-
-    if (map.Has("name")) {
-      e.name = ReadString(ctx, map.Get("name"), map.Field("name"));
-      if (e.name.empty()) ctx.Expected(map.Get("name"), "a non-empty name for " + Backticked(map.Field("name")));
-    } else {
-      e.name = DefaultName(e, what);
-    }
-    if (!names.insert(e.name).second) {
-      ctx.Fail(map.Has("name") ? map.Get("name") : node[i],
-               "expected a name no other expectation has (JUnit shows each once), got a second " + Backticked(e.name));
-    }
+    const std::string what = ReadCheck(ctx, map, kind, e);
+    ReadName(ctx, node[i], map, what, names, e);
     expectations.push_back(std::move(e));
   }
 }

@@ -146,69 +146,85 @@ double EmpiricalQuantile(std::vector<double> values, double q) {
   return values[lo] + frac * (values[hi] - values[lo]);
 }
 
+namespace {
+
+// A rate check: the Wilson lower bound of the outcome's share.
+MonteCarloCheck RateCheck(const MonteCarlo& mc, const MonteCarloRate& rate, const std::vector<MonteCarloRunInfo>& runs,
+                          const std::vector<std::string>& outcomes, std::size_t n) {
+  MonteCarloCheck c;
+  c.result.name = rate.name;
+  c.result.source_line = rate.source_line;
+  c.result.unit = "%";
+  std::uint64_t hits = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    if (outcomes[i] == rate.outcome) {
+      ++hits;
+    } else if (c.worst.size() < mc.worst_runs) {
+      c.worst.push_back(WorstRun{runs[i].run_number, std::nan(""), outcomes[i]});
+    }
+  }
+  const double bound = WilsonLowerBound(hits, n, ConfidenceZ(rate.confidence));
+  c.result.measured = 100.0 * bound;
+  c.result.passed = n > 0 && bound >= rate.rate;
+  c.result.message = "outcome " + rate.outcome + " in " + std::to_string(hits) + " of " + std::to_string(n) +
+                     " runs: rate >= " + Number(100.0 * bound) + " % at " + Number(100.0 * rate.confidence) +
+                     " % confidence (Wilson), expected at least " + Number(100.0 * rate.rate) + " %";
+  return c;
+}
+
+// A quantile check of a metric; the worst runs are those furthest on the
+// failing side of the bound.
+MonteCarloCheck QuantileCheck(const MonteCarlo& mc, const MonteCarloQuantile& quantile,
+                              const std::vector<MonteCarloRunInfo>& runs, const std::vector<std::string>& outcomes,
+                              const std::vector<std::vector<MetricValue>>& metrics, std::size_t n) {
+  MonteCarloCheck c;
+  c.result.name = quantile.name;
+  c.result.source_line = quantile.source_line;
+  const std::string summary = SummaryMetricName(quantile.metric);
+  c.result.unit = summary.substr(summary.find('_', quantile.metric.size()) + 1);
+  std::vector<double> values;
+  std::vector<std::size_t> order;
+  bool missing = false;
+  for (std::size_t i = 0; i < n; ++i) {
+    const double v = MetricOf(metrics[i], summary);
+    if (std::isnan(v)) {
+      missing = true;
+      continue;
+    }
+    values.push_back(v);
+    order.push_back(i);
+  }
+  const double q = EmpiricalQuantile(values, quantile.quantile);
+  c.result.measured = q;
+  c.result.passed = !missing && !values.empty() && Compare(q, quantile.op, quantile.bound);
+  // Worst: the runs furthest on the failing side of the bound.
+  const bool high_is_bad = quantile.op == "<" || quantile.op == "<=";
+  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+    const double va = MetricOf(metrics[a], summary), vb = MetricOf(metrics[b], summary);
+    return high_is_bad ? va > vb : va < vb;
+  });
+  for (std::size_t k = 0; k < order.size() && k < mc.worst_runs; ++k) {
+    c.worst.push_back(WorstRun{runs[order[k]].run_number, MetricOf(metrics[order[k]], summary), outcomes[order[k]]});
+  }
+  char q_text[32];
+  std::snprintf(q_text, sizeof q_text, "%g", quantile.quantile);
+  c.result.message = quantile.metric + " quantile " + q_text + " over " + std::to_string(values.size()) +
+                     " runs: " + Number(q) + " " + c.result.unit + ", expected " + quantile.op + " " +
+                     Number(quantile.bound) + " " + c.result.unit +
+                     (missing ? " (a run has no value for the metric)" : "");
+  return c;
+}
+
+}  // namespace
+
 std::vector<MonteCarloCheck> EvaluateMonteCarlo(const MonteCarlo& mc, const std::vector<MonteCarloRunInfo>& runs,
                                                 const std::vector<std::string>& outcomes,
                                                 const std::vector<std::vector<MetricValue>>& metrics) {
   std::vector<MonteCarloCheck> checks;
   const std::size_t n = std::min({runs.size(), outcomes.size(), metrics.size()});
-  for (const MonteCarloRate& rate : mc.rates) {
-    MonteCarloCheck c;
-    c.result.name = rate.name;
-    c.result.source_line = rate.source_line;
-    c.result.unit = "%";
-    std::uint64_t hits = 0;
-    for (std::size_t i = 0; i < n; ++i) {
-      if (outcomes[i] == rate.outcome) {
-        ++hits;
-      } else if (c.worst.size() < mc.worst_runs) {
-        c.worst.push_back(WorstRun{runs[i].run_number, std::nan(""), outcomes[i]});
-      }
-    }
-    const double bound = WilsonLowerBound(hits, n, ConfidenceZ(rate.confidence));
-    c.result.measured = 100.0 * bound;
-    c.result.passed = n > 0 && bound >= rate.rate;
-    c.result.message = "outcome " + rate.outcome + " in " + std::to_string(hits) + " of " + std::to_string(n) +
-                       " runs: rate >= " + Number(100.0 * bound) + " % at " + Number(100.0 * rate.confidence) +
-                       " % confidence (Wilson), expected at least " + Number(100.0 * rate.rate) + " %";
-    checks.push_back(std::move(c));
-  }
+  for (const MonteCarloRate& rate : mc.rates) checks.push_back(RateCheck(mc, rate, runs, outcomes, n));
   for (const MonteCarloQuantile& quantile : mc.quantiles) {
-    MonteCarloCheck c;
-    c.result.name = quantile.name;
-    c.result.source_line = quantile.source_line;
-    const std::string summary = SummaryMetricName(quantile.metric);
-    c.result.unit = summary.substr(summary.find('_', quantile.metric.size()) + 1);
-    std::vector<double> values;
-    std::vector<std::size_t> order;
-    bool missing = false;
-    for (std::size_t i = 0; i < n; ++i) {
-      const double v = MetricOf(metrics[i], summary);
-      if (std::isnan(v)) {
-        missing = true;
-        continue;
-      }
-      values.push_back(v);
-      order.push_back(i);
-    }
-    const double q = EmpiricalQuantile(values, quantile.quantile);
-    c.result.measured = q;
-    c.result.passed = !missing && !values.empty() && Compare(q, quantile.op, quantile.bound);
-    // Worst: the runs furthest on the failing side of the bound.
-    const bool high_is_bad = quantile.op == "<" || quantile.op == "<=";
-    std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
-      const double va = MetricOf(metrics[a], summary), vb = MetricOf(metrics[b], summary);
-      return high_is_bad ? va > vb : va < vb;
-    });
-    for (std::size_t k = 0; k < order.size() && k < mc.worst_runs; ++k) {
-      c.worst.push_back(WorstRun{runs[order[k]].run_number, MetricOf(metrics[order[k]], summary), outcomes[order[k]]});
-    }
-    char q_text[32];
-    std::snprintf(q_text, sizeof q_text, "%g", quantile.quantile);
-    c.result.message = quantile.metric + " quantile " + q_text + " over " + std::to_string(values.size()) +
-                       " runs: " + Number(q) + " " + c.result.unit + ", expected " + quantile.op + " " +
-                       Number(quantile.bound) + " " + c.result.unit +
-                       (missing ? " (a run has no value for the metric)" : "");
-    checks.push_back(std::move(c));
+    checks.push_back(QuantileCheck(mc, quantile, runs, outcomes, metrics, n));
   }
   return checks;
 }

@@ -68,6 +68,42 @@ void CheckStep(const YamlContext& ctx, const YAML::Node& param, const std::strin
   }
 }
 
+// The parameter's distribution: normal, uniform (a range or mean +/- half width) or a choice.
+void ReadDistribution(const YamlContext& ctx, const MapReader& map, const ResolvedParameter& r,
+                      MonteCarloParameter& p) {
+  if (map.Has("normal")) {
+    p.kind = MonteCarloParameter::Kind::kNormal;
+    const MapReader normal(ctx, map.Get("normal"), map.Field("normal"), {"mean", "sigma"});
+    if (normal.Has("mean")) p.mean = ReadValue(ctx, normal.Get("mean"), normal.Field("mean"), r);
+    std::tie(p.sigma, p.sigma_relative) =
+        ReadWidth(ctx, normal.Require("sigma", "a standard deviation, e.g. `10 %` or `5 g`"), normal.Field("sigma"), r);
+  } else if (map.Has("uniform")) {
+    p.kind = MonteCarloParameter::Kind::kUniform;
+    const YAML::Node u = map.Get("uniform");
+    const std::string field = map.Field("uniform");
+    if (u.IsSequence()) {
+      if (u.size() != 2) ctx.Expected(u, "a range [low, high] for " + Backticked(field));
+      p.low = ReadValue(ctx, u[0], field + "[0]", r);
+      p.high = ReadValue(ctx, u[1], field + "[1]", r);
+      if (!(*p.low <= *p.high))
+        ctx.Fail(u, "expected low <= high in " + Backticked(field) + ", got " + u[0].Scalar() + " > " + u[1].Scalar());
+    } else {
+      const MapReader uniform(ctx, u, field, {"mean", "plus_minus"});
+      if (uniform.Has("mean")) p.mean = ReadValue(ctx, uniform.Get("mean"), uniform.Field("mean"), r);
+      std::tie(p.half_width, p.half_width_relative) = ReadWidth(
+          ctx, uniform.Require("plus_minus", "a half width, e.g. `20 %` or `1 cm`"), uniform.Field("plus_minus"), r);
+    }
+  } else {
+    p.kind = MonteCarloParameter::Kind::kChoice;
+    const YAML::Node c = map.Get("choice");
+    RequireList(ctx, c, map.Field("choice"));
+    if (c.size() == 0) ctx.Expected(c, "at least one value for " + Backticked(map.Field("choice")));
+    for (std::size_t i = 0; i < c.size(); ++i) {
+      p.choices.push_back(ReadValue(ctx, c[i], map.Field("choice") + "[" + std::to_string(i) + "]", r));
+    }
+  }
+}
+
 MonteCarloParameter ReadParameter(const YamlContext& ctx, const YAML::Node& node, const std::string& path,
                                   const std::vector<TimedStep>& steps) {
   const MapReader map(ctx, node, path, {"parameter", "normal", "uniform", "choice"});
@@ -96,37 +132,7 @@ MonteCarloParameter ReadParameter(const YamlContext& ctx, const YAML::Node& node
     ctx.Fail(node, "expected exactly one distribution (normal, uniform or choice) in " + map.Where() + ", got " +
                        std::to_string(kinds));
   }
-  if (map.Has("normal")) {
-    p.kind = MonteCarloParameter::Kind::kNormal;
-    const MapReader normal(ctx, map.Get("normal"), map.Field("normal"), {"mean", "sigma"});
-    if (normal.Has("mean")) p.mean = ReadValue(ctx, normal.Get("mean"), normal.Field("mean"), *r);
-    std::tie(p.sigma, p.sigma_relative) = ReadWidth(
-        ctx, normal.Require("sigma", "a standard deviation, e.g. `10 %` or `5 g`"), normal.Field("sigma"), *r);
-  } else if (map.Has("uniform")) {
-    p.kind = MonteCarloParameter::Kind::kUniform;
-    const YAML::Node u = map.Get("uniform");
-    const std::string field = map.Field("uniform");
-    if (u.IsSequence()) {
-      if (u.size() != 2) ctx.Expected(u, "a range [low, high] for " + Backticked(field));
-      p.low = ReadValue(ctx, u[0], field + "[0]", *r);
-      p.high = ReadValue(ctx, u[1], field + "[1]", *r);
-      if (!(*p.low <= *p.high))
-        ctx.Fail(u, "expected low <= high in " + Backticked(field) + ", got " + u[0].Scalar() + " > " + u[1].Scalar());
-    } else {
-      const MapReader uniform(ctx, u, field, {"mean", "plus_minus"});
-      if (uniform.Has("mean")) p.mean = ReadValue(ctx, uniform.Get("mean"), uniform.Field("mean"), *r);
-      std::tie(p.half_width, p.half_width_relative) = ReadWidth(
-          ctx, uniform.Require("plus_minus", "a half width, e.g. `20 %` or `1 cm`"), uniform.Field("plus_minus"), *r);
-    }
-  } else {
-    p.kind = MonteCarloParameter::Kind::kChoice;
-    const YAML::Node c = map.Get("choice");
-    RequireList(ctx, c, map.Field("choice"));
-    if (c.size() == 0) ctx.Expected(c, "at least one value for " + Backticked(map.Field("choice")));
-    for (std::size_t i = 0; i < c.size(); ++i) {
-      p.choices.push_back(ReadValue(ctx, c[i], map.Field("choice") + "[" + std::to_string(i) + "]", *r));
-    }
-  }
+  ReadDistribution(ctx, map, *r, p);
   return p;
 }
 
@@ -148,60 +154,62 @@ std::string OperatorOf(const MapReader& map) {
   return found;
 }
 
+// An `outcome` rate expectation; returns its name.
+std::string ReadRate(const YamlContext& ctx, const MapReader& map, int line, MonteCarlo& mc) {
+  MonteCarloRate rate;
+  rate.source_line = line;
+  rate.outcome = ReadChoice(ctx, map.Get("outcome"), map.Field("outcome"), OutcomeNames());
+  rate.rate = ReadFraction(ctx, map.Require("rate_at_least", "a rate, e.g. `99 %`"), map.Field("rate_at_least"), false);
+  if (map.Has("confidence")) rate.confidence = ReadFraction(ctx, map.Get("confidence"), map.Field("confidence"), true);
+  for (const char* key : {"metric", "quantile", "below", "at_most", "above", "at_least"}) {
+    if (map.Has(key))
+      ctx.Fail(map.KeyMark(key), "expected no " + Backticked(key) + " with `outcome` in " + map.Where() + ", got one");
+  }
+  rate.name = map.Has("name")
+                  ? ReadString(ctx, map.Get("name"), map.Field("name"))
+                  : "outcome " + rate.outcome + " rate at least " + map.Get("rate_at_least").Scalar() + " (Wilson, " +
+                        (map.Has("confidence") ? map.Get("confidence").Scalar() : "95 %") + ")";
+  mc.rates.push_back(rate);
+  return rate.name;
+}
+
+// A metric quantile expectation; returns its name.
+std::string ReadQuantile(const YamlContext& ctx, const MapReader& map, int line, MonteCarlo& mc) {
+  MonteCarloQuantile q;
+  q.source_line = line;
+  const YAML::Node m = map.Require("metric", "a metric, e.g. peak_angle (or `outcome` for a rate)");
+  q.metric = ReadString(ctx, m, map.Field("metric"));
+  const MetricSpec* spec = FindMetric(q.metric);
+  if (spec == nullptr) {
+    std::string known;
+    for (const MetricSpec& s : Metrics()) known += (known.empty() ? "" : ", ") + std::string(s.name);
+    ctx.Expected(m, "a metric (" + known + ") for " + Backticked(map.Field("metric")));
+  }
+  q.quantile =
+      ReadFraction(ctx, map.Require("quantile", "a quantile in [0, 1], e.g. 0.99"), map.Field("quantile"), false);
+  for (const char* key : {"rate_at_least", "confidence"}) {
+    if (map.Has(key))
+      ctx.Fail(map.KeyMark(key), "expected no " + Backticked(key) + " with `metric` in " + map.Where() + ", got one");
+  }
+  const std::string op = OperatorOf(map);
+  q.op = op == "below" ? "<" : op == "at_most" ? "<=" : op == "above" ? ">" : ">=";
+  q.bound = ReadQuantity(ctx, map.Get(op), map.Field(op), spec->dimension);
+  // The summary metrics keep angles in degrees (verdict.h); the rest are SI.
+  if (SummaryMetricName(q.metric).ends_with("_deg")) q.bound *= 180.0 / 3.14159265358979323846;
+  q.name = map.Has("name")
+               ? ReadString(ctx, map.Get("name"), map.Field("name"))
+               : q.metric + " quantile " + map.Get("quantile").Scalar() + " " + op + " " + map.Get(op).Scalar();
+  mc.quantiles.push_back(q);
+  return q.name;
+}
+
 void ReadExpectation(const YamlContext& ctx, const YAML::Node& node, const std::string& path, MonteCarlo& mc,
                      std::vector<std::string>& names) {
   const MapReader map(ctx, node, path,
                       {"name", "outcome", "rate_at_least", "confidence", "metric", "quantile", "below", "at_most",
                        "above", "at_least"});
   const int line = node.Mark().line + 1;
-  std::string name;
-  if (map.Has("outcome")) {
-    MonteCarloRate rate;
-    rate.source_line = line;
-    rate.outcome = ReadChoice(ctx, map.Get("outcome"), map.Field("outcome"), OutcomeNames());
-    rate.rate =
-        ReadFraction(ctx, map.Require("rate_at_least", "a rate, e.g. `99 %`"), map.Field("rate_at_least"), false);
-    if (map.Has("confidence"))
-      rate.confidence = ReadFraction(ctx, map.Get("confidence"), map.Field("confidence"), true);
-    for (const char* key : {"metric", "quantile", "below", "at_most", "above", "at_least"}) {
-      if (map.Has(key))
-        ctx.Fail(map.KeyMark(key),
-                 "expected no " + Backticked(key) + " with `outcome` in " + map.Where() + ", got one");
-    }
-    rate.name = map.Has("name")
-                    ? ReadString(ctx, map.Get("name"), map.Field("name"))
-                    : "outcome " + rate.outcome + " rate at least " + map.Get("rate_at_least").Scalar() + " (Wilson, " +
-                          (map.Has("confidence") ? map.Get("confidence").Scalar() : "95 %") + ")";
-    name = rate.name;
-    mc.rates.push_back(std::move(rate));
-  } else {
-    MonteCarloQuantile q;
-    q.source_line = line;
-    const YAML::Node m = map.Require("metric", "a metric, e.g. peak_angle (or `outcome` for a rate)");
-    q.metric = ReadString(ctx, m, map.Field("metric"));
-    const MetricSpec* spec = FindMetric(q.metric);
-    if (spec == nullptr) {
-      std::string known;
-      for (const MetricSpec& s : Metrics()) known += (known.empty() ? "" : ", ") + std::string(s.name);
-      ctx.Expected(m, "a metric (" + known + ") for " + Backticked(map.Field("metric")));
-    }
-    q.quantile =
-        ReadFraction(ctx, map.Require("quantile", "a quantile in [0, 1], e.g. 0.99"), map.Field("quantile"), false);
-    for (const char* key : {"rate_at_least", "confidence"}) {
-      if (map.Has(key))
-        ctx.Fail(map.KeyMark(key), "expected no " + Backticked(key) + " with `metric` in " + map.Where() + ", got one");
-    }
-    const std::string op = OperatorOf(map);
-    q.op = op == "below" ? "<" : op == "at_most" ? "<=" : op == "above" ? ">" : ">=";
-    q.bound = ReadQuantity(ctx, map.Get(op), map.Field(op), spec->dimension);
-    // The summary metrics keep angles in degrees (verdict.h); the rest are SI.
-    if (SummaryMetricName(q.metric).ends_with("_deg")) q.bound *= 180.0 / 3.14159265358979323846;
-    q.name = map.Has("name")
-                 ? ReadString(ctx, map.Get("name"), map.Field("name"))
-                 : q.metric + " quantile " + map.Get("quantile").Scalar() + " " + op + " " + map.Get(op).Scalar();
-    name = q.name;
-    mc.quantiles.push_back(std::move(q));
-  }
+  const std::string name = map.Has("outcome") ? ReadRate(ctx, map, line, mc) : ReadQuantile(ctx, map, line, mc);
   if (std::count(names.begin(), names.end(), name) > 0) {
     ctx.Fail(map.Has("name") ? map.Get("name") : node,
              "expected a name no other Monte Carlo expectation has (JUnit shows each once), got a second " +

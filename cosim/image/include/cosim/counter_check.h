@@ -77,6 +77,7 @@ class CounterCheck {
   };
   std::int64_t Unwrap(std::int64_t raw) noexcept;
   bool SameConvention() const noexcept;  // the survivors share scale and sign
+  Reading Fit(Cycles now, std::int64_t value, std::int64_t count_sent_x4) noexcept;  // a settled sample
   void Publish() noexcept;
 
   std::int64_t power_on_;

@@ -33,6 +33,13 @@
 // About every millisecond of simulated time the engine leaves simavr's loop
 // to check the wall clock, pace to real time (--realtime only), report
 // progress and let hooks run. No threads, no sleeping unless pacing.
+//
+// One class, its member functions in files by job: engine.cpp (the run
+// loop, the wake and the timers), engine_assembly.cpp (checking and building
+// the run), engine_plan.cpp (plan, cut, rewind, edges, state at a cycle),
+// engine_sampling.cpp, engine_health.cpp (outcomes from the MCU and simavr),
+// engine_recording.cpp (files, serial forwarding) and engine_steps.cpp (the
+// scenario's steps, whose meaning is cosim::steps').
 #include <algorithm>
 #include <chrono>
 #include <cstdint>

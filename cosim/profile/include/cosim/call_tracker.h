@@ -113,6 +113,8 @@ class CallTracker {
   static avr_cycle_count_t AfterInstruction(avr_t* avr, avr_cycle_count_t when, void* param) noexcept;
   void OnInstruction(Cycles start, Cycles end) noexcept;
   void Enter(int function, Cycles start) noexcept;
+  void CountTimedEntry(const Frame& frame, Cycles start) noexcept;
+  void CountMainLineEntry(int function, const Function& f, Frame& frame, Cycles start) noexcept;
   void Return(std::uint16_t sp, Cycles end) noexcept;
   void Close(const Frame& frame, Cycles end, bool returned) noexcept;
   std::uint16_t Sp() const noexcept;
