@@ -9,7 +9,7 @@ packages=(
   gcc-avr avr-libc binutils-avr arduino-core-avr
   libelf-dev zlib1g-dev libeigen3-dev libboost-dev libboost-random-dev
   libgtest-dev libgmock-dev libbenchmark-dev
-  libyaml-cpp-dev libcli11-dev libfmt-dev
+  libyaml-cpp-dev libcli11-dev
   python3 python3-matplotlib ffmpeg gdb-avr
   chromium chromium-driver   # the live view's browser test (tests/live)
   parallel  # the sharded Monte Carlo test (tests/app: GNU parallel over 4 shards)

@@ -23,7 +23,8 @@ configure() {
 configure asan "$asan_dir"
 configure fuzz "$fuzz_dir" -DCOSIM_FUZZ_SECONDS="$fuzz_seconds"
 cmake --build "$asan_dir" -j"$(nproc)"
-cmake --build "$fuzz_dir" -j"$(nproc)"
+# Only the fuzz executables: the fuzz build runs nothing else.
+cmake --build "$fuzz_dir" -j"$(nproc)" --target cosim_fuzz_targets
 
 # The first report fails the test; LSan checks every process at exit.
 export ASAN_OPTIONS=${ASAN_OPTIONS:-halt_on_error=1:detect_leaks=1}

@@ -81,7 +81,7 @@ class LiveView final : public EngineHook, public RecordingSink {
   std::chrono::steady_clock::time_point last_poll_{};
   bool paused_ = false;
   double speed_ = 0.0;
-  std::uint32_t f_cpu_hz_ = 16'000'000;
+  std::uint32_t f_cpu_hz_ = kMegaCpuHz;
   // Pacing: simulated time `pace_sim_s_` was at wall time `pace_wall_`.
   std::chrono::steady_clock::time_point pace_wall_;
   double pace_sim_s_ = 0.0;

@@ -22,10 +22,10 @@ double KneeSlope_ohm(const BridgeParams& b, double slope_ohm) { return slope_ohm
 
 // The shortest sub-step (at the knee's steepest) and the current model. kAuto
 // takes the current as quasi-static when its fastest time constant L/R_max
-// would mean sub-steps 8x shorter than the cosim's 10 us quantum: L/R below
-// 0.6 us, too fast to matter to anything the firmware sees.
+// would mean sub-steps 8x shorter than the input is held (the cosim's
+// quantum; at 10 us: L/R below 0.6 us), too fast to matter to anything the
+// firmware sees.
 void ChooseElectrical(const PlantParams& p, bool& quasi_static, double& substep_s) {
-  constexpr double kQuantum_s = 10e-6;
   const double h = p.integrator.max_substep_s;
   const double r_max = p.motor.resistance_ohm + BridgeDropMaxSlope_ohm(p.bridge);
   const double tau_s = p.motor.inductance_h / r_max;
@@ -41,7 +41,7 @@ void ChooseElectrical(const PlantParams& p, bool& quasi_static, double& substep_
       substep_s = knee_step_s;
       return;
     case ElectricalModel::kAuto:
-      quasi_static = tau_s < 0.5 * std::min(h, kQuantum_s) / 8.0;
+      quasi_static = tau_s < 0.5 * std::min(h, p.integrator.input_hold_s) / 8.0;
       substep_s = quasi_static ? h : knee_step_s;
       return;
   }

@@ -14,10 +14,15 @@ set(_seeds_firmware_file "${_fixtures}/hello/fixture_hello.elf" "${_fixtures}/he
     "${_fixtures}/hello/fixture_hello_atmega328p.elf" "${_fixtures}/faults/fixture_faults.elf")
 file(GLOB _seeds_serial_commands CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/seeds/serial_commands/*")
 
+# cosim_fuzz_targets: every fuzz executable and what it needs, and nothing
+# else (CI's fuzz build builds only this target).
+add_custom_target(cosim_fuzz_targets)
+
 function(_cosim_fuzz_target name)
   cmake_parse_arguments(F "" "" "SOURCES;LIBS;INCLUDES;DEPENDS" ${ARGN})
   set(_regressions "${CMAKE_CURRENT_SOURCE_DIR}/regressions/${name}")
   add_executable(fuzz_${name}_replay ${F_SOURCES} replay_main.cpp)
+  add_dependencies(cosim_fuzz_targets fuzz_${name}_replay)
   target_link_libraries(fuzz_${name}_replay PRIVATE ${F_LIBS})
   target_include_directories(fuzz_${name}_replay PRIVATE ${F_INCLUDES})
   if(F_DEPENDS)
@@ -30,6 +35,7 @@ function(_cosim_fuzz_target name)
     target_link_libraries(fuzz_${name} PRIVATE ${F_LIBS})
     target_include_directories(fuzz_${name} PRIVATE ${F_INCLUDES})
     target_link_options(fuzz_${name} PRIVATE -fsanitize=fuzzer)
+    add_dependencies(cosim_fuzz_targets fuzz_${name})
     if(F_DEPENDS)
       add_dependencies(fuzz_${name} ${F_DEPENDS})
     endif()

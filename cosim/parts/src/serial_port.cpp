@@ -1,8 +1,9 @@
 #include "cosim/serial_port.h"
 
 #include <algorithm>
-#include <cstring>
 #include <stdexcept>
+
+#include "cosim/uart_line.h"
 
 extern "C" {
 #include <simavr/avr_uart.h>
@@ -11,14 +12,7 @@ extern "C" {
 
 namespace cosim {
 
-SerialPort::SerialPort(Avr& avr, char uart) : avr_(avr.raw()), uart_(uart) {
-  for (avr_io_t* io = avr_->io_port; io != nullptr; io = io->next) {
-    if (io->kind != nullptr && std::strcmp(io->kind, "uart") == 0 && reinterpret_cast<avr_uart_t*>(io)->name == uart) {
-      io_ = reinterpret_cast<avr_uart_t*>(io);
-    }
-  }
-  if (io_ == nullptr) throw std::invalid_argument(std::string("the MCU has no UART") + uart);
-}
+SerialPort::SerialPort(Avr& avr, char uart) : avr_(avr.raw()), uart_(uart), io_(FindUart(avr_, uart)) {}
 
 SerialPort::~SerialPort() {
   avr_cycle_timer_cancel(avr_, &SerialPort::OnFeed, this);
@@ -41,7 +35,7 @@ void SerialPort::OnOutput(avr_irq_t*, std::uint32_t value, void* self) noexcept 
   }
 }
 
-std::uint64_t SerialPort::cycles_per_byte() const noexcept { return io_->cycles_per_byte; }
+std::uint64_t SerialPort::cycles_per_byte() const noexcept { return UartCyclesPerByte(io_); }
 
 void SerialPort::Send(std::string_view bytes) {
   if (pending_pos_ == pending_.size()) {

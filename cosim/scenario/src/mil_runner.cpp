@@ -21,7 +21,6 @@
 namespace cosim {
 namespace {
 
-constexpr double kCpuHz = 16'000'000.0;
 constexpr double kDegPerRad = 180.0 / std::numbers::pi;
 constexpr double kFallAngleRad = std::numbers::pi / 2;
 
@@ -43,9 +42,9 @@ class MilRun final : private StepTarget {
         setpoint_m_(scenario.model.setpoint_m),
         hand_max_rate_rad_per_s_(MakeSensorParams(scenario.sensor_overrides).hand_max_rate_rad_per_s) {
     const double step_s = scenario.model.integration_step_s;
-    step_ = Cycles{std::uint64_t(std::llround(step_s * kCpuHz))};
+    step_ = Cycles{std::uint64_t(std::llround(step_s * kMegaCpuHz))};
     if (step_.count == 0) throw std::invalid_argument("model.integration_step_s is below one CPU cycle");
-    h_s_ = ToSeconds(step_, kCpuHz);
+    h_s_ = ToSeconds(step_, kMegaCpuHz);
     sample_every_ = std::max<std::uint64_t>(1, std::llround(scenario.recording.sample_period_s / h_s_));
     control_every_ = scenario.model.sample_time_s > 0.0
                          ? std::max<std::uint64_t>(1, std::llround(scenario.model.sample_time_s / h_s_))
@@ -58,7 +57,7 @@ class MilRun final : private StepTarget {
 
   RunResult Run() {
     const auto wall_start = std::chrono::steady_clock::now();
-    StepSequencer sequencer(scenario_.steps, kCpuHz, step_);
+    StepSequencer sequencer(scenario_.steps, kMegaCpuHz, step_);
     if (!options_.out_dir.empty()) {
       std::filesystem::create_directories(options_.out_dir);
       result_.csv_path = options_.out_dir / (options_.file_stem + ".csv");
@@ -88,14 +87,14 @@ class MilRun final : private StepTarget {
         break;
       }
       const Augmented before = y_;
-      WatchSaturation(ToSeconds(now, kCpuHz));
+      WatchSaturation(ToSeconds(now, kMegaCpuHz));
       Step();
-      WatchEndStops(before, ToSeconds(now, kCpuHz));
+      WatchEndStops(before, ToSeconds(now, kMegaCpuHz));
     }
     EmitSaturation(saturation_.Close());
     if (csv_) csv_->Commit();
     result_.simulated = Cycles{last_step * step_.count};
-    result_.simulated_s = ToSeconds(result_.simulated, kCpuHz);
+    result_.simulated_s = ToSeconds(result_.simulated, kMegaCpuHz);
     result_.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
     result_.realtime_factor = result_.wall_s > 0 ? result_.simulated_s / result_.wall_s : 0.0;
     result_.final_cart_position_m = y_[0];
@@ -163,7 +162,7 @@ class MilRun final : private StepTarget {
   Sample MakeSample(Cycles now) const {
     Sample s;
     s.cycle = now;
-    s[kColTime_s] = ToSeconds(now, kCpuHz);
+    s[kColTime_s] = ToSeconds(now, kMegaCpuHz);
     s[kColCartPosition_m] = y_[0];
     s[kColCartVelocity_m_per_s] = y_[1];
     s[kColTheta_deg] = y_[2] * kDegPerRad;
@@ -173,7 +172,7 @@ class MilRun final : private StepTarget {
     s[kColForceMean_n] = s[kColForceAbsMean_n] = s[kColForceMin_n] = s[kColForceMax_n] = force;
     s[kColForceAbsMean_n] = std::abs(force);
     if (have_sample_ && now > last_sample_.cycle) {
-      const double span_s = ToSeconds(now - last_sample_.cycle, kCpuHz);
+      const double span_s = ToSeconds(now - last_sample_.cycle, kMegaCpuHz);
       s[kColForceMean_n] = (y_[kForceIntegral] - last_integral_n_s_) / span_s;
       s[kColForceAbsMean_n] = (y_[kAbsForceIntegral] - last_abs_integral_n_s_) / span_s;
       s[kColForceMin_n] = std::min({force, window_lo_n_, last_sample_[kColForce_n]});
@@ -204,7 +203,7 @@ class MilRun final : private StepTarget {
 
   // At every integration step: the fall is found to the step.
   void WatchFall(Cycles now) {
-    if (fall_.Observe(ToSeconds(now, kCpuHz), y_[2], dyn_->hand.holding)) result_.fell_at_s = fall_.fell_at_s();
+    if (fall_.Observe(ToSeconds(now, kMegaCpuHz), y_[2], dyn_->hand.holding)) result_.fell_at_s = fall_.fell_at_s();
     result_.max_abs_theta_deg = fall_.peak_deg();
   }
 
@@ -306,9 +305,9 @@ class MilRun final : private StepTarget {
   double last_integral_n_s_ = 0.0, last_abs_integral_n_s_ = 0.0;
   double window_lo_n_ = 0.0, window_hi_n_ = 0.0;
   double hand_max_rate_rad_per_s_;
-  Hand hand_{kCpuHz};
+  Hand hand_{kMegaCpuHz};
   FallWatch fall_{kFallAngleRad};
-  Disturbances disturbances_{kCpuHz};
+  Disturbances disturbances_{kMegaCpuHz};
   std::unique_ptr<CsvRecorder> csv_;
   RunResult result_;
   Sample last_sample_;

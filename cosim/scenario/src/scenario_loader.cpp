@@ -33,7 +33,6 @@ using detail::Backticked;
 using detail::MapReader;
 using detail::YamlContext;
 
-constexpr double kMegaCpuHz = 16'000'000.0;  // the Arduino Mega's crystal
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
 // ${NAME} -> variables[NAME] or the environment; the first undefined is an error.

@@ -16,7 +16,6 @@ namespace cosim {
 namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
-constexpr double kMegaCpuHz = 16'000'000.0;
 constexpr double kDegPerRad = 180.0 / std::numbers::pi;
 
 std::string Number(double v) {

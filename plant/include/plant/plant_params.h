@@ -35,6 +35,9 @@ struct IntegratorParams {
   /// ahead over many 10 us quanta, so a sub-step spans several.
   double max_substep_s = 1e-3;
   ElectricalModel electrical = ElectricalModel::kAuto;
+  /// The shortest time the bridge input is held [s]: the cosim's quantum,
+  /// which the engine sets. kAuto compares the current's time constant to it.
+  double input_hold_s = 10e-6;
 };
 
 struct IdealActuatorParams {

@@ -18,6 +18,10 @@ struct Cycles {
   }
 };
 
+// The Arduino Mega's crystal: the emulated MCU's clock, and the clock of a
+// model-controller run and of scenario times checked before an MCU exists.
+inline constexpr std::uint32_t kMegaCpuHz = 16'000'000;
+
 constexpr double ToSeconds(Cycles c, double f_cpu_hz) { return double(c.count) / f_cpu_hz; }
 
 // Rounds to the nearest cycle; for converting user-facing durations once.

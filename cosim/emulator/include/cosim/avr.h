@@ -28,7 +28,7 @@ struct AvrLogLine {
 
 struct AvrOptions {
   std::string mcu = "atmega2560";
-  std::uint32_t f_cpu_hz = 16'000'000;
+  std::uint32_t f_cpu_hz = kMegaCpuHz;
   bool batch_instructions = true;  // RunUntil: up to the next cycle timer per avr_run (instruction_batch.h)
 };
 

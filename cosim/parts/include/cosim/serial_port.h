@@ -44,7 +44,7 @@ class SerialPort {
 
   avr_t* avr_;
   char uart_;
-  avr_uart_t* io_ = nullptr;
+  avr_uart_t* io_;
   avr_irq_t* output_irq_ = nullptr;
   avr_irq_t* input_irq_ = nullptr;
   std::vector<SerialByte> tx_;

@@ -80,7 +80,7 @@ struct IrqOffStretch {
 };
 
 struct IsrProfile {
-  std::uint32_t f_cpu_hz = 16'000'000;
+  std::uint32_t f_cpu_hz = kMegaCpuHz;
   Cycles window_start;
   Cycles window_end;
   std::vector<VectorTiming> vectors;          // every vector raised or run in the window, by number

@@ -1,7 +1,7 @@
 #pragma once
 // Feeds bytes into one of the MCU's UART receivers the way a serial line
 // does: one frame after another at the byte rate the firmware configured
-// (UBRRn, U2Xn, UCSRnC), each starting at an exact cycle. A byte that
+// (uart_line.h), each starting at an exact cycle. A byte that
 // arrives while the line is busy waits its turn; the bytes are logged with
 // their cycles so a run can be replayed exactly.
 #include <cstddef>
@@ -10,17 +10,9 @@
 
 #include "cosim/avr.h"
 
-namespace cosim::bridge {
+struct avr_uart_t;
 
-// The frame the firmware has configured on a USART, read from its registers.
-struct UartFrame {
-  bool receiver_enabled = false;
-  int bits = 10;                      // start + data + parity + stop
-  std::uint64_t cycles_per_bit = 16;  // (U2X ? 8 : 16) * (UBRR + 1)
-  std::uint64_t cycles_per_byte() const noexcept { return cycles_per_bit * std::uint64_t(bits); }
-};
-// ATmega2560 USART0..3 ('0'..'3'), datasheet section 22.10.
-UartFrame ReadUartFrame(const avr_t* avr, char uart) noexcept;
+namespace cosim::bridge {
 
 struct SerialInputRecord {
   Cycles arrived;    // handed to the feeder (simulated time of arrival)
@@ -49,7 +41,7 @@ class UartFeeder {
 
   avr_t* avr_;
   avr_irq_t* input_irq_;
-  char uart_;
+  avr_uart_t* uart_;
   struct Pending {
     std::uint8_t value;
     int source;
