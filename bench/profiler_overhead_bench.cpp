@@ -11,9 +11,9 @@
 
 #include "cosim/avr.h"
 #include "cosim/elf_symbols.h"
+#include "cosim/firmware_variables.h"
 #include "cosim/isr_profiler.h"
 #include "cosim/loop_timer.h"
-#include "cosim/sram_variable.h"
 #include "fixture_path.h"
 
 namespace cosim {
@@ -38,7 +38,7 @@ void BM_PaperFirmware(benchmark::State& state, Attach attach) {
           std::make_unique<FunctionEntryTimer>(avr, symbols.Find("_Z14serialEventRunv")->address, "serialEventRun");
     }
     if (attach == Attach::kVariableChange) {
-      changes = std::make_unique<VariableChangeTimer>(avr, SramVariable::FromSymbol(symbols, "angle_compute_count"));
+      changes = std::make_unique<VariableChangeTimer>(avr, ResolveIntegerVariable(symbols, "angle_compute_count"));
     }
     state.ResumeTiming();
     avr.RunUntil(FromSeconds(kSimulated_s, avr.f_cpu_hz()));

@@ -95,7 +95,7 @@ ProfileHook::ProfileHook(Engine& engine, const std::string& loop_symbol)
       calls_.emplace(engine.avr(), engine.symbols(), function->address, false);
       loop_function_ = loop_symbol;
     } else if (const auto data = engine.symbols().Find(loop_symbol); data && !data->is_function) {
-      changes_.emplace(engine.avr(), SramVariable::FromSymbol(engine.symbols(), loop_symbol));
+      changes_.emplace(engine.avr(), ResolveIntegerVariable(engine.symbols(), loop_symbol));
     } else {
       throw std::invalid_argument("--profile-loop: the firmware has no function or variable '" + loop_symbol + "' (" +
                                   firmware + ")");
@@ -106,12 +106,9 @@ ProfileHook::ProfileHook(Engine& engine, const std::string& loop_symbol)
       ResolveEncoderCounter(engine.symbols(), engine.scenario().recording.encoder_counter_symbol,
                             engine.scenario().recording.encoder_counter);
   if (counter.variable) {
-    const auto symbol = engine.symbols().Find(counter.variable->name);
-    const std::uint32_t bytes =
-        counter.wrap_bits > 0 ? std::uint32_t(counter.wrap_bits / 8) : std::min(symbol->size_bytes, 8u);
-    counter_.emplace(counter.variable->name, std::uint16_t(counter.variable->sram_address), std::uint8_t(bytes));
+    counter_ = *counter.variable;
     counter_wrap_bits_ = counter.wrap_bits;
-    counter_at_reset_ = counter_->ReadSigned(engine.avr().raw());
+    counter_at_reset_ = engine.avr().ReadInteger(*counter_).value_or(0);
   }
   profiler_.SetObserver(this);
 }

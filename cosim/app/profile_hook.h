@@ -18,11 +18,11 @@
 #include "cosim/call_tracker.h"
 #include "cosim/encoder_integrity.h"
 #include "cosim/engine.h"
+#include "cosim/firmware_variables.h"
 #include "cosim/isr_profiler.h"
 #include "cosim/isr_report.h"
 #include "cosim/loop_detection.h"
 #include "cosim/loop_timer.h"
-#include "cosim/sram_variable.h"
 
 namespace cosim::app {
 
@@ -65,7 +65,7 @@ class ProfileHook final : public EngineHook, private IsrObserver {
   };
   std::array<HandlerStarts, 64> handler_starts_{};  // by vector
   std::optional<VariableChangeTimer> changes_;
-  std::optional<SramVariable> counter_;
+  std::optional<FirmwareVariable> counter_;
   std::optional<EncoderIntegrity> integrity_;
   int counter_wrap_bits_ = 0;
   std::int64_t counter_at_reset_ = 0;

@@ -98,12 +98,19 @@ lc.compare_outputs(os.path.join(work, "plain"), os.path.join(work, "speed"), f"-
 # A view that types a line and pushes: the run's logs replay it exactly.
 proc, port, err_path = lc.start_cosim(cosim, scenario, run_dir, ["--live", "127.0.0.1:0", "--realtime"])
 view = lc.ws_connect(port)
-# After the release at 2 s: the push meets a balancing pendulum.
-lc.ws_messages(view, lambda texts: any(json.loads(t).get("type") == "frame" and json.loads(t)["t"] >= 2.3
-                                       for t in texts), timeout=20)
+def wait_for_frame(t_s):
+    return lc.ws_messages(view, lambda texts: any(json.loads(t).get("type") == "frame" and json.loads(t)["t"] >= t_s
+                                                  for t in texts), timeout=20)
+
+
+# The line typed early: on a loaded machine a view sees frames late, and a
+# line typed near the end could meet the end before the firmware's reply.
+texts = wait_for_frame(1.0)
 lc.ws_send(view, "serial st\n")
+# After the release at 2 s: the push meets a balancing pendulum.
+texts += wait_for_frame(2.3)
 lc.ws_send(view, "push 0")
-texts = lc.ws_messages(view, lambda texts: any('"type":"end"' in t for t in texts), timeout=30)
+texts += lc.ws_messages(view, lambda texts: any('"type":"end"' in t for t in texts), timeout=30)
 rc = proc.wait(timeout=60)
 print(proc.stdout.read())
 view.close()

@@ -32,7 +32,7 @@ struct Rig {
         avr(elf),
         symbols(ElfSymbols::Read(elf)),
         profiler(avr, &symbols),
-        integrity(avr, SramVariable::FromSymbol(symbols, "encoder_count"), profiler, {kInt4, kInt5}),
+        integrity(avr, ResolveIntegerVariable(symbols, "encoder_count"), profiler, {kInt4, kInt5}),
         schedule(avr, changes,
                  [this](std::uint64_t now, std::size_t k) { integrity.BeforeEdge(Cycles{now}, std::int64_t(k) + 1); }) {
   }

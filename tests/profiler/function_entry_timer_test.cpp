@@ -65,9 +65,9 @@ TEST(VariableChangeTimer, OneChangePerUpdateOfAMultiByteCounter) {
   Avr avr(elf);
   const ElfSymbols symbols = ElfSymbols::Read(elf);
   FunctionEntryTimer entries(avr, symbols.Find("_Z4Tickv").value_or(ElfSymbol{}).address, "Tick");
-  VariableChangeTimer changes(avr, SramVariable::FromSymbol(symbols, "tick_count"));
+  VariableChangeTimer changes(avr, ResolveIntegerVariable(symbols, "tick_count"));
   avr.RunUntil(FromSeconds(0.3, avr.f_cpu_hz()));
-  const auto n = SramVariable::FromSymbol(symbols, "tick_count").ReadUnsigned(avr.raw());
+  const auto n = std::uint64_t(avr.ReadInteger(ResolveIntegerVariable(symbols, "tick_count")).value());
   ASSERT_GT(n, 256u);
   const LoopTiming by_entry = entries.Summary();
   const LoopTiming by_change = changes.Summary();

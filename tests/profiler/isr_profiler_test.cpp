@@ -7,7 +7,7 @@
 #include <algorithm>
 
 #include "cosim/atmega2560_vectors.h"
-#include "cosim/sram_variable.h"
+#include "cosim/firmware_variables.h"
 #include "fixture_path.h"
 #include "pin_schedule.h"
 
@@ -57,7 +57,7 @@ TEST(IsrProfiler, FixedLengthIsrIsMeasuredToTheCycle) {
 
   // 3n + 20 cycles from the first instruction to the end of RETI: the sum
   // of the instruction set manual's cycle counts, listed in the fixture.
-  const auto n = SramVariable::FromSymbol(symbols, "isr_loop_iterations").ReadUnsigned(avr.raw());
+  const auto n = std::uint64_t(avr.ReadInteger(ResolveIntegerVariable(symbols, "isr_loop_iterations")).value());
   ASSERT_GT(n, 0u);
   const std::uint64_t handler_cycles = 3 * n + 20;
 
@@ -148,8 +148,8 @@ TEST(IsrProfiler, IrqOffWindowIsCaughtWithItsLength) {
   IsrProfiler profiler(avr, &symbols);
   avr.RunUntil(FromSeconds(0.02, avr.f_cpu_hz()));
 
-  const auto n = SramVariable::FromSymbol(symbols, "window_iterations").ReadUnsigned(avr.raw());
-  const auto windows = SramVariable::FromSymbol(symbols, "windows_done").ReadUnsigned(avr.raw());
+  const auto n = std::uint64_t(avr.ReadInteger(ResolveIntegerVariable(symbols, "window_iterations")).value());
+  const auto windows = std::uint64_t(avr.ReadInteger(ResolveIntegerVariable(symbols, "windows_done")).value());
   ASSERT_GT(windows, 3u);
   // CLI's first cycle to SEI's first cycle: CLI 1 + n x (SBIW 2 + BRNE 2) - 1.
   const std::uint64_t window_cycles = 4 * n;

@@ -40,8 +40,8 @@ struct PaperFirmwareRig {
     avr.DrivePin('E', 4, false);
     avr.DrivePin('E', 5, false);
     avr.RunUntil(Cycles{kStart - 1'000});
-    const SramVariable counter = SramVariable::FromSymbol(symbols, "encoder_count");
-    initial_count = counter.ReadSigned(avr.raw());
+    const FirmwareVariable counter = ResolveIntegerVariable(symbols, "encoder_count");
+    initial_count = avr.ReadInteger(counter).value();
     integrity.emplace(avr, counter, profiler, std::vector<int>{kInt4, kInt5}, initial_count);
     schedule.emplace(avr, changes, [this](std::uint64_t now, std::size_t k) {
       integrity->BeforeEdge(Cycles{now}, initial_count - std::int64_t(k) - 1);

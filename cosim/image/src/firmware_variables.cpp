@@ -3,6 +3,8 @@
 #include <cstring>
 #include <stdexcept>
 
+#include "cosim/input_error.h"
+
 namespace cosim {
 namespace {
 
@@ -22,6 +24,16 @@ std::uint32_t SizeOf(VariableType t) {
     if (info.type == t) return info.size;
   }
   return 0;
+}
+
+// The variable's bytes, little-endian as avr-gcc stores them.
+std::optional<std::uint64_t> RawBits(const FirmwareVariable& v, const std::uint8_t* sram,
+                                     std::uint32_t sram_size) noexcept {
+  const std::uint32_t size = SizeOf(v.type);
+  if (v.sram_address + size > sram_size) return std::nullopt;
+  std::uint64_t raw = 0;
+  for (std::uint32_t i = 0; i < size; ++i) raw |= std::uint64_t(sram[v.sram_address + i]) << (8 * i);
+  return raw;
 }
 
 }  // namespace
@@ -71,12 +83,41 @@ FirmwareVariable ResolveFirmwareVariable(const ElfSymbols& symbols, const std::s
   return v;
 }
 
+FirmwareVariable ResolveIntegerVariable(const ElfSymbols& symbols, const std::string& name) {
+  const auto symbol = symbols.Find(name);
+  if (!symbol) throw InputError("firmware has no symbol '" + name + "'");
+  if (symbol->is_function) throw InputError("symbol '" + name + "' is code, not an SRAM variable");
+  const std::uint32_t bytes = symbol->size_bytes;
+  if (bytes != 1 && bytes != 2 && bytes != 4 && bytes != 8) {
+    throw InputError("symbol '" + name + "' is " + std::to_string(bytes) +
+                     " bytes; only 1-, 2-, 4- and 8-byte integers can be read");
+  }
+  return ResolveFirmwareVariable(symbols, name);
+}
+
+std::uint32_t FirmwareVariableBytes(const FirmwareVariable& v) noexcept { return SizeOf(v.type); }
+
+std::optional<std::int64_t> ReadFirmwareInteger(const FirmwareVariable& v, const std::uint8_t* sram,
+                                                std::uint32_t sram_size) noexcept {
+  const std::optional<std::uint64_t> raw = RawBits(v, sram, sram_size);
+  if (!raw) return std::nullopt;
+  switch (v.type) {
+    case VariableType::kI8:
+      return std::int8_t(*raw);
+    case VariableType::kI16:
+      return std::int16_t(*raw);
+    case VariableType::kI32:
+      return std::int32_t(*raw);
+    default:
+      return std::int64_t(*raw);  // unsigned types and f32: their bits, zero-extended
+  }
+}
+
 std::optional<double> ReadFirmwareVariable(const FirmwareVariable& v, const std::uint8_t* sram,
                                            std::uint32_t sram_size) noexcept {
-  const std::uint32_t size = SizeOf(v.type);
-  if (v.sram_address + size > sram_size) return std::nullopt;
-  std::uint64_t raw = 0;
-  for (std::uint32_t i = 0; i < size; ++i) raw |= std::uint64_t(sram[v.sram_address + i]) << (8 * i);
+  const std::optional<std::uint64_t> read = RawBits(v, sram, sram_size);
+  if (!read) return std::nullopt;
+  const std::uint64_t raw = *read;
   switch (v.type) {
     case VariableType::kI8:
       return double(std::int8_t(raw));

@@ -113,7 +113,6 @@ bool Engine::BetweenSlices(std::chrono::steady_clock::time_point wall_start, dou
 
 // The plant's, encoder's and sonar's share of the result.
 void Engine::FillPartResults() {
-  avr_t* avr = avr_->raw();
   const plant::State final_state = plant_->state();
   result_.final_cart_position_m = final_state.cart_pos_m;
   result_.final_theta_deg = WrapAngle(final_state.theta_rad) * kRadToDeg;
@@ -121,8 +120,7 @@ void Engine::FillPartResults() {
   result_.encoder_count_sent = encoder_->count_sent();
   result_.encoder_changes_dropped = encoder_->dropped_changes();
   if (encoder_counter_index_ >= 0) {
-    if (auto v = ReadFirmwareVariable(firmware_vars_[std::size_t(encoder_counter_index_)], avr->data,
-                                      std::uint32_t(avr->ramend) + 1)) {
+    if (auto v = avr_->Read(firmware_vars_[std::size_t(encoder_counter_index_)])) {
       result_.encoder_count_firmware = std::int64_t(*v);
     }
   }

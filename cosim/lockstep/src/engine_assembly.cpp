@@ -96,8 +96,7 @@ void Engine::ResolveFirmwareVariables() {
       firmware_vars_.push_back(*counter.variable);
     }
     const FirmwareVariable& v = firmware_vars_[std::size_t(encoder_counter_index_)];
-    const double at_reset =
-        ReadFirmwareVariable(v, avr_->raw()->data, std::uint32_t(avr_->raw()->ramend) + 1).value_or(0.0);
+    const double at_reset = avr_->Read(v).value_or(0.0);
     counter_check_ = std::make_unique<CounterCheck>(scenario_.recording.encoder_counter, power_on_count,
                                                     std::int64_t(at_reset), counter.wrap_bits, result_.encoder_check);
     encoder_->RecordTurns();  // the check follows the count's path, turn by turn

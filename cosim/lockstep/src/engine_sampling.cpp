@@ -80,11 +80,9 @@ void Engine::FillPlantColumns(Sample& sample, Cycles now, bool period) {
   sample[kColDisturbanceCart_n] = d.cart_force_n;
   sample[kColDisturbancePendulum_n] = d.pendulum_force_n;
   sample[kColHeld] = hand_.holding() ? 1.0 : 0.0;
-  const avr_t* avr = avr_->raw();
   sample.firmware_count = int(firmware_vars_.size());
   for (std::size_t i = 0; i < firmware_vars_.size(); ++i) {
-    sample.firmware[i] =
-        ReadFirmwareVariable(firmware_vars_[i], avr->data, std::uint32_t(avr->ramend) + 1).value_or(0.0);
+    sample.firmware[i] = avr_->Read(firmware_vars_[i]).value_or(0.0);
   }
 }
 

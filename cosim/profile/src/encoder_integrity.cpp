@@ -11,26 +11,29 @@ EncoderCounterConvention Exact(std::int64_t initial_expected_count) {
   return c;
 }
 
-int WrapBits(const SramVariable& counter) { return counter.size_bytes() < 4 ? 8 * counter.size_bytes() : 0; }
+int WrapBits(const FirmwareVariable& counter) {
+  const std::uint32_t bytes = FirmwareVariableBytes(counter);
+  return bytes < 4 ? int(8 * bytes) : 0;
+}
 
 }  // namespace
 
-EncoderIntegrity::EncoderIntegrity(const Avr& avr, SramVariable counter, const IsrProfiler& profiler,
+EncoderIntegrity::EncoderIntegrity(const Avr& avr, FirmwareVariable counter, const IsrProfiler& profiler,
                                    std::vector<int> counting_vectors, std::int64_t initial_expected_count)
     : EncoderIntegrity(avr, counter, profiler, std::move(counting_vectors), Exact(initial_expected_count),
-                       initial_expected_count, counter.ReadSigned(avr.raw()), WrapBits(counter)) {}
+                       initial_expected_count, avr.ReadInteger(counter).value_or(0), WrapBits(counter)) {}
 
-EncoderIntegrity::EncoderIntegrity(const Avr& avr, SramVariable counter, const IsrProfiler& profiler,
+EncoderIntegrity::EncoderIntegrity(const Avr& avr, FirmwareVariable counter, const IsrProfiler& profiler,
                                    std::vector<int> counting_vectors, const EncoderCounterConvention& declared,
                                    std::int64_t power_on_count_x4, std::int64_t value_at_reset, int wrap_bits)
-    : avr_(avr.raw()),
+    : avr_(avr),
       counter_(std::move(counter)),
       profiler_(profiler),
       vectors_(std::move(counting_vectors)),
       check_(declared, power_on_count_x4, value_at_reset, wrap_bits, check_state_),
       count_(power_on_count_x4) {
   report_.expected_count = report_.expected_count_max = power_on_count_x4;
-  report_.firmware_count = counter_.ReadSigned(avr_);
+  report_.firmware_count = avr_.ReadInteger(counter_).value_or(0);
   report_.convention = DescribeConvention(check_state_);
 }
 
@@ -42,7 +45,7 @@ bool EncoderIntegrity::Settled() const noexcept {
 }
 
 void EncoderIntegrity::Check(Cycles now) noexcept {
-  report_.firmware_count = counter_.ReadSigned(avr_);
+  report_.firmware_count = avr_.ReadInteger(counter_).value_or(0);
   report_.last_check_settled = Settled();
   const CounterCheck::Reading reading = check_.Observe(now, report_.firmware_count, count_, report_.last_check_settled);
   report_.counter_written = check_state_.first_written.has_value();
@@ -74,7 +77,7 @@ void EncoderIntegrity::Check(Cycles now) noexcept {
     report_.first_lost_edge_index = first_unverified_index_;
     report_.interval_at_loss_cycles = first_unverified_interval_;
     report_.edge_rate_at_loss_hz =
-        first_unverified_interval_ ? double(avr_->frequency) / double(first_unverified_interval_) : 0.0;
+        first_unverified_interval_ ? double(avr_.raw()->frequency) / double(first_unverified_interval_) : 0.0;
     report_.detected_at = now;
   }
 }

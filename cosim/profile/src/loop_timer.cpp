@@ -77,28 +77,28 @@ LoopTiming FunctionEntryTimer::Summary() const {
   return timing;
 }
 
-VariableChangeTimer::VariableChangeTimer(const Avr& avr, SramVariable variable)
-    : avr_(avr.raw()), variable_(std::move(variable)) {
+VariableChangeTimer::VariableChangeTimer(const Avr& avr, FirmwareVariable variable)
+    : avr_(avr), variable_(std::move(variable)) {
   RearmAfterReset();
 }
 
 VariableChangeTimer::~VariableChangeTimer() {
-  avr_cycle_timer_cancel(avr_, &VariableChangeTimer::AfterInstruction, this);
+  avr_cycle_timer_cancel(avr_.raw(), &VariableChangeTimer::AfterInstruction, this);
 }
 
 void VariableChangeTimer::RearmAfterReset() noexcept {
-  value_ = variable_.ReadUnsigned(avr_);
-  boundary_ = Cycles{avr_->cycle};
-  avr_cycle_timer_register(avr_, 1, &VariableChangeTimer::AfterInstruction, this);
+  value_ = avr_.ReadInteger(variable_).value_or(0);
+  boundary_ = Cycles{avr_.raw()->cycle};
+  avr_cycle_timer_register(avr_.raw(), 1, &VariableChangeTimer::AfterInstruction, this);
 }
 
 avr_cycle_count_t VariableChangeTimer::AfterInstruction(avr_t* avr, avr_cycle_count_t, void* param) noexcept {
   auto& self = *static_cast<VariableChangeTimer*>(param);
-  const std::uint64_t value = self.variable_.ReadUnsigned(avr);
+  const std::int64_t value = self.avr_.ReadInteger(self.variable_).value_or(0);
   // A multi-byte store is one STS per byte: the bytes of one update change
   // a few cycles apart and count as one change, at the first.
   const bool same_store =
-      self.have_change_ && (self.boundary_ - self.last_change_).count <= 4u * self.variable_.size_bytes();
+      self.have_change_ && (self.boundary_ - self.last_change_).count <= 4u * FirmwareVariableBytes(self.variable_);
   if (value != self.value_ && same_store) {
     self.value_ = value;
   } else if (value != self.value_) {
@@ -114,7 +114,7 @@ avr_cycle_count_t VariableChangeTimer::AfterInstruction(avr_t* avr, avr_cycle_co
 
 LoopTiming VariableChangeTimer::Summary() const {
   LoopTiming timing;
-  timing.source = "changes of " + variable_.name();
+  timing.source = "changes of " + variable_.name;
   timing.edges = changes_;
   timing.period = periods_.Summary();
   timing.jitter_cycles = timing.period.count ? timing.period.max_cycles - timing.period.min_cycles : 0;

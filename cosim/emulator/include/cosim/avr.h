@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "cosim/cycles.h"
+#include "cosim/firmware_variables.h"
 
 extern "C" {
 #include <simavr/sim_avr.h>
@@ -44,6 +45,13 @@ class Avr {
   Avr& operator=(const Avr&) = delete;
 
   avr_t* raw() const noexcept { return avr_.get(); }
+  // A firmware variable as it is in SRAM now (firmware_variables.h).
+  std::optional<double> Read(const FirmwareVariable& v) const noexcept {
+    return ReadFirmwareVariable(v, avr_->data, std::uint32_t(avr_->ramend) + 1);
+  }
+  std::optional<std::int64_t> ReadInteger(const FirmwareVariable& v) const noexcept {
+    return ReadFirmwareInteger(v, avr_->data, std::uint32_t(avr_->ramend) + 1);
+  }
   Cycles cycle() const noexcept { return {avr_->cycle}; }
   std::uint32_t f_cpu_hz() const noexcept { return avr_->frequency; }
   const std::filesystem::path& firmware_path() const noexcept { return firmware_path_; }

@@ -26,8 +26,21 @@ struct FirmwareVariable {
 // data symbol or the type does not fit its size.
 FirmwareVariable ResolveFirmwareVariable(const ElfSymbols& symbols, const std::string& spec);
 
+// An integer variable by its symbol alone (a counter the profiler follows),
+// typed by its size: 1, 2, 4 or 8 bytes as i8..i64. Throws InputError naming
+// the symbol when the ELF has no such data symbol or it is another size.
+FirmwareVariable ResolveIntegerVariable(const ElfSymbols& symbols, const std::string& name);
+
+// How many bytes the variable's type takes.
+std::uint32_t FirmwareVariableBytes(const FirmwareVariable& v) noexcept;
+
 // The value of a variable in an SRAM image (avr->data); nullopt if it lies outside.
 std::optional<double> ReadFirmwareVariable(const FirmwareVariable& v, const std::uint8_t* sram,
                                            std::uint32_t sram_size) noexcept;
+
+// The same as an integer, sign- or zero-extended by its type (the bits of
+// an f32); nullopt if it lies outside.
+std::optional<std::int64_t> ReadFirmwareInteger(const FirmwareVariable& v, const std::uint8_t* sram,
+                                                std::uint32_t sram_size) noexcept;
 
 }  // namespace cosim

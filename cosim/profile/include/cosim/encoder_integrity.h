@@ -12,8 +12,8 @@
 
 #include "cosim/avr.h"
 #include "cosim/counter_check.h"
+#include "cosim/firmware_variables.h"
 #include "cosim/isr_profiler.h"
-#include "cosim/sram_variable.h"
 
 namespace cosim {
 
@@ -45,14 +45,14 @@ class EncoderIntegrity {
   // e.g. {5, 6} for INT4/INT5). initial_expected_count: what the counter
   // should hold before the first edge; BeforeEdge is then given counts in
   // the firmware's own frame, one per edge (x4, its sign and zero).
-  EncoderIntegrity(const Avr& avr, SramVariable counter, const IsrProfiler& profiler, std::vector<int> counting_vectors,
-                   std::int64_t initial_expected_count = 0);
+  EncoderIntegrity(const Avr& avr, FirmwareVariable counter, const IsrProfiler& profiler,
+                   std::vector<int> counting_vectors, std::int64_t initial_expected_count = 0);
   // In the firmware's convention: BeforeEdge is given the plant's x4 count
   // (power_on_count_x4 before the first edge). value_at_reset: the counter
   // before the firmware ran; wrap_bits as for CounterCheck.
-  EncoderIntegrity(const Avr& avr, SramVariable counter, const IsrProfiler& profiler, std::vector<int> counting_vectors,
-                   const EncoderCounterConvention& declared, std::int64_t power_on_count_x4,
-                   std::int64_t value_at_reset, int wrap_bits);
+  EncoderIntegrity(const Avr& avr, FirmwareVariable counter, const IsrProfiler& profiler,
+                   std::vector<int> counting_vectors, const EncoderCounterConvention& declared,
+                   std::int64_t power_on_count_x4, std::int64_t value_at_reset, int wrap_bits);
   EncoderIntegrity(const EncoderIntegrity&) = delete;
   EncoderIntegrity& operator=(const EncoderIntegrity&) = delete;
 
@@ -68,8 +68,8 @@ class EncoderIntegrity {
  private:
   bool Settled() const noexcept;
 
-  const avr_t* avr_;
-  SramVariable counter_;
+  const Avr& avr_;
+  FirmwareVariable counter_;
   const IsrProfiler& profiler_;
   std::vector<int> vectors_;
   EncoderIntegrityReport report_;

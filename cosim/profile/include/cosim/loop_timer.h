@@ -11,7 +11,7 @@
 #include "cosim/avr.h"
 #include "cosim/call_tracker.h"
 #include "cosim/cycle_histogram.h"
-#include "cosim/sram_variable.h"
+#include "cosim/firmware_variables.h"
 
 namespace cosim {
 
@@ -92,7 +92,7 @@ class FunctionEntryTimer {
 // multi-byte store writes a byte per instruction).
 class VariableChangeTimer {
  public:
-  VariableChangeTimer(const Avr& avr, SramVariable variable);
+  VariableChangeTimer(const Avr& avr, FirmwareVariable variable);
   ~VariableChangeTimer();
   VariableChangeTimer(const VariableChangeTimer&) = delete;
   VariableChangeTimer& operator=(const VariableChangeTimer&) = delete;
@@ -103,9 +103,9 @@ class VariableChangeTimer {
  private:
   static avr_cycle_count_t AfterInstruction(avr_t* avr, avr_cycle_count_t when, void* param) noexcept;
 
-  avr_t* avr_;
-  SramVariable variable_;
-  std::uint64_t value_ = 0;
+  const Avr& avr_;
+  FirmwareVariable variable_;
+  std::int64_t value_ = 0;
   Cycles boundary_;
   bool have_change_ = false;
   Cycles last_change_;
