@@ -115,7 +115,7 @@ std::int64_t StepsIn(std::int64_t from, std::int64_t to, std::uint8_t set) noexc
 // step 0 raises B, 1 raises A, 2 drops B, 3 drops A.
 CounterCheck::CounterCheck(const EncoderCounterConvention& declared, std::int64_t power_on_count_x4,
                            std::int64_t value_at_reset, int wrap_bits, EncoderCheck& out)
-    : power_on_(power_on_count_x4), wrap_bits_(wrap_bits), out_(out), position_(power_on_count_x4) {
+    : wrap_bits_(wrap_bits), out_(out), position_(power_on_count_x4) {
   out_.available = true;
   out_.value_at_reset = value_at_reset;
   out_.scale_declared = declared.scale.has_value();

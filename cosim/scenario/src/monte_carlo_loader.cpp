@@ -2,7 +2,6 @@
 // their distributions, and the statistical expectations across the runs.
 #include <algorithm>
 #include <cmath>
-#include <limits>
 
 #include "cosim/scenario_parameters.h"
 #include "cosim/sweep.h"
@@ -11,7 +10,6 @@
 namespace cosim::detail {
 namespace {
 
-constexpr double kInf = std::numeric_limits<double>::infinity();
 // Every run is planned (a Scenario each) before any runs: a bound on memory.
 constexpr std::uint64_t kMaxRuns = 100'000;
 

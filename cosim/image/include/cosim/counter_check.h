@@ -80,7 +80,6 @@ class CounterCheck {
   Reading Fit(Cycles now, std::int64_t value, std::int64_t count_sent_x4) noexcept;  // a settled sample
   void Publish() noexcept;
 
-  std::int64_t power_on_;
   int wrap_bits_;
   EncoderCheck& out_;
   std::vector<Candidate> candidates_;
