@@ -8,20 +8,33 @@
 namespace cosim {
 namespace {
 
+// The suffixes of `name:type` (sizes: SizeOf).
 struct TypeInfo {
   const char* name;
   VariableType type;
-  std::uint32_t size;
 };
 constexpr TypeInfo kTypes[] = {
-    {"i8", VariableType::kI8, 1},   {"u8", VariableType::kU8, 1},   {"i16", VariableType::kI16, 2},
-    {"u16", VariableType::kU16, 2}, {"i32", VariableType::kI32, 4}, {"u32", VariableType::kU32, 4},
-    {"i64", VariableType::kI64, 8}, {"u64", VariableType::kU64, 8}, {"f32", VariableType::kF32, 4},
+    {"i8", VariableType::kI8},   {"u8", VariableType::kU8},   {"i16", VariableType::kI16},
+    {"u16", VariableType::kU16}, {"i32", VariableType::kI32}, {"u32", VariableType::kU32},
+    {"i64", VariableType::kI64}, {"u64", VariableType::kU64}, {"f32", VariableType::kF32},
 };
 
-std::uint32_t SizeOf(VariableType t) {
-  for (const auto& info : kTypes) {
-    if (info.type == t) return info.size;
+// A switch, not a search of kTypes: the profiler reads a variable after every instruction.
+std::uint32_t SizeOf(VariableType t) noexcept {
+  switch (t) {
+    case VariableType::kI8:
+    case VariableType::kU8:
+      return 1;
+    case VariableType::kI16:
+    case VariableType::kU16:
+      return 2;
+    case VariableType::kI32:
+    case VariableType::kU32:
+    case VariableType::kF32:
+      return 4;
+    case VariableType::kI64:
+    case VariableType::kU64:
+      return 8;
   }
   return 0;
 }

@@ -78,7 +78,7 @@ LoopTiming FunctionEntryTimer::Summary() const {
 }
 
 VariableChangeTimer::VariableChangeTimer(const Avr& avr, FirmwareVariable variable)
-    : avr_(avr), variable_(std::move(variable)) {
+    : avr_(avr), variable_(std::move(variable)), one_store_cycles_(4u * FirmwareVariableBytes(variable_)) {
   RearmAfterReset();
 }
 
@@ -97,8 +97,7 @@ avr_cycle_count_t VariableChangeTimer::AfterInstruction(avr_t* avr, avr_cycle_co
   const std::int64_t value = self.avr_.ReadInteger(self.variable_).value_or(0);
   // A multi-byte store is one STS per byte: the bytes of one update change
   // a few cycles apart and count as one change, at the first.
-  const bool same_store =
-      self.have_change_ && (self.boundary_ - self.last_change_).count <= 4u * FirmwareVariableBytes(self.variable_);
+  const bool same_store = self.have_change_ && (self.boundary_ - self.last_change_).count <= self.one_store_cycles_;
   if (value != self.value_ && same_store) {
     self.value_ = value;
   } else if (value != self.value_) {

@@ -105,6 +105,7 @@ class VariableChangeTimer {
 
   const Avr& avr_;
   FirmwareVariable variable_;
+  std::uint64_t one_store_cycles_;  // 4 per byte: a multi-byte store is one STS per byte
   std::int64_t value_ = 0;
   Cycles boundary_;
   bool have_change_ = false;
