@@ -8,6 +8,7 @@
 #include "cosim/atomic_file.h"
 #include "cosim/plant_config.h"
 #include "python_tool.h"
+#include "cosim/report_text.h"
 
 namespace cosim::app {
 namespace {
@@ -29,13 +30,6 @@ std::string Quoted(const std::string& raw) {
   return out + "\"";
 }
 
-std::string Number(double v) {
-  if (!std::isfinite(v)) return "null";
-  char buffer[32];
-  std::snprintf(buffer, sizeof buffer, "%.10g", v);
-  return buffer;
-}
-
 // The disturb steps in scenario order: the CSV's disturbance columns say when
 // each acts; this says where (the k-th onset of a pendulum force is the k-th
 // pendulum step).
@@ -45,8 +39,8 @@ std::string PushesJson(const Scenario& s) {
     const auto* push = std::get_if<DisturbStep>(&step.action);
     if (push == nullptr) continue;
     j += std::string(j.size() > 1 ? ", " : "") + "{\"point\": \"" + std::string(ForcePointName(push->point)) +
-         "\", \"force_n\": " + Number(push->force_n) + ", \"duration_s\": " + Number(push->duration_s) + ", \"" +
-         (step.anchor == TimedStep::Anchor::kAt ? "at_s" : "after_s") + "\": " + Number(step.time_s) +
+         "\", \"force_n\": " + JsonNumber(push->force_n) + ", \"duration_s\": " + JsonNumber(push->duration_s) + ", \"" +
+         (step.anchor == TimedStep::Anchor::kAt ? "at_s" : "after_s") + "\": " + JsonNumber(step.time_s) +
          ", \"line\": " + std::to_string(step.source_line) + "}";
   }
   return j + "]";
@@ -67,10 +61,10 @@ void WriteAnimationSpec(const std::filesystem::path& path, const std::string& ti
     const plant::PlantParams p = MakePlantParams(s.plant_preset, s.plant_overrides);
     j += std::string(first ? "\n" : ",\n") + "    {\"label\": " + Quoted(plans[i].label) +
          ", \"csv\": " + Quoted(std::filesystem::absolute(r.csv_path).lexically_relative(dir).string()) +
-         ",\n     \"pole_length_m\": " + Number(p.cart_pendulum.pole_length_m) +
-         ", \"pivot_to_com_m\": " + Number(p.cart_pendulum.pivot_to_com_m) +
-         ", \"track_min_m\": " + Number(p.track.min_cart_pos_m) +
-         ", \"track_max_m\": " + Number(p.track.max_cart_pos_m) + ",\n     \"pushes\": " + PushesJson(s) + "}";
+         ",\n     \"pole_length_m\": " + JsonNumber(p.cart_pendulum.pole_length_m) +
+         ", \"pivot_to_com_m\": " + JsonNumber(p.cart_pendulum.pivot_to_com_m) +
+         ", \"track_min_m\": " + JsonNumber(p.track.min_cart_pos_m) +
+         ", \"track_max_m\": " + JsonNumber(p.track.max_cart_pos_m) + ",\n     \"pushes\": " + PushesJson(s) + "}";
     first = false;
   }
   j += "\n  ]\n}\n";
@@ -114,7 +108,7 @@ AnimationResult MakeAnimation(const std::filesystem::path& out_dir, const std::s
   const bool mp4 = RunChild({ffmpeg, "-version"}, true) == 0;
   const std::filesystem::path movie = out_dir / (stem + (mp4 ? ".mp4" : ".gif"));
   const int code = RunChild({python, script.string(), spec.string(), "--out", movie.string(), "--fps",
-                             Number(settings.fps), "--speed", Number(settings.speed)},
+                             JsonNumber(settings.fps), "--speed", JsonNumber(settings.speed)},
                             false);
   if (code != 0) {
     result.message =

@@ -8,6 +8,7 @@
 
 #include "cosim/bridge/serial_replay.h"
 #include "cosim/live/live_page.h"
+#include "cosim/report_text.h"
 #include "serial_input_merge.h"
 
 namespace cosim::app {
@@ -25,16 +26,12 @@ constexpr auto kPauseWait = std::chrono::milliseconds(20);
 constexpr auto kFrameBuildInterval = std::chrono::milliseconds(8);
 constexpr auto kPollInterval = std::chrono::milliseconds(2);
 
-std::string Number(double v, const char* format = "%.9g") {
-  if (!std::isfinite(v)) return "null";
-  char text[40];
-  std::snprintf(text, sizeof text, format, v);
-  return text;
-}
+// Frame and hello values: nine digits are finer than the view draws.
+constexpr const char* kFrameNumber = "%.9g";
 
 std::string Label(const DisturbStep& d) {
-  return "push " + std::string(ForcePointName(d.point)) + " " + Number(d.force_n, "%g") + " N " +
-         Number(d.duration_s * 1e3, "%g") + " ms";
+  return "push " + std::string(ForcePointName(d.point)) + " " + JsonNumber(d.force_n, "%g") + " N " +
+         JsonNumber(d.duration_s * 1e3, "%g") + " ms";
 }
 
 // One word for the push log.
@@ -111,15 +108,15 @@ void LiveView::Attach(Engine& engine) {
   feeder_ = std::make_unique<bridge::UartFeeder>(engine.avr(), '0', kTypedBytesMax);
   const auto& params = engine.plant().params();
   std::string hello = "{\"type\":\"hello\",\"mode\":\"live\",\"scenario\":" + live::JsonString(scenario_.name) +
-                      ",\"duration_s\":" + Number(scenario_.duration_s) +
-                      ",\"track_min_m\":" + Number(params.track.min_cart_pos_m) +
-                      ",\"track_max_m\":" + Number(params.track.max_cart_pos_m) +
-                      ",\"pole_length_m\":" + Number(params.cart_pendulum.pole_length_m) +
-                      ",\"speed\":" + Number(speed_) + ",\"paused\":" + (paused_ ? "true" : "false") + ",\"buttons\":[";
+                      ",\"duration_s\":" + JsonNumber(scenario_.duration_s, kFrameNumber) +
+                      ",\"track_min_m\":" + JsonNumber(params.track.min_cart_pos_m, kFrameNumber) +
+                      ",\"track_max_m\":" + JsonNumber(params.track.max_cart_pos_m, kFrameNumber) +
+                      ",\"pole_length_m\":" + JsonNumber(params.cart_pendulum.pole_length_m, kFrameNumber) +
+                      ",\"speed\":" + JsonNumber(speed_, kFrameNumber) + ",\"paused\":" + (paused_ ? "true" : "false") + ",\"buttons\":[";
   for (std::size_t i = 0; i < buttons_.size(); ++i) {
     const LiveButton& b = buttons_[i];
     hello += std::string(i ? "," : "") + "{\"label\":" + live::JsonString(b.label) +
-             ",\"force_n\":" + Number(b.push.force_n) + ",\"duration_s\":" + Number(b.push.duration_s) +
+             ",\"force_n\":" + JsonNumber(b.push.force_n, kFrameNumber) + ",\"duration_s\":" + JsonNumber(b.push.duration_s, kFrameNumber) +
              ",\"point\":\"" + std::string(ForcePointName(b.push.point)) + "\"}";
   }
   hello += "]}";
@@ -149,7 +146,7 @@ void LiveView::OnSaturationSpan(const SaturationSpan& span) {
 
 void LiveView::SendState() {
   server_->Broadcast(std::string("{\"type\":\"state\",\"paused\":") + (paused_ ? "true" : "false") +
-                     ",\"speed\":" + Number(speed_) + "}");
+                     ",\"speed\":" + JsonNumber(speed_, kFrameNumber) + "}");
 }
 
 void LiveView::Handle(Engine& engine, const std::string& message) {
@@ -168,7 +165,7 @@ void LiveView::Handle(Engine& engine, const std::string& message) {
     engine.InjectDisturbance(button.push, at);
     pushes_.push_back({at, button.push, LogLabel(button.label)});
     server_->Broadcast("{\"type\":\"push\",\"label\":" + live::JsonString(button.label) + ",\"t\":" +
-                       Number(ToSeconds(at, f_cpu_hz_), "%.9f") + ",\"cycle\":" + std::to_string(at.count) + "}");
+                       JsonNumber(ToSeconds(at, f_cpu_hz_), "%.9f") + ",\"cycle\":" + std::to_string(at.count) + "}");
   } else if (verb == "pause" || verb == "resume") {
     paused_ = verb == "pause";
     pace_started_ = false;
@@ -216,7 +213,7 @@ std::string LiveView::FrameJson() const {
   static constexpr const char* kNames[] = {"t", "x", "theta", "force", "duty", "dist_cart", "dist_pendulum", "held"};
   std::string json = "{\"type\":\"frame\"";
   for (std::size_t i = 0; i < std::size(kNames); ++i)
-    json += std::string(",\"") + kNames[i] + "\":" + Number(frame_[i]);
+    json += std::string(",\"") + kNames[i] + "\":" + JsonNumber(frame_[i], kFrameNumber);
   json += "}";
   return json;
 }
@@ -244,7 +241,7 @@ void LiveView::OnFinish(Engine&, RunResult& result) {
   if (!console_.empty()) server_->PublishConsole(console_);
   console_.clear();
   server_->Broadcast("{\"type\":\"end\",\"outcome\":" + live::JsonString(OutcomeName(result.outcome)) +
-                     ",\"t\":" + Number(result.simulated_s) + "}");
+                     ",\"t\":" + JsonNumber(result.simulated_s, kFrameNumber) + "}");
   server_->Close();
 }
 

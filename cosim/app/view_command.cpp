@@ -15,6 +15,7 @@
 #include "cosim/live/live_page.h"
 #include "cosim/live/live_server.h"
 #include "stop_signals.h"
+#include "cosim/report_text.h"
 
 namespace cosim::app {
 namespace {
@@ -26,13 +27,6 @@ struct ViewOptions {
 };
 
 constexpr double kViewFrameRate_hz = 200.0;  // the page interpolates nothing: enough to scrub smoothly
-
-std::string Number(double v) {
-  if (!std::isfinite(v)) return "null";
-  char text[32];
-  std::snprintf(text, sizeof text, "%.7g", v);
-  return text;
-}
 
 std::filesystem::path OnlyFile(const std::filesystem::path& dir, const std::string& suffix) {
   std::vector<std::filesystem::path> found;
@@ -63,7 +57,7 @@ std::string SerialLinesJson(const std::filesystem::path& serial_log) {
       std::string text;
       std::getline(fields, text);
       if (!text.empty() && text[0] == ' ') text.erase(0, 1);
-      json += std::string(lines++ ? "," : "") + "{\"t\":" + Number(t) +
+      json += std::string(lines++ ? "," : "") + "{\"t\":" + JsonNumber(t, "%.7g") +
               ",\"text\":" + live::JsonString((dir == ">fw" ? "> " : "") + text + "\n") + "}";
     }
   }
@@ -111,7 +105,7 @@ std::string RunMessage(const std::filesystem::path& csv, const std::filesystem::
     last_t = t;
     json += frames++ ? ",{" : "{";
     for (std::size_t i = 0; i < column.size(); ++i) {
-      json += std::string(i ? "," : "") + "\"" + names[i] + "\":" + Number(values[std::size_t(column[i])]);
+      json += std::string(i ? "," : "") + "\"" + names[i] + "\":" + JsonNumber(values[std::size_t(column[i])], "%.7g");
     }
     json += "}";
   }
@@ -134,8 +128,8 @@ int View(const ViewOptions& options) {
     run = RunMessage(csv, serial, x_lo, x_hi, frames);
     // No scenario here: the track drawn is the cart's travel with a margin.
     hello = "{\"type\":\"hello\",\"mode\":\"view\",\"scenario\":" + live::JsonString(stem) +
-            ",\"track_min_m\":" + Number(std::min(x_lo, 0.0) - 0.05) +
-            ",\"track_max_m\":" + Number(std::max(x_hi, 0.0) + 0.05) +
+            ",\"track_min_m\":" + JsonNumber(std::min(x_lo, 0.0) - 0.05, "%.7g") +
+            ",\"track_max_m\":" + JsonNumber(std::max(x_hi, 0.0) + 0.05, "%.7g") +
             ",\"pole_length_m\":0.3,\"speed\":1,\"buttons\":[]}";
     live::LiveServerOptions server_options;
     server_options.option_name = "cosim view --port";

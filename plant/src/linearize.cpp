@@ -1,5 +1,6 @@
 #include "plant/linearize.h"
 
+#include <Eigen/Eigenvalues>
 #include <cmath>
 
 #include "plant/dynamics.h"
@@ -43,5 +44,9 @@ LinearModel LinearizeUprightVoltage(const PlantParams& params) {
 LinearModel LinearizeUprightDuty(const PlantParams& params) {
   return LinearizeUpright(params, Drive::Kind::kBridgeDriven);
 }
+
+Eigen::Vector4cd Poles(const Eigen::Matrix4d& a) { return Eigen::EigenSolver<Eigen::Matrix4d>(a).eigenvalues(); }
+
+double UnstablePole_per_s(const Eigen::Matrix4d& a) { return Poles(a).real().maxCoeff(); }
 
 }  // namespace plant

@@ -2,7 +2,6 @@
 
 #include <gtest/gtest.h>
 
-#include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <cmath>
 
@@ -26,18 +25,11 @@ Analytic UprightAnalytic(const plant::CartPendulumParams& p, double extra_mass_k
   return {std::sqrt(m * p.gravity_m_per_s2 * d * mx / det), j / det, m * d / det};
 }
 
-double LargestRealPart(const Eigen::Matrix4d& a) {
-  const Eigen::EigenSolver<Eigen::Matrix4d> solver(a);
-  double best = -1e300;
-  for (int i = 0; i < 4; ++i) best = std::max(best, solver.eigenvalues()[i].real());
-  return best;
-}
-
 TEST(Linearize, UprightForceModelHasTheAnalyticUnstablePoleAndInputGains) {
   for (const plant::PlantParams& params : {plant::Table1(), plant::Fig12Heavy()}) {
     const plant::LinearModel lin = plant::LinearizeUprightForce(params);
     const Analytic expected = UprightAnalytic(params.cart_pendulum, 0.0);
-    EXPECT_NEAR(LargestRealPart(lin.a) / expected.pole_per_s, 1.0, 1e-6);
+    EXPECT_NEAR(plant::UnstablePole_per_s(lin.a) / expected.pole_per_s, 1.0, 1e-6);
     EXPECT_NEAR(lin.b[1] / expected.b_cart, 1.0, 1e-6);
     EXPECT_NEAR(lin.b[3] / expected.b_theta, 1.0, 1e-6);
     EXPECT_NEAR(lin.b[0], 0.0, 1e-9);
@@ -48,11 +40,11 @@ TEST(Linearize, UprightForceModelHasTheAnalyticUnstablePoleAndInputGains) {
 
 TEST(Linearize, UprightPolesAreSymmetricPairAndDoubleZero) {
   const plant::LinearModel lin = plant::LinearizeUprightForce(plant::Table1());
-  const Eigen::EigenSolver<Eigen::Matrix4d> solver(lin.a);
+  const Eigen::Vector4cd poles = plant::Poles(lin.a);
   const double pole = UprightAnalytic(plant::Table1().cart_pendulum, 0.0).pole_per_s;
   int near_plus = 0, near_minus = 0, near_zero = 0;
   for (int i = 0; i < 4; ++i) {
-    const auto e = solver.eigenvalues()[i];
+    const auto e = poles[i];
     near_plus += std::abs(e - pole) < 1e-4 * pole;
     near_minus += std::abs(e + pole) < 1e-4 * pole;
     near_zero += std::abs(e) < 1e-3;
@@ -78,7 +70,7 @@ TEST(Linearize, VoltageModelAddsRotorInertiaMotorGainAndBackEmfDamping) {
   const double damping = m.gear_ratio * m.gear_ratio * (k * k / m.resistance_ohm + m.viscous_friction_n_m_s_per_rad) /
                          (m.gear_efficiency * r * r);
   EXPECT_NEAR(-lin.a(1, 1) / (with_rotor.b_cart * damping), 1.0, 1e-5);
-  EXPECT_GT(LargestRealPart(lin.a), 0.0);  // still unstable
+  EXPECT_GT(plant::UnstablePole_per_s(lin.a), 0.0);  // still unstable
 }
 
 }  // namespace

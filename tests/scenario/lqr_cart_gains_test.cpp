@@ -6,7 +6,6 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Core>
-#include <Eigen/Eigenvalues>
 #include <fstream>
 #include <regex>
 #include <sstream>
@@ -56,7 +55,7 @@ TEST(LqrCartGains, TheFirmwareHoldsTheLqrOfItsScenariosRig) {
   EXPECT_NEAR(std::stod(m[3].str()), model.b(1), 1e-3);
   // The closed loop the comment promises is stable.
   const Eigen::Matrix4d closed = model.a - model.b * lqr.k;
-  EXPECT_LT(closed.eigenvalues().real().maxCoeff(), -0.4);
+  EXPECT_LT(plant::UnstablePole_per_s(closed), -0.4);
 }
 
 }  // namespace

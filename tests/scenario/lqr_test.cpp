@@ -4,7 +4,6 @@
 
 #include <gtest/gtest.h>
 
-#include <Eigen/Eigenvalues>
 #include <cmath>
 
 #include "plant/linearize.h"
@@ -32,13 +31,10 @@ TEST(LqrTest, Fig13GainStabilisesTheHeavyPendulum) {
   const LqrSolution sol = SolveLqr(lin.a, lin.b, q, Eigen::MatrixXd::Constant(1, 1, 0.001));
   EXPECT_LT(sol.residual, 1e-6);
   const Eigen::MatrixXd closed = lin.a - lin.b * sol.k;
-  const Eigen::VectorXcd poles = closed.eigenvalues();
+  const Eigen::Vector4cd poles = plant::Poles(closed);
   for (Eigen::Index i = 0; i < poles.size(); ++i) EXPECT_LT(poles[i].real(), 0.0) << poles[i];
   // The open loop is not: the upright pendulum has a pole in the right half plane.
-  const Eigen::VectorXcd open = lin.a.eigenvalues();
-  double max_real = -1e9;
-  for (Eigen::Index i = 0; i < open.size(); ++i) max_real = std::max(max_real, open[i].real());
-  EXPECT_GT(max_real, 1.0);
+  EXPECT_GT(plant::UnstablePole_per_s(lin.a), 1.0);
 }
 
 }  // namespace

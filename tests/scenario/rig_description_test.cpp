@@ -175,7 +175,7 @@ double GrowthRate_per_s(const plant::PlantParams& p, const plant::ActuatorInput&
 TEST(RigDescription, DutyModelsUnstablePoleIsTheNonlinearPlantsGrowthRate) {
   // Duty 0 with the enable high is the bridge braking: ENA high, IN1 = IN2.
   const plant::PlantParams p = ViscousRig();
-  const double pole = UnstablePole_per_s(plant::LinearizeUprightDuty(p).a);
+  const double pole = plant::UnstablePole_per_s(plant::LinearizeUprightDuty(p).a);
   const double growth = GrowthRate_per_s(p, plant::AverageBridge{1.0, false, false});
   EXPECT_NEAR(growth, pole, 0.01 * pole);
   EXPECT_NEAR(pole, DescribePreset("rig").derived.duty_unstable_pole_per_s, 1e-9);  // Coulomb left out
@@ -186,7 +186,7 @@ TEST(RigDescription, VoltageModelsUnstablePoleIsTheNonlinearPlantsGrowthRate) {
   plant::PlantParams p = ViscousRig();
   p.bridge.drop_knee_v = 0.0;
   p.bridge.drop_resistance_ohm = 0.0;
-  const double pole = UnstablePole_per_s(plant::LinearizeUprightVoltage(p).a);
+  const double pole = plant::UnstablePole_per_s(plant::LinearizeUprightVoltage(p).a);
   const double growth = GrowthRate_per_s(p, plant::AverageBridge{1.0, false, false});
   EXPECT_NEAR(growth, pole, 0.01 * pole);
 }

@@ -1,5 +1,6 @@
 #include "cosim/report_text.h"
 
+#include <charconv>
 #include <cmath>
 #include <cstdio>
 
@@ -78,11 +79,22 @@ std::string JsonQuoted(std::string_view s, HighBytes high) {
 
 std::string JsonString(const std::string& raw) { return JsonQuoted(ReplaceInvalidUtf8(raw), HighBytes::kAsIs); }
 
-std::string JsonNumber(double v) {
-  if (!std::isfinite(v)) return "null";
-  char buffer[32];
-  std::snprintf(buffer, sizeof buffer, "%.10g", v);
+std::string FormatDouble(double v, const char* format) {
+  char buffer[64];
+  std::snprintf(buffer, sizeof buffer, format, v);
   return buffer;
+}
+
+std::string JsonNumber(double v, const char* format) { return std::isfinite(v) ? FormatDouble(v, format) : "null"; }
+
+std::string ShortestDouble(double v) {
+  char buffer[32];  // a double needs at most 24
+  return std::string(buffer, std::to_chars(buffer, buffer + sizeof buffer, v).ptr);
+}
+
+std::string VerdictNumber(double v) {
+  if (std::isinf(v)) return v > 0 ? "never" : "-inf";
+  return FormatDouble(v, "%.4g");
 }
 
 }  // namespace cosim

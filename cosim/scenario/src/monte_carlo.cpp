@@ -10,6 +10,7 @@
 
 #include "cosim/scenario_parameters.h"
 #include "cosim/sweep.h"
+#include "cosim/report_text.h"
 
 namespace cosim {
 namespace {
@@ -23,13 +24,6 @@ std::uint64_t SplitMix64(std::uint64_t x) {
   x = (x ^ (x >> 30)) * 0xBF58476D1CE4E5B9ull;
   x = (x ^ (x >> 27)) * 0x94D049BB133111EBull;
   return x ^ (x >> 31);
-}
-
-std::string Number(double v) {
-  if (std::isinf(v)) return v > 0 ? "never" : "-inf";
-  char buffer[32];
-  std::snprintf(buffer, sizeof buffer, "%.4g", v);
-  return buffer;
 }
 
 double MetricOf(const std::vector<MetricValue>& metrics, const std::string& name) {
@@ -71,7 +65,7 @@ double DrawParameter(const MonteCarloParameter& p, double nominal, plant::Rng& r
       if (p.integer) v = std::round(v);
       if (InRange(v, p.min, p.max, p.min_exclusive)) break;
       if (attempt == 10000) {
-        throw std::invalid_argument("monte_carlo: " + p.yaml_name + ": 10000 normal draws around " + Number(mean) +
+        throw std::invalid_argument("monte_carlo: " + p.yaml_name + ": 10000 normal draws around " + VerdictNumber(mean) +
                                     " all outside its range");
       }
     }
@@ -81,9 +75,9 @@ double DrawParameter(const MonteCarloParameter& p, double nominal, plant::Rng& r
   // an error, not silently moved (the loader checks absolute bounds; a
   // relative width only meets its nominal value here).
   if (!InRange(v, p.min, p.max, p.min_exclusive)) {
-    throw std::invalid_argument("monte_carlo: " + p.yaml_name + ": drew " + Number(v) + ", outside its range " + "[" +
-                                Number(p.min) + ", " + Number(p.max) + "] (a width too large for its nominal value " +
-                                Number(nominal) + "?)");
+    throw std::invalid_argument("monte_carlo: " + p.yaml_name + ": drew " + VerdictNumber(v) + ", outside its range " + "[" +
+                                VerdictNumber(p.min) + ", " + VerdictNumber(p.max) + "] (a width too large for its nominal value " +
+                                VerdictNumber(nominal) + "?)");
   }
   return v;
 }
@@ -167,8 +161,8 @@ MonteCarloCheck RateCheck(const MonteCarlo& mc, const MonteCarloRate& rate, cons
   c.result.measured = 100.0 * bound;
   c.result.passed = n > 0 && bound >= rate.rate;
   c.result.message = "outcome " + rate.outcome + " in " + std::to_string(hits) + " of " + std::to_string(n) +
-                     " runs: rate >= " + Number(100.0 * bound) + " % at " + Number(100.0 * rate.confidence) +
-                     " % confidence (Wilson), expected at least " + Number(100.0 * rate.rate) + " %";
+                     " runs: rate >= " + VerdictNumber(100.0 * bound) + " % at " + VerdictNumber(100.0 * rate.confidence) +
+                     " % confidence (Wilson), expected at least " + VerdictNumber(100.0 * rate.rate) + " %";
   return c;
 }
 
@@ -209,8 +203,8 @@ MonteCarloCheck QuantileCheck(const MonteCarlo& mc, const MonteCarloQuantile& qu
   char q_text[32];
   std::snprintf(q_text, sizeof q_text, "%g", quantile.quantile);
   c.result.message = quantile.metric + " quantile " + q_text + " over " + std::to_string(values.size()) +
-                     " runs: " + Number(q) + " " + c.result.unit + ", expected " + quantile.op + " " +
-                     Number(quantile.bound) + " " + c.result.unit +
+                     " runs: " + VerdictNumber(q) + " " + c.result.unit + ", expected " + quantile.op + " " +
+                     VerdictNumber(quantile.bound) + " " + c.result.unit +
                      (missing ? " (a run has no value for the metric)" : "");
   return c;
 }

@@ -1,6 +1,5 @@
 #include "cosim/rig_description.h"
 
-#include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -8,6 +7,7 @@
 #include <map>
 #include <numbers>
 
+#include "cosim/report_text.h"
 #include "cosim/scenario_parameters.h"
 #include "cosim/utf8.h"
 #include "plant/drivetrain.h"
@@ -56,41 +56,20 @@ RigDescription Complete(std::string subject, const plant::PlantParams& plant, co
   d.derived = Derive(plant, sensors);
   d.voltage_model = plant::LinearizeUprightVoltage(plant);
   d.duty_model = plant::LinearizeUprightDuty(plant);
-  d.derived.voltage_unstable_pole_per_s = UnstablePole_per_s(d.voltage_model.a);
-  d.derived.duty_unstable_pole_per_s = UnstablePole_per_s(d.duty_model.a);
+  d.derived.voltage_unstable_pole_per_s = plant::UnstablePole_per_s(d.voltage_model.a);
+  d.derived.duty_unstable_pole_per_s = plant::UnstablePole_per_s(d.duty_model.a);
   return d;
-}
-
-std::string Number(double v, const char* format = "%.6g") {
-  char buffer[40];
-  std::snprintf(buffer, sizeof buffer, format, v);
-  return buffer;
 }
 
 std::string WithUnit(double v, Dimension d) {
   const std::string unit = SiUnit(d);
-  return unit.empty() ? Number(v) : Number(v) + " " + unit;
+  return unit.empty() ? FormatDouble(v, "%.6g") : FormatDouble(v, "%.6g") + " " + unit;
 }
 
-std::string JsonString(const std::string& raw) {
-  std::string out = "\"";
-  for (char c : ReplaceInvalidUtf8(raw)) {
-    if (c == '"' || c == '\\') {
-      out += '\\';
-      out += c;
-    } else if (static_cast<unsigned char>(c) < 0x20) {
-      char buffer[8];
-      std::snprintf(buffer, sizeof buffer, "\\u%04x", unsigned(c));
-      out += buffer;
-    } else {
-      out += c;
-    }
-  }
-  return out + "\"";
-}
-
-// The shortest decimal that reads back as exactly v (rig files round-trip).
-std::string RoundTrip(double v) {
+// The shortest decimal that reads back as exactly v (rig files round-trip),
+// written out in full where it has integer digits (1000000, not 1e+06: a
+// person edits rig files).
+std::string RigFileNumber(double v) {
   // At least the integer digits, so 10 is "10", not "1e+01".
   const int integer_digits = std::abs(v) >= 1.0 ? int(std::floor(std::log10(std::abs(v)))) + 1 : 1;
   for (int digits = std::min(integer_digits, 17); digits <= 17; ++digits) {
@@ -98,10 +77,8 @@ std::string RoundTrip(double v) {
     std::snprintf(buffer, sizeof buffer, "%.*g", digits, v);
     if (std::strtod(buffer, nullptr) == v) return buffer;
   }
-  return Number(v, "%.17g");
+  return FormatDouble(v, "%.17g");
 }
-
-std::string JsonNumber(double v) { return std::isfinite(v) ? Number(v, "%.10g") : "null"; }
 
 // The figures in one list: (key, value, unit, what it is) for both formats.
 struct Figure {
@@ -171,13 +148,6 @@ DerivedFigures Derive(const plant::PlantParams& p, const SensorParams& s) {
   return f;
 }
 
-double UnstablePole_per_s(const Eigen::Matrix4d& a) {
-  const Eigen::Vector4cd eig = Eigen::EigenSolver<Eigen::Matrix4d>(a).eigenvalues();
-  double pole = eig[0].real();
-  for (int i = 1; i < 4; ++i) pole = std::max(pole, eig[i].real());
-  return pole;
-}
-
 RigDescription DescribePreset(const std::string& preset) {
   const auto plant = MakePlantParams(preset, {});
   const SensorParams sensors;
@@ -223,7 +193,7 @@ std::string DescriptionText(const RigDescription& d) {
   t += "\nderived\n";
   for (const Figure& f : Figures(d.derived)) {
     char line[256];
-    const std::string value = Number(f.value) + (f.unit[0] != '\0' ? std::string(" ") + f.unit : "");
+    const std::string value = FormatDouble(f.value, "%.6g") + (f.unit[0] != '\0' ? std::string(" ") + f.unit : "");
     std::snprintf(line, sizeof line, "  %-34s %-22s %s\n", f.key, value.c_str(), f.what);
     t += line;
   }
@@ -233,10 +203,10 @@ std::string DescriptionText(const RigDescription& d) {
     t += "\n  u = " + std::string(m.input) + "\n";
     for (int i = 0; i < 4; ++i) {
       t += "    A[" + std::to_string(i) + "] = [";
-      for (int j = 0; j < 4; ++j) t += Number(m.model->a(i, j), "%12.6g") + (j < 3 ? " " : "");
-      t += "]   B[" + std::to_string(i) + "] = " + Number(m.model->b[i], "%.6g") + "\n";
+      for (int j = 0; j < 4; ++j) t += FormatDouble(m.model->a(i, j), "%12.6g") + (j < 3 ? " " : "");
+      t += "]   B[" + std::to_string(i) + "] = " + FormatDouble(m.model->b[i], "%.6g") + "\n";
     }
-    t += "    unstable pole " + Number(m.pole) + " 1/s\n";
+    t += "    unstable pole " + FormatDouble(m.pole, "%.6g") + " 1/s\n";
   }
   return t;
 }
@@ -288,7 +258,7 @@ std::string DescriptionRigFile(const RigDescription& d, const std::string& rig_n
       y += section + ":  # " + headings.at(section) + "\n";
     }
     const std::string unit = SiUnit(p.dimension);
-    y += "  " + p.name.substr(p.name.find('.') + 1) + ": " + RoundTrip(p.value_si) + (unit.empty() ? "" : " " + unit) +
+    y += "  " + p.name.substr(p.name.find('.') + 1) + ": " + RigFileNumber(p.value_si) + (unit.empty() ? "" : " " + unit) +
          "\n";
   }
   return y;

@@ -129,13 +129,6 @@ std::vector<ExpectationResult> MonteCarloResults(const RunSet& set) {
   return results;
 }
 
-std::string RoundTripNumber(double v) {
-  if (!std::isfinite(v)) return "null";
-  char buffer[32];
-  const auto [end, ec] = std::to_chars(buffer, buffer + sizeof buffer, v);
-  return ec == std::errc{} ? std::string(buffer, end) : JsonNumber(v);
-}
-
 std::string MonteCarloJson(const MonteCarloReport& mc) {
   std::string j = ",\n  \"monte_carlo\": {\n    \"runs\": " + std::to_string(mc.runs_total) +
                   ",\n    \"only_run\": " + (mc.only_run == 0 ? std::string("null") : std::to_string(mc.only_run)) +
@@ -145,7 +138,8 @@ std::string MonteCarloJson(const MonteCarloReport& mc) {
     j += std::string(i == 0 ? "\n" : ",\n") + "      {\"run\": " + std::to_string(r.run_number) +
          ", \"label\": " + JsonString(r.label) + ", \"seed\": " + std::to_string(r.seed) + ", \"values\": {";
     for (std::size_t k = 0; k < r.values.size(); ++k) {
-      j += (k == 0 ? "" : ", ") + JsonString(r.values[k].first) + ": " + RoundTripNumber(r.values[k].second);
+      const auto& [name, value] = r.values[k];
+      j += (k == 0 ? "" : ", ") + JsonString(name) + ": " + (std::isfinite(value) ? ShortestDouble(value) : "null");
     }
     j += "}}";
   }

@@ -1,4 +1,5 @@
 #include "cosim/scenario_parameters.h"
+#include "cosim/report_text.h"
 
 #include <array>
 #include <charconv>
@@ -143,12 +144,6 @@ std::optional<ResolvedParameter> FromTable(std::span<const ParameterSpec> table,
   return std::nullopt;
 }
 
-std::string Number(double v) {
-  char buffer[32];
-  std::snprintf(buffer, sizeof buffer, "%g", v);
-  return buffer;
-}
-
 }  // namespace
 
 std::span<const ParameterSpec> PlantParameters() { return kPlant; }
@@ -278,10 +273,10 @@ std::string DescribeRange(double min, double max, bool min_exclusive, Dimension 
   const bool has_min = min > -kInf;
   const bool has_max = max < kInf;
   if (has_min && has_max) {
-    return std::string("in ") + (min_exclusive ? "(" : "[") + Number(min) + ", " + Number(max) + "]" + unit;
+    return std::string("in ") + (min_exclusive ? "(" : "[") + FormatDouble(min, "%g") + ", " + FormatDouble(max, "%g") + "]" + unit;
   }
-  if (has_min) return (min_exclusive ? "> " : ">= ") + Number(min) + unit;
-  if (has_max) return "<= " + Number(max) + unit;
+  if (has_min) return (min_exclusive ? "> " : ">= ") + FormatDouble(min, "%g") + unit;
+  if (has_max) return "<= " + FormatDouble(max, "%g") + unit;
   return "finite";
 }
 

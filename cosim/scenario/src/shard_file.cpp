@@ -25,9 +25,7 @@ constexpr std::string_view kFormat = "cosim-shard-1";
 std::string Num(double v) {
   if (std::isnan(v)) return "\"nan\"";
   if (std::isinf(v)) return v > 0 ? "\"inf\"" : "\"-inf\"";
-  char buffer[32];
-  const auto [end, ec] = std::to_chars(buffer, buffer + sizeof buffer, v);
-  return std::string(buffer, end);
+  return ShortestDouble(v);
 }
 
 std::string Expectation(const ExpectationResult& e) {

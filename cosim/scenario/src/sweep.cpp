@@ -3,6 +3,7 @@
 #include "cosim/metrics.h"
 #include "cosim/plant_config.h"
 #include "cosim/scenario_parameters.h"
+#include "cosim/report_text.h"
 
 #include <algorithm>
 #include <cctype>
@@ -13,20 +14,6 @@
 
 namespace cosim {
 namespace {
-
-std::string Number(double v) {
-  if (std::isinf(v)) return v > 0 ? "never" : "-inf";
-  char buffer[32];
-  std::snprintf(buffer, sizeof buffer, "%.4g", v);
-  return buffer;
-}
-
-// The shortest text that reads back as exactly `v`: two values never share one.
-std::string RoundTrip(double v) {
-  char buffer[32];
-  const auto [end, ec] = std::to_chars(buffer, buffer + sizeof buffer, v);
-  return ec == std::errc{} ? std::string(buffer, end) : Number(v);
-}
 
 std::string LastPart(const std::string& dotted) {
   const std::size_t dot = dotted.rfind('.');
@@ -112,7 +99,7 @@ std::string FilenameSafe(std::string_view text) {
 std::string LabelValue(const Sweep& sweep, const SweepValue& value) {
   switch (sweep.kind) {
     case SweepKind::kNumber:
-      return RoundTrip(*value.number);
+      return ShortestDouble(*value.number);
     case SweepKind::kSeed:
       return value.text;
     case SweepKind::kFirmware:
@@ -217,7 +204,7 @@ std::vector<ExpectationResult> EvaluateTrends(const Sweep& sweep,
     r.passed = values.size() >= 2;
     std::string list;
     for (std::size_t i = 0; i < values.size(); ++i) {
-      list += (i == 0 ? "" : ", ") + Number(values[i]);
+      list += (i == 0 ? "" : ", ") + VerdictNumber(values[i]);
       if (std::isnan(values[i])) r.passed = false;
       if (i == 0) continue;
       const bool ok = trend.increasing ? values[i] > values[i - 1] : values[i] < values[i - 1];
@@ -225,7 +212,7 @@ std::vector<ExpectationResult> EvaluateTrends(const Sweep& sweep,
     }
     r.message = trend.metric + " " + list + " " + r.unit + " for " + LastPart(sweep.parameter) + " = ";
     for (std::size_t i = 0; i < sweep.values.size(); ++i)
-      r.message += (i == 0 ? "" : ", ") + Number(NumberOf(sweep.values[i]));
+      r.message += (i == 0 ? "" : ", ") + VerdictNumber(NumberOf(sweep.values[i]));
     r.message += std::string(", expected strictly ") + (trend.increasing ? "increasing" : "decreasing");
     results.push_back(std::move(r));
   }
@@ -242,21 +229,21 @@ std::vector<ExpectationResult> EvaluateLimits(const Sweep& sweep, const std::vec
     r.unit = limit.unit;
     std::size_t first_other = 0;
     while (first_other < n && outcome_per_run[first_other] == limit.outcome) ++first_other;
-    const std::string expected = ", expected the last in [" + Number(limit.low) + ", " + Number(limit.high) + "] " +
+    const std::string expected = ", expected the last in [" + VerdictNumber(limit.low) + ", " + VerdictNumber(limit.high) + "] " +
                                  limit.unit + " for " + LastPart(sweep.parameter);
     if (first_other == 0) {
       r.passed = false;
       r.message = "outcome " + outcome_per_run.front() + " already at the first value " +
-                  Number(NumberOf(sweep.values[0])) + " " + limit.unit + expected;
+                  VerdictNumber(NumberOf(sweep.values[0])) + " " + limit.unit + expected;
     } else if (first_other == n) {
       r.passed = false;
-      r.message = "outcome " + limit.outcome + " at every value up to " + Number(NumberOf(sweep.values[n - 1])) + " " +
+      r.message = "outcome " + limit.outcome + " at every value up to " + VerdictNumber(NumberOf(sweep.values[n - 1])) + " " +
                   limit.unit + " (the limit lies beyond the sweep)" + expected;
     } else {
       const double last = NumberOf(sweep.values[first_other - 1]);
       r.passed = last >= limit.low && last <= limit.high;
-      r.message = "outcome " + limit.outcome + " up to " + Number(last) + " " + limit.unit + " (" +
-                  Number(NumberOf(sweep.values[first_other])) + " " + limit.unit + ": " + outcome_per_run[first_other] +
+      r.message = "outcome " + limit.outcome + " up to " + VerdictNumber(last) + " " + limit.unit + " (" +
+                  VerdictNumber(NumberOf(sweep.values[first_other])) + " " + limit.unit + ": " + outcome_per_run[first_other] +
                   ")" + expected;
     }
     results.push_back(std::move(r));

@@ -11,19 +11,13 @@
 #include "cosim/counter_check.h"
 #include "cosim/metrics.h"
 #include "cosim/scenario_parameters.h"
+#include "cosim/report_text.h"
 
 namespace cosim {
 namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr double kDegPerRad = 180.0 / std::numbers::pi;
-
-std::string Number(double v) {
-  if (std::isinf(v)) return v > 0 ? "never" : "-inf";
-  char buffer[32];
-  std::snprintf(buffer, sizeof buffer, "%.4g", v);
-  return buffer;
-}
 
 double WindowEnd(const Expectation& e) { return e.to_s.value_or(std::numeric_limits<double>::infinity()); }
 
@@ -239,8 +233,8 @@ void VerdictBuilder::OnSample(const Sample& s) {
       ++c.checked;
       if (!Compare(e.condition.op, v, e.condition.value)) {
         ExpectationResult r;
-        r.message = e.condition.signal + " = " + Number(v) + " at " + Number(t) + " s, expected " +
-                    std::string(CompareSymbol(e.condition.op)) + " " + Number(e.condition.value);
+        r.message = e.condition.signal + " = " + VerdictNumber(v) + " at " + VerdictNumber(t) + " s, expected " +
+                    std::string(CompareSymbol(e.condition.op)) + " " + VerdictNumber(e.condition.value);
         r.measured = v;
         c.decided = std::move(r);
       }
@@ -299,7 +293,7 @@ void VerdictBuilder::OnSerialLine() {
     ExpectationResult r;
     const bool want = c.e->kind == Expectation::Kind::kSerialSeen;
     r.passed = want;
-    r.message = (want ? "seen at " : "seen, unwanted, at ") + Number(t) + " s: \"" + line_ + "\"";
+    r.message = (want ? "seen at " : "seen, unwanted, at ") + VerdictNumber(t) + " s: \"" + line_ + "\"";
     c.decided = std::move(r);
   }
 }
@@ -311,12 +305,12 @@ ExpectationResult VerdictBuilder::AtEnd(const Check& c, const RunResult& run) co
   switch (e.kind) {
     case Expectation::Kind::kBound:
       if (c.checked == 0) {
-        r.message = "no samples in the window (the run ended at " + Number(end_s_) + " s)";
+        r.message = "no samples in the window (the run ended at " + VerdictNumber(end_s_) + " s)";
       } else {
         r.passed = true;
         r.measured = c.worst;
         r.message = "held at all " + std::to_string(c.checked) + " samples (" +
-                    BoundWorstName(e.condition.op, e.condition.signal) + " " + Number(c.worst) + ")";
+                    BoundWorstName(e.condition.op, e.condition.signal) + " " + VerdictNumber(c.worst) + ")";
       }
       break;
     case Expectation::Kind::kMetric: {
@@ -329,8 +323,8 @@ ExpectationResult VerdictBuilder::AtEnd(const Check& c, const RunResult& run) co
       r.measured = m.value;
       r.unit = m.unit;
       r.passed = Compare(e.condition.op, m.value, threshold);
-      r.message = e.metric + " " + Number(m.value) + " " + m.unit + ", expected " +
-                  std::string(CompareSymbol(e.condition.op)) + " " + Number(threshold) + " " + m.unit;
+      r.message = e.metric + " " + VerdictNumber(m.value) + " " + m.unit + ", expected " +
+                  std::string(CompareSymbol(e.condition.op)) + " " + VerdictNumber(threshold) + " " + m.unit;
       if (e.to_s && end_s_ + 1e-9 < *e.to_s) r.message += " (the run ended before the window did)";
       break;
     }

@@ -33,6 +33,12 @@ LinearModel LinearizeUprightVoltage(const PlantParams& params);
 /// the drop. Current quasi-static as above.
 LinearModel LinearizeUprightDuty(const PlantParams& params);
 
+/// The eigenvalues of a state matrix: the poles of x' = A x [1/s].
+Eigen::Vector4cd Poles(const Eigen::Matrix4d& a);
+/// The largest real part among them (at upright, the unstable pole) [1/s].
+/// One place solves eigenvalues: Eigen's solver is slow to compile.
+double UnstablePole_per_s(const Eigen::Matrix4d& a);
+
 /// The Jacobians of dy/dt = f(y, u) at (y0, u0) by central differences: the
 /// tool behind both of the above, for other operating points and inputs.
 template <class F>

@@ -15,7 +15,14 @@ enum class HighBytes { kAsIs, kAsCodePoints };
 std::string JsonQuoted(std::string_view s, HighBytes high);
 // A quoted JSON string; invalid UTF-8 is replaced first (firmware output may be anything).
 std::string JsonString(const std::string& raw);
-// %.10g, or null for a value that is not finite (JSON has no infinity: "never").
-std::string JsonNumber(double v);
+// `v` through one printf double conversion (`format`, e.g. "%.6g").
+std::string FormatDouble(double v, const char* format);
+// FormatDouble (%.10g unless told), or null for a value that is not finite
+// (JSON has no infinity: "never").
+std::string JsonNumber(double v, const char* format = "%.10g");
+// The shortest text that reads back as exactly `v` (std::to_chars): "0.1", "1e+06", "inf", "nan".
+std::string ShortestDouble(double v);
+// %.4g for a person reading a verdict; +inf is "never" (a time that never came), -inf "-inf".
+std::string VerdictNumber(double v);
 
 }  // namespace cosim

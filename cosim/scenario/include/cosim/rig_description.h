@@ -58,8 +58,6 @@ RigDescription DescribeRigFile(const RigFile& rig);
 RigDescription DescribeScenario(const Scenario& scenario);
 
 DerivedFigures Derive(const plant::PlantParams& plant, const SensorParams& sensors);
-// The eigenvalue of `a` with the largest real part (the unstable pole at upright) [1/s].
-double UnstablePole_per_s(const Eigen::Matrix4d& a);
 
 // The description as text for a terminal, and as one JSON object.
 std::string DescriptionText(const RigDescription& d);
