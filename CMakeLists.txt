@@ -9,6 +9,15 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
 
+# Several sources to a translation unit (CMake's unity build): the headers we
+# lean on cost more to compile than our code, most in the sanitizer build
+# (CLI11 2.1 constructs its global validators in every file that includes it:
+# ~26 s a file there). -DCMAKE_UNITY_BUILD=OFF compiles file by file, so each
+# file's own includes stay checked.
+if(NOT DEFINED CMAKE_UNITY_BUILD)
+  set(CMAKE_UNITY_BUILD ON)
+endif()
+
 option(COSIM_BUILD_TESTS "Build the GoogleTest suites" ON)
 option(COSIM_BUILD_BENCH "Build the benchmarks in bench/" ON)
 
@@ -33,6 +42,12 @@ add_compile_options("$<$<COMPILE_LANGUAGE:CXX>:-Wall;-Wextra;-Wpedantic;-Wshadow
 # GCC 12 reports -Wrestrict and -Wmaybe-uninitialized inside libstdc++'s own
 # std::string code when it is inlined into ours (GCC bug 105329, fixed in 13).
 add_compile_options("$<$<AND:$<COMPILE_LANGUAGE:CXX>,$<CXX_COMPILER_ID:GNU>,$<VERSION_LESS:$<CXX_COMPILER_VERSION>,13>>:-Wno-restrict;-Wno-maybe-uninitialized>")
+# A unity translation unit #includes our .cpp files, which GCC's
+# -Wsubobject-linkage takes for headers: a class there that holds a member of a
+# type from the file's anonymous namespace is fine in a source file.
+if(CMAKE_UNITY_BUILD)
+  add_compile_options("$<$<AND:$<COMPILE_LANGUAGE:CXX>,$<CXX_COMPILER_ID:GNU>>:-Wno-subobject-linkage>")
+endif()
 if(COSIM_WARNINGS_AS_ERRORS)
   add_compile_options("$<$<COMPILE_LANGUAGE:CXX>:-Werror>")
 endif()

@@ -2,10 +2,8 @@ find_package(CLI11 REQUIRED)
 file(GLOB _app_sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/*.cpp")
 add_executable(cosim ${_app_sources})
 target_link_libraries(cosim PRIVATE cosim::lockstep cosim::profile CLI11::CLI11)
-# Ten sources to a translation unit: CLI11 2.1's header constructs its global
-# validators in every file that includes it, about 26 s of the sanitizer
-# build's compile per file (8 s in the release build).
-set_target_properties(cosim PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 10)
+# Ten sources to a unity translation unit, not eight: three for the whole app (CLI11, top level).
+set_target_properties(cosim PROPERTIES UNITY_BUILD_BATCH_SIZE 10)
 # `cosim run` loads scenarios; ${COSIM_FIRMWARE_DIR} in them defaults to this build's firmware.
 target_link_libraries(cosim PRIVATE cosim::scenario)
 # --serial-tcp (debug_session.cpp), --live (live_session.cpp).

@@ -22,7 +22,7 @@ struct CheckOptions {
 };
 
 // Throws what the loader or the sweep planner throws.
-std::string Describe(const std::filesystem::path& file) {
+std::string DescribeFile(const std::filesystem::path& file) {
   const Scenario scenario = LoadScenario(file, DefaultLoadOptions());
   const std::size_t runs = PlanRuns(scenario, file.stem().string()).size();
   const bool model = scenario.controller == Scenario::Controller::kModel;
@@ -34,7 +34,7 @@ int CheckFiles(const CheckOptions& options) {
   int code = kExitOk;
   for (const std::string& name : options.files) {
     try {
-      const std::string what = Describe(name);
+      const std::string what = DescribeFile(name);
       if (!options.quiet) std::printf("ok              %s (%s)\n", name.c_str(), what.c_str());
     } catch (const std::exception& e) {
       std::fprintf(stderr, "cosim: %s\n", MessageOf(e).c_str());

@@ -13,10 +13,10 @@
 namespace cosim {
 namespace {
 
-constexpr std::uint32_t kFlashBytes = 256 * 1024;
 constexpr std::uint32_t kEepromBytes = 4096;
 
 using test::HexRecord;
+using test::kFlashBytes;
 using test::kHexEof;
 const std::string kToEeprom = HexRecord(0x04, 0, {0x00, 0x81});  // upper address 0x0081: 0x810000
 

@@ -24,9 +24,8 @@ extern "C" {
 namespace cosim {
 namespace {
 
-constexpr std::uint32_t kFlashBytes = 256 * 1024;
-
 using test::HexRecord;
+using test::kFlashBytes;
 using test::kHexEof;
 
 std::string ErrorOf(const std::string& text) {

@@ -15,17 +15,12 @@
 #include "cosim/input_error.h"
 #include "engine_test_util.h"
 #include "fixture_path.h"
+#include "hex_record.h"
 
 namespace cosim {
 namespace {
 
 namespace fs = std::filesystem;
-
-std::string SerialText(const RunResult& r) {
-  std::string text;
-  for (const auto& b : r.serial_from_firmware) text.push_back(char(b.value));
-  return text;
-}
 
 std::string BootLine(const fs::path& firmware, const EepromConfig& eeprom) {
   Scenario s = test::FirmwareScenario(firmware, 0.05);
@@ -33,31 +28,16 @@ std::string BootLine(const fs::path& firmware, const EepromConfig& eeprom) {
   Engine engine(s);
   const RunResult r = engine.Run();
   EXPECT_EQ(r.outcome, Outcome::kCompleted) << r.detail;
-  const std::string text = SerialText(r);
+  const std::string text = SerialText(r.serial_from_firmware);
   const auto at = text.find("boots ");
   return at == std::string::npos ? "(no boot line in `" + text + "`)" : text.substr(at, text.find('\r', at) - at);
 }
 
-fs::path TempDir(const std::string& name) {
+fs::path EepromDir(const std::string& name) {
   const fs::path dir = fs::temp_directory_path() / ("cosim_eeprom_" + name + "_" + std::to_string(::getpid()));
   fs::remove_all(dir);
   fs::create_directories(dir);
   return dir;
-}
-
-std::string Record(std::uint8_t type, std::uint16_t offset, const std::vector<std::uint8_t>& data) {
-  std::vector<std::uint8_t> b{std::uint8_t(data.size()), std::uint8_t(offset >> 8), std::uint8_t(offset), type};
-  b.insert(b.end(), data.begin(), data.end());
-  unsigned sum = 0;
-  for (auto x : b) sum += x;
-  b.push_back(std::uint8_t(0x100 - (sum & 0xFF)));
-  std::string line = ":";
-  char digits[3];
-  for (auto x : b) {
-    std::snprintf(digits, sizeof digits, "%02X", x);
-    line += digits;
-  }
-  return line + "\n";
 }
 
 // The fixture's HEX (built without .eeprom, like the IDE's) with its
@@ -71,8 +51,8 @@ fs::path HexWithEeprom(const fs::path& dir, std::uint8_t boots) {
   std::ifstream in(test::FixtureHex("eeprom_boots"));
   std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   text = text.substr(0, text.find(":00000001FF"));
-  text += Record(0x04, 0, {0x00, 0x81});
-  text += Record(0x00, 0, elf.eeprom);
+  text += test::HexRecord(0x04, 0, {0x00, 0x81});
+  text += test::HexRecord(0x00, 0, elf.eeprom);
   text += ":00000001FF\n";
   const fs::path hex = dir / "with_eeprom.hex";
   std::ofstream(hex) << text;
@@ -88,7 +68,7 @@ TEST(EepromRig, InitialFirmwareLoadsTheElfEepromSection) {
 }
 
 TEST(EepromRig, KeepCarriesTheContentsToTheNextRun) {
-  const fs::path dir = TempDir("keep");
+  const fs::path dir = EepromDir("keep");
   const fs::path kept = dir / "board.eeprom";
   EXPECT_EQ(BootLine(test::FixtureElf("eeprom_boots"), {EepromConfig::Initial::kErased, {}, kept}), "boots 1");
   ASSERT_TRUE(fs::exists(kept));
@@ -105,7 +85,7 @@ TEST(EepromRig, KeepCarriesTheContentsToTheNextRun) {
 }
 
 TEST(EepromRig, HexEepromRecordsLoadOnlyWithInitialFirmware) {
-  const fs::path dir = TempDir("hex");
+  const fs::path dir = EepromDir("hex");
   const fs::path hex = HexWithEeprom(dir, 7);
   EXPECT_EQ(BootLine(hex, {}), "boots 1") << "an IDE upload never writes the EEPROM";
   EXPECT_EQ(BootLine(hex, {EepromConfig::Initial::kFirmware, {}, {}}), "boots 8");
@@ -113,12 +93,12 @@ TEST(EepromRig, HexEepromRecordsLoadOnlyWithInitialFirmware) {
 }
 
 TEST(EepromRig, InitialHexFileStartsFromItsBytes) {
-  const fs::path dir = TempDir("eep");
+  const fs::path dir = EepromDir("eep");
   // An .eep as the IDE exports it: EEPROM addresses from 0.
   ElfImage elf = ReadElfImage(test::FixtureElf("eeprom_boots"), {256 * 1024, 4096, 3});
   std::replace(elf.eeprom.begin(), elf.eeprom.end(), std::uint8_t(40), std::uint8_t(99));
   const fs::path eep = dir / "preset.eep";
-  std::ofstream(eep) << Record(0x00, 0, elf.eeprom) << ":00000001FF\n";
+  std::ofstream(eep) << test::HexRecord(0x00, 0, elf.eeprom) << test::kHexEof;
   EXPECT_EQ(BootLine(test::FixtureElf("eeprom_boots"), {EepromConfig::Initial::kFile, eep, {}}), "boots 100");
   fs::remove_all(dir);
 }
@@ -135,7 +115,7 @@ TEST(EepromRig, InitialFirmwareWithoutEepromDataIsAnInputError) {
 }
 
 TEST(EepromRig, RawImageOfTheWrongSizeIsAnInputError) {
-  const fs::path dir = TempDir("size");
+  const fs::path dir = EepromDir("size");
   const fs::path raw = dir / "short.bin";
   std::ofstream(raw) << "abc";
   Scenario s = test::FirmwareScenario(test::FixtureElf("eeprom_boots"), 0.01);

@@ -20,19 +20,13 @@ RunResult RunFault(const std::string& command, double duration_s = 1.5, EngineOp
 
 double AtSeconds(const FirmwareSite& site) { return ToSeconds(site.cycle, test::kFcpuHz); }
 
-std::string SerialText(const RunResult& r) {
-  std::string text;
-  for (const auto& b : r.serial_from_firmware) text.push_back(char(b.value));
-  return text;
-}
-
 TEST(EngineOutcomes, CompletedRunReachesTheEndTime) {
   const RunResult r = RunFault("", 0.5);
   EXPECT_EQ(r.outcome, Outcome::kCompleted) << r.detail;
   EXPECT_EQ(OutcomeName(r.outcome), "completed");
   EXPECT_EQ(r.simulated.count, 8'000'000u);
   EXPECT_EQ(r.samples.size(), 501u) << "one sample per ms, both ends included";
-  EXPECT_NE(SerialText(r).find("alive 400"), std::string::npos);
+  EXPECT_NE(SerialText(r.serial_from_firmware).find("alive 400"), std::string::npos);
   EXPECT_FALSE(r.encoder_check.available) << "the fixture has no encoder counter";
 }
 
@@ -98,7 +92,7 @@ TEST(EngineOutcomes, RunCanContinueThroughAWatchdogReset) {
   const RunResult r = RunFault("w", 0.6, options);
   EXPECT_EQ(r.outcome, Outcome::kCompleted) << r.detail;
   EXPECT_EQ(r.watchdog_resets, 1u);
-  const std::string text = SerialText(r);
+  const std::string text = SerialText(r.serial_from_firmware);
   const auto first = text.find("faults\r\n");
   ASSERT_NE(first, std::string::npos);
   EXPECT_NE(text.find("faults\r\n", first + 1), std::string::npos) << "the firmware boots again:\n" << text;

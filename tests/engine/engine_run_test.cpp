@@ -14,16 +14,17 @@
 #include "cosim/engine.h"
 #include "engine_test_util.h"
 #include "fixture_path.h"
+#include "test_units.h"
 
 namespace cosim {
 namespace {
 
 namespace fs = std::filesystem;
 
-constexpr double kDegToRad = std::numbers::pi / 180.0;
+using test::kDeg;
 // Short enough for a test, long enough for the hand to bring the pendulum up
 // (about 1 s from hanging) and for the firmware to take over.
-constexpr double kDuration_s = 2.5;
+constexpr double kEngineRun_s = 2.5;
 constexpr double kRelease_s = 1.5;
 
 fs::path PendulumElf() { return test::FirmwareFile("pendulum/pendulum_firmware.elf"); }
@@ -41,11 +42,11 @@ class EngineRunTest : public ::testing::Test {
   // Held 3 degrees from upright, released; the sonar with beam noise, so the
   // seed reaches the firmware's position estimate and through it the motor.
   static Scenario NoisyPendulum(const fs::path& firmware, std::uint64_t seed) {
-    Scenario s = test::FirmwareScenario(firmware, kDuration_s);
+    Scenario s = test::FirmwareScenario(firmware, kEngineRun_s);
     s.seed = seed;
     s.recording.serial_log = true;
     s.sensor_overrides["sonar.jitter_sigma_s"] = 10e-6;
-    s.steps.push_back(test::At(0.0, HoldStep{3.0 * kDegToRad}));
+    s.steps.push_back(test::At(0.0, HoldStep{3.0 * kDeg}));
     s.steps.push_back(test::At(kRelease_s, ReleaseStep{}));
     return s;
   }
@@ -101,7 +102,7 @@ TEST_F(EngineRunTest, SameScenarioAndSeedGiveByteIdenticalFiles) {
   const RunResult second = RunInto("b", 7);
   // Balancing is not the point here (engine tests of issue 6 judge that): the
   // run goes to its end whether or not the pendulum stays up.
-  ASSERT_EQ(first.simulated_s, kDuration_s) << first.detail;
+  ASSERT_EQ(first.simulated_s, kEngineRun_s) << first.detail;
   EXPECT_EQ(first.outcome, second.outcome);
   EXPECT_EQ(first.detail, second.detail);
   EXPECT_GT(first.sonar_measurements, 10u) << "the noise source is not exercised";
@@ -115,8 +116,8 @@ TEST_F(EngineRunTest, SameScenarioAndSeedGiveByteIdenticalFiles) {
 TEST_F(EngineRunTest, AnotherSeedWithSensorNoiseChangesTheCsv) {
   const RunResult seven = RunInto("seven", 7);
   const RunResult eight = RunInto("eight", 8);
-  ASSERT_EQ(seven.simulated_s, kDuration_s) << seven.detail;
-  ASSERT_EQ(eight.simulated_s, kDuration_s) << eight.detail;
+  ASSERT_EQ(seven.simulated_s, kEngineRun_s) << seven.detail;
+  ASSERT_EQ(eight.simulated_s, kEngineRun_s) << eight.detail;
   EXPECT_NE(Hash(Contents(seven.csv_path)), Hash(Contents(eight.csv_path)));
 }
 

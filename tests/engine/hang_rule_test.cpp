@@ -34,12 +34,6 @@ double ReadAfter(const std::string& name, double duration_s, const std::string& 
   return test::ReadVariable(engine.avr(), variable);
 }
 
-std::string Text(const std::vector<SerialByte>& bytes) {
-  std::string text;
-  for (const SerialByte& b : bytes) text.push_back(char(b.value));
-  return text;
-}
-
 double SiteSeconds(const RunResult& r) { return r.site ? ToSeconds(r.site->cycle, test::kFcpuHz) : -1.0; }
 
 // --- alive ------------------------------------------------------------------
@@ -69,7 +63,7 @@ TEST(HangRule, ArduinoSleepIdleFixtureIsAlive) {
 TEST(HangRule, ArduinoMicrosMillisFixtureIsAlive) {
   const RunResult r = RunFixture("micros_millis", 2.1);
   EXPECT_EQ(r.outcome, Outcome::kCompleted) << r.detail;
-  EXPECT_EQ(SplitLines(r.serial_from_firmware, false).size(), 2u) << Text(r.serial_from_firmware);
+  EXPECT_EQ(SplitLines(r.serial_from_firmware, false).size(), 2u) << SerialText(r.serial_from_firmware);
 }
 
 TEST(HangRule, PollingUartEchoFedMoreOftenThanTheTimeoutIsAlive) {
@@ -82,7 +76,7 @@ TEST(HangRule, PollingUartEchoFedMoreOftenThanTheTimeoutIsAlive) {
   }
   const RunResult r = RunFixture("uart_poll_echo", 1.6, steps);
   EXPECT_EQ(r.outcome, Outcome::kCompleted) << r.detail;
-  EXPECT_EQ(Text(r.serial_from_firmware), sent);
+  EXPECT_EQ(SerialText(r.serial_from_firmware), sent);
 }
 
 TEST(HangRule, UartFloodWithInterruptsOffIsAlive) {
@@ -91,7 +85,7 @@ TEST(HangRule, UartFloodWithInterruptsOffIsAlive) {
   // 117647 baud, 10 bits a frame: 1360 cycles a byte, back to back.
   const double expected = 16e6 / 1360.0;
   EXPECT_NEAR(double(r.serial_from_firmware.size()), expected, 2.0);
-  const std::string text = Text(r.serial_from_firmware);
+  const std::string text = SerialText(r.serial_from_firmware);
   EXPECT_EQ(text.substr(0, 30), "ABCDEFGHIJKLMNOPQRSTUVWXYZABCD");
 }
 
@@ -103,7 +97,7 @@ TEST(HangRule, WatchdogLoopStopsAtTheFirstResetByDefault) {
   EXPECT_EQ(r.watchdog_resets, 1u);
   // WDTO_15MS: 2048 cycles of the 128 kHz watchdog oscillator = 16 ms after it is armed.
   EXPECT_NEAR(SiteSeconds(r), 0.016, 0.0002);
-  EXPECT_EQ(Text(r.serial_from_firmware), "boot 0\r\n");
+  EXPECT_EQ(SerialText(r.serial_from_firmware), "boot 0\r\n");
 }
 
 TEST(HangRule, WatchdogLoopRebootsEvery16MsAndIsNeverHung) {
@@ -117,7 +111,7 @@ TEST(HangRule, WatchdogLoopRebootsEvery16MsAndIsNeverHung) {
   EXPECT_NEAR(period_s, 0.016, 0.0002);  // 16 ms from the boot's WDR
   const double first_s = ToSeconds(r.watchdog_reset_sites[0].cycle, test::kFcpuHz);
   EXPECT_EQ(r.watchdog_resets, 1 + std::uint64_t((1.0 - first_s) / period_s));
-  const std::string text = Text(r.serial_from_firmware);
+  const std::string text = SerialText(r.serial_from_firmware);
   EXPECT_EQ(text.rfind("boot 0\r\nboot 1\r\nboot 2\r\n", 0), 0u) << text;
   EXPECT_NE(text.find("boot " + std::to_string(r.watchdog_resets) + "\r\n"), std::string::npos) << text;
 }

@@ -20,11 +20,12 @@
 #include "engine_test_util.h"
 #include "fixture_path.h"
 #include "foreign_rig.h"
+#include "test_units.h"
 
 namespace cosim {
 namespace {
 
-constexpr double kDegToRad = std::numbers::pi / 180.0;
+using test::kDeg;
 
 // What a run leaves behind, down to the CPU's registers and SRAM.
 struct Trace {
@@ -116,9 +117,9 @@ void ExpectSameRun(const Trace& single, const Trace& batched) {
 Scenario PaperRun(double duration_s) {
   Scenario s = test::FirmwareScenario(test::FirmwareFile("pendulum/pendulum_firmware.elf"), duration_s);
   s.sensor_overrides["sonar.jitter_sigma_s"] = 10e-6;
-  s.steps.push_back(test::At(0.0, HoldStep{-10.0 * kDegToRad}));
+  s.steps.push_back(test::At(0.0, HoldStep{-10.0 * kDeg}));
   s.steps.push_back(test::At(0.3, SerialWriteStep{"gp 0.1945 0 0.3\n"}));
-  s.steps.push_back(test::At(0.8, HoldStep{3.0 * kDegToRad}));
+  s.steps.push_back(test::At(0.8, HoldStep{3.0 * kDeg}));
   s.steps.push_back(test::At(1.0, ReleaseStep{}));
   return s;
 }

@@ -14,7 +14,7 @@
 namespace cosim {
 namespace {
 
-constexpr double kDuration_s = 0.05;
+constexpr double kMisbehavingRun_s = 0.05;
 constexpr std::uint16_t kPortB = 0x25;  // data address of PORTB
 
 struct Crash {
@@ -27,7 +27,7 @@ struct Crash {
 };
 
 Crash RunFixture(const std::string& name) {
-  Engine engine(test::FirmwareScenario(test::FixtureElf(name), kDuration_s));
+  Engine engine(test::FirmwareScenario(test::FixtureElf(name), kMisbehavingRun_s));
   Crash crash;
   crash.result = engine.Run();
   const avr_t* avr = engine.avr().raw();

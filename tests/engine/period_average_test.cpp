@@ -27,10 +27,10 @@ struct DriveCase {
 
 std::string Name(const DriveCase& c) { return std::string(1, c.mode) + (c.frequency == '4' ? "_4kHz" : "_1kHz"); }
 
-constexpr double kDuration_s = 0.25;
+constexpr double kAveragedRun_s = 0.25;
 
 Scenario DriveScenario(const DriveCase& c, double sample_period_s) {
-  Scenario s = test::FirmwareScenario(test::FixtureElf("drive_modes"), kDuration_s);
+  Scenario s = test::FirmwareScenario(test::FixtureElf("drive_modes"), kAveragedRun_s);
   s.wiring.motor_ena = PinRef{'B', 5, 11};
   s.wiring.motor_in1 = PinRef{'B', 6, 12};
   s.wiring.motor_in2 = PinRef{'B', 7, 13};

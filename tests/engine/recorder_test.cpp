@@ -19,7 +19,7 @@ std::string ReadFile(const std::filesystem::path& p) {
   return ss.str();
 }
 
-std::filesystem::path TempDir(const std::string& name) {
+std::filesystem::path RecorderDir(const std::string& name) {
   auto dir = std::filesystem::temp_directory_path() / ("cosim_recorder_test_" + name);
   std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir);
@@ -27,7 +27,7 @@ std::filesystem::path TempDir(const std::string& name) {
 }
 
 TEST(AtomicFile, AppearsOnlyWhenCommitted) {
-  const auto dir = TempDir("atomic");
+  const auto dir = RecorderDir("atomic");
   const auto path = dir / "out.csv";
   {
     AtomicFile file(path);
@@ -45,7 +45,7 @@ TEST(AtomicFile, AppearsOnlyWhenCommitted) {
 }
 
 TEST(CsvRecorder, HeaderAndExactNumbers) {
-  const auto dir = TempDir("csv");
+  const auto dir = RecorderDir("csv");
   CsvRecorder csv(dir / "run.csv", {"fw_encoder_count"});
   Sample s;
   s[kColTime_s] = 0.001;
@@ -70,7 +70,7 @@ TEST(CsvRecorder, HeaderAndExactNumbers) {
 }
 
 TEST(VcdWriter, CyclesInPicosecondsAndChangesOnly) {
-  const auto dir = TempDir("vcd");
+  const auto dir = RecorderDir("vcd");
   {
     VcdWriter vcd(dir / "run.vcd", 16'000'000);
     const int a = vcd.AddWire("encoder_a");
@@ -92,7 +92,7 @@ TEST(VcdWriter, CyclesInPicosecondsAndChangesOnly) {
 }
 
 TEST(SerialLog, LinesInCycleOrderWithBothDirections) {
-  const auto dir = TempDir("serial");
+  const auto dir = RecorderDir("serial");
   std::vector<SerialByte> out, in;
   std::uint64_t c = 100;
   for (char ch : std::string("ok\r\nT,1\r\n")) out.push_back({Cycles{c += 10}, std::uint8_t(ch)});
@@ -110,7 +110,7 @@ TEST(SerialLog, LinesInCycleOrderWithBothDirections) {
 // written at once from all of them: ties to the input, a line held back
 // while a line of the other direction that started earlier is still open.
 TEST(SerialLog, WrittenAsTheRunGoesIsTheSameFile) {
-  const auto dir = TempDir("serial_stream");
+  const auto dir = RecorderDir("serial_stream");
   std::vector<SerialByte> out, in;
   std::uint64_t c = 0;
   for (int line = 0; line < 300; ++line) {
@@ -138,7 +138,7 @@ TEST(SerialLog, WrittenAsTheRunGoesIsTheSameFile) {
 
 // A rename that fails (the name is a directory) leaves no partial file.
 TEST(AtomicFile, FailedRenameLeavesNoPartial) {
-  const auto dir = TempDir("atomic_rename");
+  const auto dir = RecorderDir("atomic_rename");
   std::filesystem::create_directories(dir / "report.xml");
   AtomicFile file(dir / "report.xml");
   file.Write("abc", 3);

@@ -12,6 +12,7 @@
 
 #include "cosim/avr.h"
 #include "fixture_path.h"
+#include "simavr_probes/atmega2560.h"
 #include "simavr_probes/mega_pwm_pins.h"
 #include "simavr_probes/pin_edges.h"
 #include "simavr_probes/pin_waveform.h"
@@ -21,7 +22,7 @@ namespace {
 
 using namespace simavr_probes;
 
-constexpr double kFcpuHz = 16e6;
+using simavr_probes::atmega2560::kFcpuHz;
 // The fixture's schedule (firmware/fixtures/analog_write): step k gives PWM
 // pin j the value kStepValues[(j + k) % 7] for 25 ms; pin 22 (PA0) toggles
 // as a step begins.

@@ -23,7 +23,7 @@ namespace {
 using namespace simavr_probes::atmega2560;
 using simavr_probes::ActiveCycleTimers;
 
-constexpr std::uint64_t kSetupDoneCycle = kFcpuHz / 100;  // 10 ms: setup() has long finished
+constexpr std::uint64_t kSetupDoneAt10msCycle = kFcpuHz / 100;  // 10 ms: setup() has long finished
 constexpr std::uint64_t kHoldCycles = 10'000;
 // Entry 5 + JMP 3 + RETI 5 + one main-program instruction is the shortest
 // possible ISR round trip; the compiled ISR adds its pushes, counting and pops.
@@ -37,7 +37,7 @@ struct LevelRun {
       : avr(FixtureElf("extint_level")), symbols(ElfSymbols::Read(FixtureElf("extint_level"))) {
     avr.DrivePin('A', 0, one_shot);
     avr.DrivePin('E', 4, true);
-    avr.RunUntil(Cycles{kSetupDoneCycle});
+    avr.RunUntil(Cycles{kSetupDoneAt10msCycle});
   }
   std::uint32_t level_runs() const { return ReadSramU16(avr, symbols, "level_isr_runs"); }
   std::uint32_t change_runs() const { return ReadSramU16(avr, symbols, "change_isr_runs"); }

@@ -15,7 +15,7 @@
 namespace cosim::test {
 namespace {
 
-constexpr std::uint64_t kSetupDoneCycle = 16'000;  // 1 ms at 16 MHz: setup has long finished
+constexpr std::uint64_t kSetupDoneAt1msCycle = 16'000;  // 1 ms at 16 MHz: setup has long finished
 constexpr std::uint64_t kBetweenEdgesCycles = 2'000;
 constexpr int kEdges = 10;
 
@@ -24,7 +24,7 @@ struct PinChangeRun {
   ElfSymbols symbols{ElfSymbols::Read(FixtureElf("pin_change"))};
   PinChangeRun() {
     for (auto [port, bit] : {std::pair{'B', 0}, std::pair{'J', 0}, std::pair{'K', 0}}) avr.DrivePin(port, bit, true);
-    avr.RunUntil(Cycles{kSetupDoneCycle});
+    avr.RunUntil(Cycles{kSetupDoneAt1msCycle});
   }
   // `edges` changes of one pin, each given time to be served.
   void Toggle(char port, int bit, int edges) {

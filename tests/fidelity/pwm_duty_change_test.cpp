@@ -9,6 +9,7 @@
 
 #include "cosim/avr.h"
 #include "fixture_path.h"
+#include "simavr_probes/atmega2560.h"
 #include "simavr_probes/mega_pwm_pins.h"
 #include "simavr_probes/pin_edges.h"
 #include "simavr_probes/pin_waveform.h"
@@ -18,7 +19,7 @@ namespace {
 
 using namespace simavr_probes;
 
-constexpr double kFcpuHz = 16e6;
+using simavr_probes::atmega2560::kFcpuHz;
 // firmware/fixtures/pwm_duty_change: duties 200 and 64, switched every 10 ms
 // on pin 13 (PB7, Timer/Counter0 fast PWM) and pin 5 (PE3, Timer/Counter3
 // phase correct PWM).
@@ -26,7 +27,7 @@ constexpr int kHighDuty = 200;
 constexpr int kLowDuty = 64;
 constexpr Cycles kRunLength{250 * 16'000};
 constexpr Cycles kStartup{5 * 16'000};
-constexpr std::uint64_t kEdgeJitterCycles = 4;
+constexpr std::uint64_t kPwmEdgeJitterCycles = 4;
 
 // Counts the pulses of each expected width; a pulse of any other width fails.
 std::map<int, int> PulsesByDuty(const PinEdgeRecorder& pin, bool fast_pwm) {
@@ -35,7 +36,8 @@ std::map<int, int> PulsesByDuty(const PinEdgeRecorder& pin, bool fast_pwm) {
   for (const HighPulse& pulse : HighPulsesIn(pin, kStartup.count, kRunLength.count)) {
     bool known = false;
     for (int duty : {kHighDuty, kLowDuty}) {
-      if (std::abs(double(pulse.width_cycles) - ArduinoPwmDuty(fast_pwm, duty) * period_cycles) <= kEdgeJitterCycles) {
+      if (std::abs(double(pulse.width_cycles) - ArduinoPwmDuty(fast_pwm, duty) * period_cycles) <=
+          kPwmEdgeJitterCycles) {
         ++counts[duty];
         known = true;
       }
@@ -61,7 +63,7 @@ TEST(PwmDutyChange, FastPwmTakesTheNewCompareValueAtBottom) {
   const std::vector<HighPulse> pulses = HighPulsesIn(pin13, kStartup.count, kRunLength.count);
   for (std::size_t i = 1; i < pulses.size(); ++i) {
     const double gap = double(pulses[i].rise_cycle - pulses[i - 1].rise_cycle);
-    EXPECT_NEAR(gap, period_cycles, kEdgeJitterCycles) << "rising edge at cycle " << pulses[i].rise_cycle;
+    EXPECT_NEAR(gap, period_cycles, kPwmEdgeJitterCycles) << "rising edge at cycle " << pulses[i].rise_cycle;
   }
   EXPECT_TRUE(avr.FidelityErrors().empty()) << avr.FidelityErrors().front();
 }

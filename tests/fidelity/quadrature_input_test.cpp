@@ -13,6 +13,7 @@
 
 #include "cosim/avr.h"
 #include "fixture_path.h"
+#include "simavr_probes/atmega2560.h"
 #include "simavr_probes/pin_edges.h"
 #include "simavr_probes/quadrature_source.h"
 #include "simavr_probes/serial_query.h"
@@ -23,7 +24,7 @@ namespace {
 
 using simavr_probes::PinEdgeRecorder;
 
-constexpr std::uint64_t kFcpuHz = 16'000'000;
+using simavr_probes::atmega2560::kFcpuHz;
 constexpr Cycles kBoot{50 * 16'000};
 constexpr std::uint64_t kAnswerTimeoutCycles = 20 * 16'000;
 

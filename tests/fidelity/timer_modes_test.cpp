@@ -12,6 +12,7 @@
 
 #include "cosim/avr.h"
 #include "fixture_path.h"
+#include "simavr_probes/atmega2560.h"
 #include "simavr_probes/pin_edges.h"
 #include "simavr_probes/pin_waveform.h"
 
@@ -20,7 +21,7 @@ namespace {
 
 using namespace simavr_probes;
 
-constexpr double kFcpuHz = 16e6;
+using simavr_probes::atmega2560::kFcpuHz;
 
 // f = f_clk / (N * (TOP + 1))
 constexpr double FastPwmHz(int n, int top) { return kFcpuHz / (double(n) * (top + 1)); }

@@ -10,10 +10,9 @@
 #include <vector>
 
 #include "plant/plant.h"
+#include "quantum.h"
 
 namespace {
-
-constexpr double kQuantum_s = 10e-6;  // the cosim's default step
 
 Eigen::Vector4d Mechanical(const plant::State& s) {
   return {s.cart_pos_m, s.cart_vel_m_per_s, s.theta_rad, s.theta_dot_rad_per_s};

@@ -7,10 +7,10 @@
 #include <vector>
 
 #include "plant/plant.h"
+#include "quantum.h"
 
 namespace {
 
-constexpr double kQuantum_s = 10e-6;
 constexpr double kRadPerCount = 2.0 * std::numbers::pi / 2400.0;
 
 // A one-piece step with theta following the Hermite cubic through the given

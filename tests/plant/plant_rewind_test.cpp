@@ -15,7 +15,7 @@ plant::PlantParams Rig() {
   return p;
 }
 
-plant::State Swinging() {
+plant::State NearUprightFalling() {
   plant::State s = plant::HangingAtRest(0.05);
   s.theta_rad = 0.3;  // near upright, falling: every state component moves
   s.theta_dot_rad_per_s = 1.5;
@@ -31,7 +31,7 @@ double Gap(const plant::State& a, const plant::State& b) {
 
 TEST(PlantRewind, RewindingIsIntegratingOnlyThatFar) {
   const plant::AverageBridge drive{0.6, true, false};
-  plant::Plant planned(Rig(), Swinging());
+  plant::Plant planned(Rig(), NearUprightFalling());
   planned.Advance(1e-3, drive);
   const plant::StepTrace before = planned.last_step();
   std::size_t i = 0;
@@ -53,7 +53,7 @@ TEST(PlantRewind, RewindingIsIntegratingOnlyThatFar) {
   // (measured: 1.0e-5 rad/s, 2.7e-6 m/s, 0.02 % of the current).
   plant::PlantParams fine_params = Rig();
   fine_params.integrator.max_substep_s = 1e-6;
-  plant::Plant fine(fine_params, Swinging());
+  plant::Plant fine(fine_params, NearUprightFalling());
   for (int k = 0; k < 37; ++k) fine.Advance(10e-6, drive);
   EXPECT_LT(Gap(planned.state(), fine.state()), 2e-5);
   EXPECT_NEAR(planned.state().motor_current_a, fine.state().motor_current_a,
@@ -61,10 +61,10 @@ TEST(PlantRewind, RewindingIsIntegratingOnlyThatFar) {
 }
 
 TEST(PlantRewind, ContinueKeepsTheStepAndSwitchesTheInput) {
-  plant::Plant joined(Rig(), Swinging());
+  plant::Plant joined(Rig(), NearUprightFalling());
   joined.Advance(10e-6, plant::AverageBridge{0.3, true, false});
   joined.Continue(150e-6, plant::AverageBridge{1.0, false, true});
-  plant::Plant apart(Rig(), Swinging());
+  plant::Plant apart(Rig(), NearUprightFalling());
   apart.Advance(10e-6, plant::AverageBridge{0.3, true, false});
   const plant::State middle = apart.state();
   apart.Advance(150e-6, plant::AverageBridge{1.0, false, true});
@@ -74,7 +74,7 @@ TEST(PlantRewind, ContinueKeepsTheStepAndSwitchesTheInput) {
   // Rewinding into the second input's part integrates it with that input
   // (a reverse drive there: the rewound current is below the first part's end).
   joined.RewindTo(60e-6);
-  plant::Plant again(Rig(), Swinging());
+  plant::Plant again(Rig(), NearUprightFalling());
   again.Advance(10e-6, plant::AverageBridge{0.3, true, false});
   again.Advance(50e-6, plant::AverageBridge{1.0, false, true});
   EXPECT_LT(Gap(joined.state(), again.state()), 1e-5);
@@ -100,7 +100,7 @@ TEST(PlantRewind, EventsAfterTheRewindAreForgotten) {
 }
 
 TEST(PlantRewind, OutsideTheStepIsAnError) {
-  plant::Plant p(Rig(), Swinging());
+  plant::Plant p(Rig(), NearUprightFalling());
   p.Advance(1e-3, plant::AverageBridge{0.5, true, false});
   EXPECT_THROW(p.RewindTo(1.1e-3), std::out_of_range);
   EXPECT_THROW(p.RewindTo(-1e-6), std::out_of_range);

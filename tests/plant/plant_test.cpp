@@ -8,10 +8,9 @@
 
 #include "allocation_counter.h"
 #include "plant/encoder.h"
+#include "quantum.h"
 
 namespace {
-
-constexpr double kQuantum_s = 10e-6;
 
 TEST(Plant, AdvanceStateAtAndEncoderEdgesAllocateNothing) {
   plant::State start = plant::HangingAtRest(0.1);

@@ -8,7 +8,7 @@
 
 namespace {
 
-plant::State Swinging() {
+plant::State SwingingFromHanging() {
   plant::State s = plant::HangingAtRest(0.1);
   s.theta_rad += 1.5;
   s.theta_dot_rad_per_s = 2.0;
@@ -17,7 +17,7 @@ plant::State Swinging() {
 }
 
 TEST(StepTrace, EndsAreTheStepsStartAndEndStates) {
-  plant::Plant p(plant::Table1(), Swinging());
+  plant::Plant p(plant::Table1(), SwingingFromHanging());
   const plant::StateVector before = p.state_vector();
   p.Advance(10e-6, plant::AverageBridge{0.7, true, false});
   EXPECT_EQ(p.last_step().start(), before);
@@ -30,7 +30,7 @@ TEST(StepTrace, InterpolationInsideAStepMatchesAFineReference) {
   // After 2 ms of drive (the current past the bridge-drop knee), one 100 us step
   // (10 pieces) interpolated at 37 us vs. a run with 1 us sub-steps to 37 us.
   const plant::ActuatorInput drive = plant::AverageBridge{1.0, false, true};
-  plant::Plant warm(plant::Table1(), Swinging());
+  plant::Plant warm(plant::Table1(), SwingingFromHanging());
   for (int i = 0; i < 200; ++i) warm.Advance(10e-6, drive);
   plant::PlantParams fine_params = plant::Table1();
   fine_params.integrator.max_substep_s = 1e-6;
@@ -53,14 +53,14 @@ TEST(StepTrace, InterpolationInsideAStepMatchesAFineReference) {
 }
 
 TEST(StepTrace, OutsideTheStepThrows) {
-  plant::Plant p(plant::Table1(), Swinging());
+  plant::Plant p(plant::Table1(), SwingingFromHanging());
   p.Advance(10e-6, plant::IdealForce{0.0});
   EXPECT_THROW(p.StateAt(11e-6), std::out_of_range);
   EXPECT_THROW(p.StateAt(-1e-6), std::out_of_range);
 }
 
 TEST(StepTrace, TooManySubStepsThrowsInsteadOfAllocating) {
-  plant::Plant p(plant::Table1(), Swinging());
+  plant::Plant p(plant::Table1(), SwingingFromHanging());
   EXPECT_THROW(p.Advance(1.0, plant::IdealForce{0.0}), std::length_error);
 }
 

@@ -7,10 +7,9 @@
 #include <cmath>
 
 #include "plant/plant.h"
+#include "quantum.h"
 
 namespace {
-
-constexpr double kQuantum_s = 10e-6;
 
 // Runs the input for duration_s; fails if the cart is ever beyond a stop at a
 // step end or anywhere inside a step (sampled); returns the number of hits.

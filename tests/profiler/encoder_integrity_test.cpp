@@ -12,18 +12,19 @@
 
 #include "fixture_path.h"
 #include "pin_schedule.h"
+#include "simavr_probes/atmega2560.h"
 
 namespace cosim {
 namespace {
 
-constexpr int kInt4 = 5;
-constexpr int kInt5 = 6;
-constexpr std::uint64_t kStart = 32'000;  // 2 ms: setup() has attached the interrupts
+using simavr_probes::atmega2560::kInt4Vector;
+using simavr_probes::atmega2560::kInt5Vector;
+constexpr std::uint64_t kAfterSetup = 32'000;  // 2 ms: setup() has attached the interrupts
 
 // A leads B: the fixture counts up, one per edge.
 template <typename Interval>
 std::vector<test::PinChange> Quadrature(std::size_t edges, Interval interval) {
-  return test::QuadratureOnPe4Pe5(kStart, edges, interval);
+  return test::QuadratureOnPe4Pe5(kAfterSetup, edges, interval);
 }
 
 struct Rig {
@@ -32,7 +33,7 @@ struct Rig {
         avr(elf),
         symbols(ElfSymbols::Read(elf)),
         profiler(avr, &symbols),
-        integrity(avr, ResolveIntegerVariable(symbols, "encoder_count"), profiler, {kInt4, kInt5}),
+        integrity(avr, ResolveIntegerVariable(symbols, "encoder_count"), profiler, {kInt4Vector, kInt5Vector}),
         schedule(avr, changes,
                  [this](std::uint64_t now, std::size_t k) { integrity.BeforeEdge(Cycles{now}, std::int64_t(k) + 1); }) {
   }
@@ -92,7 +93,7 @@ TEST(EncoderIntegrity, RampPastTheLimitReportsTheFirstLostEdge) {
   std::uint64_t worst_other = 0;
   for (const auto& v : p.vectors) {
     const std::uint64_t service = v.latency.min_cycles + v.duration.max_cycles;
-    if (v.vector == kInt4 || v.vector == kInt5) {
+    if (v.vector == kInt4Vector || v.vector == kInt5Vector) {
       worst_service = std::max(worst_service, service);
     } else {
       worst_other = std::max(worst_other, service);
@@ -103,7 +104,7 @@ TEST(EncoderIntegrity, RampPastTheLimitReportsTheFirstLostEdge) {
   EXPECT_GT(r.interval_at_loss_cycles, worst_service / 2) << "loss far below the ISR's own limit";
   // Past the limit the edges queue up: the last ones wait for many handlers.
   for (const auto& v : p.vectors) {
-    if (v.vector == kInt4 || v.vector == kInt5) {
+    if (v.vector == kInt4Vector || v.vector == kInt5Vector) {
       EXPECT_GT(v.latency.max_cycles, v.duration.max_cycles) << v.name;
     }
   }

@@ -10,11 +10,12 @@
 #include "cosim/firmware_variables.h"
 #include "fixture_path.h"
 #include "pin_schedule.h"
+#include "simavr_probes/atmega2560.h"
 
 namespace cosim {
 namespace {
 
-constexpr int kInt4 = 5;        // avr-gcc __vector_5
+using simavr_probes::atmega2560::kInt4Vector;
 constexpr int kTimer0Ovf = 23;  // __vector_23, Arduino's millis() tick
 constexpr std::uint64_t kJmpCycles = 3;
 
@@ -62,7 +63,7 @@ TEST(IsrProfiler, FixedLengthIsrIsMeasuredToTheCycle) {
   const std::uint64_t handler_cycles = 3 * n + 20;
 
   const IsrProfile p = profiler.Snapshot();
-  const VectorTiming* int4 = FindVector(p, kInt4);
+  const VectorTiming* int4 = FindVector(p, kInt4Vector);
   ASSERT_NE(int4, nullptr);
   EXPECT_EQ(int4->name, "INT4");
   EXPECT_EQ(int4->handler, "__vector_5");
@@ -83,7 +84,7 @@ TEST(IsrProfiler, FixedLengthIsrIsMeasuredToTheCycle) {
   ASSERT_EQ(pin13.falls.size(), std::size_t(kEdges));
   std::vector<IsrEvent> int4_events;
   std::copy_if(log.returned.begin(), log.returned.end(), std::back_inserter(int4_events),
-               [](const IsrEvent& e) { return e.vector == kInt4; });
+               [](const IsrEvent& e) { return e.vector == kInt4Vector; });
   ASSERT_EQ(int4_events.size(), std::size_t(kEdges));
   int unblocked = 0;
   for (int k = 0; k < kEdges; ++k) {
@@ -128,14 +129,14 @@ TEST(IsrProfiler, AnEdgeDuringTheIsrWaitsForItsReti) {
   avr.RunUntil(Cycles{22'000});
   std::vector<IsrEvent> int4;
   std::copy_if(log.returned.begin(), log.returned.end(), std::back_inserter(int4),
-               [](const IsrEvent& e) { return e.vector == kInt4; });
+               [](const IsrEvent& e) { return e.vector == kInt4Vector; });
   ASSERT_EQ(int4.size(), 2u);
   EXPECT_EQ(int4[0].raised.count, pulses.driven_at()[0]);
   EXPECT_EQ(int4[1].raised.count, pulses.driven_at()[2]);
   EXPECT_TRUE(int4[1].raise_seen);
   EXPECT_GE(int4[1].accepted.count, int4[0].reti_end.count + 1) << "one instruction after RETI";
   EXPECT_LE(int4[1].accepted.count, int4[0].reti_end.count + 5) << "the longest instruction is 5 cycles";
-  const VectorTiming* timing = FindVector(profiler.Snapshot(), kInt4);
+  const VectorTiming* timing = FindVector(profiler.Snapshot(), kInt4Vector);
   ASSERT_NE(timing, nullptr);
   EXPECT_EQ(timing->latency.max_cycles, (int4[1].handler_start - int4[1].raised).count);
   EXPECT_GT(timing->latency.max_cycles, 200u);
@@ -179,7 +180,7 @@ TEST(IsrProfiler, RestartForgetsEarlierInterrupts) {
   avr.RunUntil(Cycles{16'000 + 5 * 2'003 - 100});  // five edges in
   profiler.Restart();
   avr.RunUntil(Cycles{16'000 + 10 * 2'003 + 2'000});
-  const VectorTiming* int4 = FindVector(profiler.Snapshot(), kInt4);
+  const VectorTiming* int4 = FindVector(profiler.Snapshot(), kInt4Vector);
   ASSERT_NE(int4, nullptr);
   EXPECT_EQ(int4->duration.count, 5u);
   EXPECT_TRUE(int4->handler.empty()) << "no symbols given";
@@ -189,13 +190,13 @@ TEST(IsrProfiler, BusyWhileRaisedOrRunning) {
   Avr avr(test::FixtureElf("isr_fixed_length"));
   IsrProfiler profiler(avr);
   avr.RunUntil(Cycles{16'000});
-  EXPECT_FALSE(profiler.busy(kInt4));
+  EXPECT_FALSE(profiler.busy(kInt4Vector));
   avr.DrivePin('E', 4, true);  // between instructions: pending until the next one ends
-  EXPECT_TRUE(profiler.busy(kInt4));
+  EXPECT_TRUE(profiler.busy(kInt4Vector));
   avr.RunUntil(Cycles{16'000 + 100});
-  EXPECT_TRUE(profiler.busy(kInt4));  // 320-cycle handler still running
+  EXPECT_TRUE(profiler.busy(kInt4Vector));  // 320-cycle handler still running
   avr.RunUntil(Cycles{16'000 + 1'000});
-  EXPECT_FALSE(profiler.busy(kInt4));
+  EXPECT_FALSE(profiler.busy(kInt4Vector));
 }
 
 }  // namespace

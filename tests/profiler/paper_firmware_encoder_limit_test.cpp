@@ -14,20 +14,21 @@
 #include "cosim/isr_report.h"
 #include "fixture_path.h"
 #include "pin_schedule.h"
+#include "simavr_probes/atmega2560.h"
 
 namespace cosim {
 namespace {
 
-constexpr int kInt4 = 5;
-constexpr int kInt5 = 6;
+using simavr_probes::atmega2560::kInt4Vector;
+using simavr_probes::atmega2560::kInt5Vector;
 // 3 ms: setup() has attached both interrupts (it does so before the banner).
-constexpr std::uint64_t kStart = 48'000;
+constexpr std::uint64_t kAfterBanner = 48'000;
 constexpr double kEdgesPerTurn = 2400.0;  // 600 ppr decoded x4 (config.h)
 
 // A toggling first: the paper firmware counts down, one per edge.
 template <typename Interval>
-std::vector<test::PinChange> Quadrature(std::size_t edges, Interval interval) {
-  return test::QuadratureOnPe4Pe5(kStart, edges, interval);
+std::vector<test::PinChange> PaperQuadrature(std::size_t edges, Interval interval) {
+  return test::QuadratureOnPe4Pe5(kAfterBanner, edges, interval);
 }
 
 struct PaperFirmwareRig {
@@ -39,10 +40,10 @@ struct PaperFirmwareRig {
     // The encoder's outputs drive both pins low from power-on (its phase 00).
     avr.DrivePin('E', 4, false);
     avr.DrivePin('E', 5, false);
-    avr.RunUntil(Cycles{kStart - 1'000});
+    avr.RunUntil(Cycles{kAfterBanner - 1'000});
     const FirmwareVariable counter = ResolveIntegerVariable(symbols, "encoder_count");
     initial_count = avr.ReadInteger(counter).value();
-    integrity.emplace(avr, counter, profiler, std::vector<int>{kInt4, kInt5}, initial_count);
+    integrity.emplace(avr, counter, profiler, std::vector<int>{kInt4Vector, kInt5Vector}, initial_count);
     schedule.emplace(avr, changes, [this](std::uint64_t now, std::size_t k) {
       integrity->BeforeEdge(Cycles{now}, initial_count - std::int64_t(k) - 1);
     });
@@ -65,7 +66,7 @@ struct PaperFirmwareRig {
 TEST(PaperFirmwareEncoder, CountsEveryEdgeOfAFastSwing) {
   // 20 000 edges/s (800 cycles apart): 52 rad/s, several times what a
   // pendulum falling from upright reaches.
-  const auto changes = Quadrature(400, [](std::size_t) { return 800u; });
+  const auto changes = PaperQuadrature(400, [](std::size_t) { return 800u; });
   PaperFirmwareRig rig(changes);
   EXPECT_EQ(rig.initial_count, -1200) << "hanging at power-on (config.h)";
   const auto& r = rig.RunPast(changes.back().cycle);
@@ -80,7 +81,7 @@ TEST(PaperFirmwareEncoder, FirstLostEdgeOnARisingRate) {
   const auto interval = [](std::size_t k) {
     return std::max<std::uint64_t>(40, std::uint64_t(3200.0 * std::pow(0.995, double(k))));
   };
-  const auto changes = Quadrature(1'200, interval);
+  const auto changes = PaperQuadrature(1'200, interval);
   PaperFirmwareRig rig(changes);
   const auto& r = rig.RunPast(changes.back().cycle);
   ASSERT_TRUE(r.miscounted);
@@ -92,8 +93,8 @@ TEST(PaperFirmwareEncoder, FirstLostEdgeOnARisingRate) {
   std::uint64_t counting_service = 0, other_service = 0;
   for (const auto& v : p.vectors) {
     const std::uint64_t service = v.latency.min_cycles + v.duration.max_cycles;
-    ((v.vector == kInt4 || v.vector == kInt5) ? counting_service : other_service) =
-        std::max((v.vector == kInt4 || v.vector == kInt5) ? counting_service : other_service, service);
+    ((v.vector == kInt4Vector || v.vector == kInt5Vector) ? counting_service : other_service) =
+        std::max((v.vector == kInt4Vector || v.vector == kInt5Vector) ? counting_service : other_service, service);
   }
   ASSERT_GT(counting_service, 0u);
   EXPECT_LE(r.interval_at_loss_cycles, counting_service + other_service);
@@ -111,7 +112,7 @@ TEST(PaperFirmwareEncoder, SustainedRateSweep) {
   std::uint64_t slowest_lost = 0, fastest_exact_above = 0;
   std::uint64_t worst_service = 0;
   for (std::uint64_t spacing = 400; spacing >= 140; spacing -= 10) {
-    const auto changes = Quadrature(20'000, [spacing](std::size_t) { return spacing; });
+    const auto changes = PaperQuadrature(20'000, [spacing](std::size_t) { return spacing; });
     PaperFirmwareRig rig(changes);
     const auto& r = rig.RunPast(changes.back().cycle);
     if (r.miscounted && slowest_lost == 0) slowest_lost = spacing;
@@ -123,7 +124,7 @@ TEST(PaperFirmwareEncoder, SustainedRateSweep) {
       std::uint64_t counting = 0, other = 0;
       for (const auto& v : p.vectors) {
         const std::uint64_t service = v.latency.min_cycles + v.duration.max_cycles;
-        std::uint64_t& slot = (v.vector == kInt4 || v.vector == kInt5) ? counting : other;
+        std::uint64_t& slot = (v.vector == kInt4Vector || v.vector == kInt5Vector) ? counting : other;
         slot = std::max(slot, service);
       }
       worst_service = counting + other;

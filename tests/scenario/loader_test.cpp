@@ -22,10 +22,10 @@ namespace fs = std::filesystem;
 
 using LoaderTest = test::ScenarioDirTest;
 
-constexpr const char* kHead = "name: t\nfirmware: fw/hello.elf\nduration: 10 s\n";
+constexpr const char* kLoaderHead = "name: t\nfirmware: fw/hello.elf\nduration: 10 s\n";
 
 TEST_F(LoaderTest, MinimalFirmwareScenarioTakesDefaults) {
-  const Scenario s = Load(kHead);
+  const Scenario s = Load(kLoaderHead);
   EXPECT_EQ(s.name, "t");
   EXPECT_EQ(s.controller, Scenario::Controller::kFirmware);
   EXPECT_EQ(s.firmware, (dir_ / "fw" / "hello.elf").lexically_normal());
@@ -36,7 +36,7 @@ TEST_F(LoaderTest, MinimalFirmwareScenarioTakesDefaults) {
 }
 
 TEST_F(LoaderTest, FullScenarioInSi) {
-  const Scenario s = Load(std::string(kHead) + R"(
+  const Scenario s = Load(std::string(kLoaderHead) + R"(
 description: everything at once
 quantum: 5 us
 seed: 42
@@ -137,7 +137,7 @@ TEST_F(LoaderTest, InvalidYaml) {
 }
 
 TEST_F(LoaderTest, UnknownKey) {
-  EXPECT_EQ(ErrorOf(std::string(kHead) + "plant:\n  preset: table1\n  pole_mas: 1 kg\n"),
+  EXPECT_EQ(ErrorOf(std::string(kLoaderHead) + "plant:\n  preset: table1\n  pole_mas: 1 kg\n"),
             "s.yaml:6:3: expected one of the keys preset, file, cart_mass, pole_mass, pole_length, pivot_to_com, "
             "pole_inertia, gravity, cart_viscous_friction, cart_coulomb_friction, pivot_viscous_friction, "
             "pivot_coulomb_friction, cart_coulomb_speed, pivot_coulomb_rate, track_min, track_max, "
@@ -156,31 +156,33 @@ TEST_F(LoaderTest, UnknownTopLevelKey) {
 }
 
 TEST_F(LoaderTest, DuplicateKey) {
-  EXPECT_EQ(ErrorOf(std::string(kHead) + "duration: 2 s\n"),
+  EXPECT_EQ(ErrorOf(std::string(kLoaderHead) + "duration: 2 s\n"),
             "s.yaml:4:1: expected each key once in the scenario, got a second `duration`");
 }
 
 TEST_F(LoaderTest, WrongType) {
-  EXPECT_EQ(ErrorOf(std::string(kHead) + "plant: [table1]\n"), "s.yaml:4:8: expected a map for `plant`, got a list");
-  EXPECT_EQ(ErrorOf(std::string(kHead) + "steps: {at: 1 s}\n"), "s.yaml:4:8: expected a list for `steps`, got a map");
-  EXPECT_EQ(ErrorOf(std::string(kHead) + "seed: -3\n"),
+  EXPECT_EQ(ErrorOf(std::string(kLoaderHead) + "plant: [table1]\n"),
+            "s.yaml:4:8: expected a map for `plant`, got a list");
+  EXPECT_EQ(ErrorOf(std::string(kLoaderHead) + "steps: {at: 1 s}\n"),
+            "s.yaml:4:8: expected a list for `steps`, got a map");
+  EXPECT_EQ(ErrorOf(std::string(kLoaderHead) + "seed: -3\n"),
             "s.yaml:4:7: expected a whole number from 0 to 18446744073709551615 for `seed`, got `-3`");
-  EXPECT_EQ(ErrorOf(std::string(kHead) + "recording: {vcd: yes}\n"),
+  EXPECT_EQ(ErrorOf(std::string(kLoaderHead) + "recording: {vcd: yes}\n"),
             "s.yaml:4:18: expected true or false for `recording.vcd`, got `yes`");
 }
 
 // recording.animation: what `cosim run --animate` does, off unless asked for.
 TEST_F(LoaderTest, RecordingAnimation) {
-  EXPECT_FALSE(Load(kHead).recording.animation);
-  EXPECT_TRUE(Load(std::string(kHead) + "recording: {animation: true}\n").recording.animation);
-  EXPECT_EQ(ErrorOf(std::string(kHead) + "recording: {animation: 25 fps}\n"),
+  EXPECT_FALSE(Load(kLoaderHead).recording.animation);
+  EXPECT_TRUE(Load(std::string(kLoaderHead) + "recording: {animation: true}\n").recording.animation);
+  EXPECT_EQ(ErrorOf(std::string(kLoaderHead) + "recording: {animation: 25 fps}\n"),
             "s.yaml:4:24: expected true or false for `recording.animation`, got `25 fps`");
 }
 
 TEST_F(LoaderTest, MissingField) {
   EXPECT_EQ(ErrorOf("name: t\nfirmware: fw/hello.elf\n"),
             "s.yaml:1:1: expected `duration` (a time, e.g. `10 s`) in the scenario, got none");
-  EXPECT_EQ(ErrorOf(std::string(kHead) + "steps:\n  - at: 1 s\n    disturb: {force: 1 N}\n"),
+  EXPECT_EQ(ErrorOf(std::string(kLoaderHead) + "steps:\n  - at: 1 s\n    disturb: {force: 1 N}\n"),
             "s.yaml:6:14: expected `duration` (a time, e.g. `1 s`) in `steps[0].disturb`, got none");
 }
 
@@ -189,7 +191,7 @@ TEST_F(LoaderTest, BadUnit) {
             "s.yaml:3:11: expected a time (s, ms, us, ns, min) for `duration`, got a length `10 cm`");
   EXPECT_EQ(ErrorOf("name: t\nfirmware: fw/hello.elf\nduration: 10\n"),
             "s.yaml:3:11: expected a time (s, ms, us, ns, min) with its unit for `duration`, got the bare number `10`");
-  EXPECT_EQ(ErrorOf(std::string(kHead) + "initial: {theta: 3 degrees}\n"),
+  EXPECT_EQ(ErrorOf(std::string(kLoaderHead) + "initial: {theta: 3 degrees}\n"),
             "s.yaml:4:18: expected an angle (rad, mrad, deg, rev) for `initial.theta`, got unknown unit `degrees` in "
             "`3 degrees`");
 }
@@ -197,19 +199,19 @@ TEST_F(LoaderTest, BadUnit) {
 TEST_F(LoaderTest, ImpossibleValue) {
   EXPECT_EQ(ErrorOf("name: t\nfirmware: fw/hello.elf\nduration: -1 s\n"),
             "s.yaml:3:11: expected a time in (0, 86400] s for `duration`, got `-1 s`");
-  EXPECT_EQ(ErrorOf(std::string(kHead) + "sensors: {encoder: {ppr: 600.5}}\n"),
+  EXPECT_EQ(ErrorOf(std::string(kLoaderHead) + "sensors: {encoder: {ppr: 600.5}}\n"),
             "s.yaml:4:26: expected a whole number for `sensors.encoder.ppr`, got `600.5`");
-  EXPECT_EQ(ErrorOf(std::string(kHead) + "plant: {pole_mass: -0.6 kg}\n"),
+  EXPECT_EQ(ErrorOf(std::string(kLoaderHead) + "plant: {pole_mass: -0.6 kg}\n"),
             "s.yaml:4:20: expected a mass > 0 kg for `plant.pole_mass`, got `-0.6 kg`");
-  EXPECT_EQ(ErrorOf(std::string(kHead) + "quantum: 1.03 us\n"),
+  EXPECT_EQ(ErrorOf(std::string(kLoaderHead) + "quantum: 1.03 us\n"),
             "s.yaml:4:10: expected a whole number of 62.5 ns CPU cycles from 62.5 ns to 10 ms for `quantum`, got "
             "`1.03 us`");
-  EXPECT_EQ(ErrorOf(std::string(kHead) + "recording: {sample_period: 1.00001 ms}\n"),
+  EXPECT_EQ(ErrorOf(std::string(kLoaderHead) + "recording: {sample_period: 1.00001 ms}\n"),
             "s.yaml:4:28: expected a whole number of 62.5 ns CPU cycles for `recording.sample_period`, got "
             "`1.00001 ms`");
-  EXPECT_EQ(ErrorOf(std::string(kHead) + "steps:\n  - at: 11 s\n    release:\n"),
+  EXPECT_EQ(ErrorOf(std::string(kLoaderHead) + "steps:\n  - at: 11 s\n    release:\n"),
             "s.yaml:5:9: expected a time in [0, 10] s for `steps[0].at`, got `11 s`");
-  EXPECT_EQ(ErrorOf(std::string(kHead) + "plant: {track_min: 10 cm, track_max: 5 cm}\n"),
+  EXPECT_EQ(ErrorOf(std::string(kLoaderHead) + "plant: {track_min: 10 cm, track_max: 5 cm}\n"),
             "s.yaml:4:38: expected a `plant.track_max` beyond `plant.track_min` (0.1 m), got `5 cm`");
 }
 
@@ -239,35 +241,35 @@ TEST_F(LoaderTest, FirmwarePathVariables) {
 }
 
 TEST_F(LoaderTest, BadPins) {
-  EXPECT_EQ(ErrorOf(std::string(kHead) + "wiring: {encoder_a: 54}\n"),
+  EXPECT_EQ(ErrorOf(std::string(kLoaderHead) + "wiring: {encoder_a: 54}\n"),
             "s.yaml:4:21: expected an Arduino Mega pin (0-53 or A0-A15) for `wiring.encoder_a`, got `54`");
-  EXPECT_EQ(ErrorOf(std::string(kHead) + "wiring: {sonar_echo: A16}\n"),
+  EXPECT_EQ(ErrorOf(std::string(kLoaderHead) + "wiring: {sonar_echo: A16}\n"),
             "s.yaml:4:22: expected an Arduino Mega pin (0-53 or A0-A15) for `wiring.sonar_echo`, got `A16`");
-  EXPECT_EQ(ErrorOf(std::string(kHead) + "wiring: {motor_in1: 1}\n"),
+  EXPECT_EQ(ErrorOf(std::string(kLoaderHead) + "wiring: {motor_in1: 1}\n"),
             "s.yaml:4:21: expected a pin other than 0 and 1 (UART0 RX/TX, the serial port) for `wiring.motor_in1`, "
             "got `1`");
-  EXPECT_EQ(ErrorOf(std::string(kHead) +
+  EXPECT_EQ(ErrorOf(std::string(kLoaderHead) +
                     "wiring: {encoder_a: 2, encoder_b: 3, motor_ena: 5, motor_in1: 22, motor_in2: 23, sonar_trig: 3, "
                     "sonar_echo: 25}\n"),
             "s.yaml:4:94: expected a pin no other signal uses for `wiring.sonar_trig`, got pin 3 (also encoder_b)");
 }
 
 TEST_F(LoaderTest, BadSteps) {
-  EXPECT_EQ(ErrorOf(std::string(kHead) + "steps:\n  - at: 1 s\n"),
+  EXPECT_EQ(ErrorOf(std::string(kLoaderHead) + "steps:\n  - at: 1 s\n"),
             "s.yaml:5:5: expected one action (hold, release, disturb, serial_write, wait_serial, wait_until, set, "
             "fault, pin) in `steps[0]`, got none");
-  EXPECT_EQ(ErrorOf(std::string(kHead) + "steps:\n  - {at: 1 s, hold: 3 deg, release: }\n"),
+  EXPECT_EQ(ErrorOf(std::string(kLoaderHead) + "steps:\n  - {at: 1 s, hold: 3 deg, release: }\n"),
             "s.yaml:5:28: expected one action in `steps[0]`, got both `hold` and `release`");
-  EXPECT_EQ(ErrorOf(std::string(kHead) + "steps:\n  - {at: 2 s, release: }\n  - {at: 1 s, hold: 0 deg}\n"),
+  EXPECT_EQ(ErrorOf(std::string(kLoaderHead) + "steps:\n  - {at: 2 s, release: }\n  - {at: 1 s, hold: 0 deg}\n"),
             "s.yaml:6:10: expected steps in time order (`at` >= 2 s, the previous `at`) for `steps[1].at`, got `1 s`");
   // The tail is the C++ library's own regex message.
-  const std::string regex_error = ErrorOf(std::string(kHead) + "steps:\n  - wait_serial: \"(\"\n");
+  const std::string regex_error = ErrorOf(std::string(kLoaderHead) + "steps:\n  - wait_serial: \"(\"\n");
   EXPECT_EQ(regex_error.rfind("s.yaml:5:18: expected an ECMAScript regular expression for `steps[0].wait_serial`, "
                               "got `(` (",
                               0),
             0u)
       << regex_error;
-  EXPECT_EQ(ErrorOf(std::string(kHead) + "steps:\n  - set: {parameter: plant.colour, value: 1}\n"),
+  EXPECT_EQ(ErrorOf(std::string(kLoaderHead) + "steps:\n  - set: {parameter: plant.colour, value: 1}\n"),
             "s.yaml:5:22: expected a parameter name (plant.cart_mass, plant.pole_mass, plant.pole_length, "
             "plant.pivot_to_com, plant.pole_inertia, plant.gravity, plant.cart_viscous_friction, "
             "plant.cart_coulomb_friction, plant.pivot_viscous_friction, plant.pivot_coulomb_friction, "
@@ -285,24 +287,25 @@ TEST_F(LoaderTest, BadSteps) {
             "model.setpoint, "
             "model.force_limit, model.gains.<kp|ki|kd|n>_<angle|pos>, initial.cart_position, initial.cart_velocity, "
             "initial.theta, initial.theta_rate) for `steps[0].set.parameter`, got `plant.colour`");
-  EXPECT_EQ(ErrorOf(std::string(kHead) + "steps:\n  - fault: {kind: sonar_dropout, voltage: 9 V}\n"),
+  EXPECT_EQ(ErrorOf(std::string(kLoaderHead) + "steps:\n  - fault: {kind: sonar_dropout, voltage: 9 V}\n"),
             "s.yaml:5:34: expected no `voltage` for a sonar_dropout fault, got one");
 }
 
 TEST_F(LoaderTest, BadExpectations) {
-  EXPECT_EQ(ErrorOf(std::string(kHead) + "expect:\n  - {metric: wobble, below: 1}\n"),
+  EXPECT_EQ(ErrorOf(std::string(kLoaderHead) + "expect:\n  - {metric: wobble, below: 1}\n"),
             "s.yaml:5:14: expected a metric (overshoot, undershoot, rise_time, settling_time, steady_state_error, "
             "peak_angle, peak_force, max_cart_travel, time_to_fall, control_effort, saturation_time) for "
             "`expect[0].metric`, got `wobble`");
-  EXPECT_EQ(ErrorOf(std::string(kHead) + "expect:\n  - {metric: overshoot, below: 10 cm}\n"),
+  EXPECT_EQ(ErrorOf(std::string(kLoaderHead) + "expect:\n  - {metric: overshoot, below: 10 cm}\n"),
             "s.yaml:5:32: expected a percentage (%) for `expect[0].below`, got a length `10 cm`");
-  EXPECT_EQ(ErrorOf(std::string(kHead) + "expect:\n  - {signal: theta}\n"),
+  EXPECT_EQ(ErrorOf(std::string(kLoaderHead) + "expect:\n  - {signal: theta}\n"),
             "s.yaml:5:5: expected a comparison (below, above, at_most, at_least, abs_below, abs_above) in "
             "`expect[0]`, got none");
-  EXPECT_EQ(ErrorOf(std::string(kHead) + "expect:\n  - {signal: theta, below: 1 deg, during: [5 s, 2 s]}\n"),
+  EXPECT_EQ(ErrorOf(std::string(kLoaderHead) + "expect:\n  - {signal: theta, below: 1 deg, during: [5 s, 2 s]}\n"),
             "s.yaml:5:49: expected a window end at or after its start (5 s) for `expect[0].during[1]`, got `2 s`");
-  EXPECT_EQ(ErrorOf(std::string(kHead) + "expect:\n  - {name: a, outcome: completed}\n  - {name: a, outcome: fell}\n"),
-            "s.yaml:6:12: expected a name no other expectation has (JUnit shows each once), got a second `a`");
+  EXPECT_EQ(
+      ErrorOf(std::string(kLoaderHead) + "expect:\n  - {name: a, outcome: completed}\n  - {name: a, outcome: fell}\n"),
+      "s.yaml:6:12: expected a name no other expectation has (JUnit shows each once), got a second `a`");
 }
 
 TEST_F(LoaderTest, ModelRunsRejectFirmwareOnlyThings) {
@@ -320,7 +323,7 @@ TEST_F(LoaderTest, ModelRunsRejectFirmwareOnlyThings) {
 }
 
 TEST_F(LoaderTest, EndStopExpectation) {
-  const Scenario s = Load(std::string(kHead) +
+  const Scenario s = Load(std::string(kLoaderHead) +
                           "expect:\n  - {max_end_stop_hits: 0}\n"
                           "  - {name: few late, max_end_stop_hits: 3, from: 2 s}\n");
   ASSERT_EQ(s.expectations.size(), 2u);
@@ -329,10 +332,10 @@ TEST_F(LoaderTest, EndStopExpectation) {
   EXPECT_EQ(s.expectations[0].name, "at most 0 end-stop hits");
   EXPECT_EQ(s.expectations[1].max_end_stop_hits, 3u);
   EXPECT_EQ(s.expectations[1].from_s, 2.0);
-  EXPECT_EQ(ErrorOf(std::string(kHead) + "expect:\n  - {max_end_stop_hits: -1}\n"),
+  EXPECT_EQ(ErrorOf(std::string(kLoaderHead) + "expect:\n  - {max_end_stop_hits: -1}\n"),
             "s.yaml:5:25: expected a whole number from 0 to 18446744073709551615 for `expect[0].max_end_stop_hits`, "
             "got `-1`");
-  EXPECT_EQ(ErrorOf(std::string(kHead) + "expect:\n  - {max_end_stop_hits: 2, below: 1}\n"),
+  EXPECT_EQ(ErrorOf(std::string(kLoaderHead) + "expect:\n  - {max_end_stop_hits: 2, below: 1}\n"),
             "s.yaml:5:28: expected no comparison for a `max_end_stop_hits` check, got `below`");
   // A model run counts crossings of the track ends (mil_runner.h): allowed there too.
   const Scenario m = Load(
@@ -342,25 +345,27 @@ TEST_F(LoaderTest, EndStopExpectation) {
 }
 
 TEST_F(LoaderTest, SonarEchoCycleAndLockout) {
-  const Scenario s = Load(std::string(kHead) + "sensors: {sonar: {echo_cycle: 50 ms, lockout: 30 ms}}\n");
+  const Scenario s = Load(std::string(kLoaderHead) + "sensors: {sonar: {echo_cycle: 50 ms, lockout: 30 ms}}\n");
   EXPECT_DOUBLE_EQ(s.sensor_overrides.at("sonar.min_cycle_s"), 50e-3);
   EXPECT_DOUBLE_EQ(s.sensor_overrides.at("sonar.lockout_s"), 30e-3);
-  EXPECT_EQ(ErrorOf(std::string(kHead) + "sensors: {sonar: {echo_cycle: 2 s}}\n").rfind("s.yaml:4:31: expected", 0),
-            0u);
+  EXPECT_EQ(
+      ErrorOf(std::string(kLoaderHead) + "sensors: {sonar: {echo_cycle: 2 s}}\n").rfind("s.yaml:4:31: expected", 0),
+      0u);
 }
 
 TEST_F(LoaderTest, HandRateIsASensorParameter) {
-  const Scenario s = Load(std::string(kHead) +
+  const Scenario s = Load(std::string(kLoaderHead) +
                           "sensors: {hand: {max_rate: 90 deg/s}}\n"
                           "steps:\n  - set: {parameter: sensors.hand.max_rate, value: 1 rad/s}\n");
   EXPECT_DOUBLE_EQ(s.sensor_overrides.at("hand.max_rate_rad_per_s"), std::numbers::pi / 2);
   EXPECT_EQ(std::get<SetStep>(s.steps[0].action).parameter, "sensors.hand.max_rate_rad_per_s");
-  EXPECT_EQ(ErrorOf(std::string(kHead) + "sensors: {hand: {max_rate: 0 deg/s}}\n").rfind("s.yaml:4:28: expected", 0),
-            0u);
+  EXPECT_EQ(
+      ErrorOf(std::string(kLoaderHead) + "sensors: {hand: {max_rate: 0 deg/s}}\n").rfind("s.yaml:4:28: expected", 0),
+      0u);
 }
 
 TEST_F(LoaderTest, WaitUntilAPinLevel) {
-  const Scenario s = Load(std::string(kHead) +
+  const Scenario s = Load(std::string(kLoaderHead) +
                           "steps:\n  - wait_until: {pin: 22, level: high, timeout: 2 s}\n"
                           "  - wait_until: {pin: A0, level: low}\n");
   ASSERT_EQ(s.steps.size(), 2u);
@@ -375,11 +380,11 @@ TEST_F(LoaderTest, WaitUntilAPinLevel) {
   EXPECT_EQ(low.condition.pin->port, 'F');
   EXPECT_EQ(low.condition.value, 0.0);
 
-  EXPECT_EQ(ErrorOf(std::string(kHead) + "steps:\n  - wait_until: {pin: 99, level: high}\n"),
+  EXPECT_EQ(ErrorOf(std::string(kLoaderHead) + "steps:\n  - wait_until: {pin: 99, level: high}\n"),
             "s.yaml:5:23: expected an Arduino Mega pin (0-53 or A0-A15) for `steps[0].wait_until.pin`, got `99`");
-  EXPECT_EQ(ErrorOf(std::string(kHead) + "steps:\n  - wait_until: {pin: 22, level: up}\n"),
+  EXPECT_EQ(ErrorOf(std::string(kLoaderHead) + "steps:\n  - wait_until: {pin: 22, level: up}\n"),
             "s.yaml:5:34: expected one of high, low for `steps[0].wait_until.level`, got `up`");
-  EXPECT_EQ(ErrorOf(std::string(kHead) + "steps:\n  - wait_until: {pin: 22}\n"),
+  EXPECT_EQ(ErrorOf(std::string(kLoaderHead) + "steps:\n  - wait_until: {pin: 22}\n"),
             "s.yaml:5:17: expected `level` (high or low) in `steps[0].wait_until`, got none");
   const std::string model = "name: m\ncontroller: model\nduration: 5 s\nmodel: {gains: {kp_angle: 1}}\n";
   EXPECT_EQ(ErrorOf(model + "steps:\n  - wait_until: {pin: 22, level: high}\n"),
@@ -441,16 +446,16 @@ TEST_F(LoaderTest, BadLqrFeedback) {
 }
 
 TEST_F(LoaderTest, NamedSymbolsMustExistInTheElf) {
-  EXPECT_EQ(ErrorOf(std::string(kHead) + "recording: {firmware_symbols: [no_such_variable]}\n"),
+  EXPECT_EQ(ErrorOf(std::string(kLoaderHead) + "recording: {firmware_symbols: [no_such_variable]}\n"),
             "s.yaml:4:32: expected a variable of the firmware hello.elf for `recording.firmware_symbols[0]`, got "
             "`no_such_variable`");
 }
 
 // Seeds are 64-bit: nothing outside 0..2^64-1 is wrapped or clamped into it.
 TEST_F(LoaderTest, SeedsAreRangeChecked) {
-  EXPECT_EQ(Load(std::string(kHead) + "seed: 18446744073709551615\n").seed, 18446744073709551615u);
+  EXPECT_EQ(Load(std::string(kLoaderHead) + "seed: 18446744073709551615\n").seed, 18446744073709551615u);
   for (const char* seed : {"-1", "18446744073709551616", "12345678901234567890123", "1e3", "+5"}) {
-    EXPECT_EQ(ErrorOf(std::string(kHead) + "seed: " + seed + "\n"),
+    EXPECT_EQ(ErrorOf(std::string(kLoaderHead) + "seed: " + seed + "\n"),
               "s.yaml:4:7: expected a whole number from 0 to 18446744073709551615 for `seed`, got `" +
                   std::string(seed) + "`");
   }
@@ -470,7 +475,7 @@ TEST_F(LoaderTest, TextMustBeUtf8) {
             "caf\xC3\xA9 \xE2\x9C\x93");
   EXPECT_EQ(ErrorOf("name: caf\xE9\nfirmware: fw/hello.elf\nduration: 10 s\n"),
             "s.yaml:1:10: expected UTF-8 text, got the byte 0xE9");
-  EXPECT_EQ(ErrorOf(std::string(kHead) +
+  EXPECT_EQ(ErrorOf(std::string(kLoaderHead) +
                     "expect:\n  - {name: \"ok\", outcome: completed}\n  - {name: b\xFF\xFE, outcome: completed}\n"),
             "s.yaml:6:13: expected UTF-8 text, got the byte 0xFF");
   // Nor can an escape smuggle in what is no UTF-8: yaml-cpp refuses a lone surrogate.
@@ -484,7 +489,7 @@ TEST_F(LoaderTest, HugeFileIsRefusedBeforeParsing) {
   const fs::path file = dir_ / "s.yaml";
   {
     std::ofstream out(file);
-    out << kHead << "expect:\n";
+    out << kLoaderHead << "expect:\n";
     const std::string line = "  - {name: a long list of expectations, outcome: completed}\n";
     for (std::size_t written = 0; written < 50u << 20; written += line.size()) out << line;
   }
@@ -508,24 +513,25 @@ namespace {
 // recording.encoder_counter: the firmware's counter and its convention;
 // encoder_counter_symbol stays its shorthand.
 TEST_F(LoaderTest, EncoderCounterConvention) {
-  const Scenario s = Load(std::string(kHead) +
+  const Scenario s = Load(std::string(kLoaderHead) +
                           "recording: {encoder_counter: {symbol: ticks, scale: x1, sign: -1, offset: 0, bytes: 2}}\n");
   EXPECT_EQ(s.recording.encoder_counter_symbol, "ticks");
   EXPECT_EQ(s.recording.encoder_counter.scale, 1);
   EXPECT_EQ(s.recording.encoder_counter.sign, -1);
   EXPECT_EQ(s.recording.encoder_counter.offset, 0);
   EXPECT_EQ(s.recording.encoder_counter.bytes, 2);
-  const Scenario partial = Load(std::string(kHead) + "recording: {encoder_counter: {symbol: n, offset: +1200}}\n");
+  const Scenario partial =
+      Load(std::string(kLoaderHead) + "recording: {encoder_counter: {symbol: n, offset: +1200}}\n");
   EXPECT_FALSE(partial.recording.encoder_counter.scale);
   EXPECT_FALSE(partial.recording.encoder_counter.sign);
   EXPECT_EQ(partial.recording.encoder_counter.offset, 1200);
-  const Scenario shorthand = Load(std::string(kHead) + "recording: {encoder_counter_symbol: pulses}\n");
+  const Scenario shorthand = Load(std::string(kLoaderHead) + "recording: {encoder_counter_symbol: pulses}\n");
   EXPECT_EQ(shorthand.recording.encoder_counter_symbol, "pulses");
   EXPECT_FALSE(shorthand.recording.encoder_counter.scale);
 }
 
 TEST_F(LoaderTest, EncoderCounterConventionErrors) {
-  const std::string head = std::string(kHead) + "recording:\n  encoder_counter: ";
+  const std::string head = std::string(kLoaderHead) + "recording:\n  encoder_counter: ";
   EXPECT_EQ(ErrorOf(head + "{symbol: t, scale: 3}\n"),
             "s.yaml:5:39: expected one of x1, x2, x4, 1, 2, 4 for `recording.encoder_counter.scale`, got `3`");
   EXPECT_EQ(ErrorOf(head + "{symbol: t, sign: 2}\n"),
@@ -538,9 +544,10 @@ TEST_F(LoaderTest, EncoderCounterConventionErrors) {
   EXPECT_EQ(ErrorOf(head + "{scale: x4}\n"),
             "s.yaml:5:20: expected `symbol` (the firmware's counter variable, e.g. encoder_count) in "
             "`recording.encoder_counter`, got none");
-  EXPECT_EQ(ErrorOf(std::string(kHead) + "recording: {encoder_counter_symbol: a, encoder_counter: {symbol: b}}\n"),
-            "s.yaml:4:40: expected one of `recording.encoder_counter_symbol` (its shorthand) and "
-            "`recording.encoder_counter`, got both");
+  EXPECT_EQ(
+      ErrorOf(std::string(kLoaderHead) + "recording: {encoder_counter_symbol: a, encoder_counter: {symbol: b}}\n"),
+      "s.yaml:4:40: expected one of `recording.encoder_counter_symbol` (its shorthand) and "
+      "`recording.encoder_counter`, got both");
 }
 
 // no_encoder_loss on a 2-byte counter: refused before the run unless declared.

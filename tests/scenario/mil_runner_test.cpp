@@ -13,8 +13,6 @@
 namespace cosim {
 namespace {
 
-constexpr double kPi = std::numbers::pi;
-
 Scenario Uncontrolled(double theta0_rad, double duration_s) {
   Scenario s;
   s.name = "mil";
@@ -33,7 +31,7 @@ double FreeCartOmega_rad_per_s(const plant::CartPendulumParams& p) {
 }
 
 TEST(MilRunnerTest, HangingPendulumSwingsAtItsSmallAnglePeriod) {
-  const RunResult r = RunModelInTheLoop(Uncontrolled(-kPi + 0.01, 5.0));
+  const RunResult r = RunModelInTheLoop(Uncontrolled(-std::numbers::pi + 0.01, 5.0));
   // Upward zero crossings of theta + pi.
   std::vector<double> crossings;
   for (std::size_t i = 1; i < r.samples.size(); ++i) {
@@ -47,13 +45,13 @@ TEST(MilRunnerTest, HangingPendulumSwingsAtItsSmallAnglePeriod) {
   }
   ASSERT_GE(crossings.size(), 3u);
   const double period_s = (crossings.back() - crossings.front()) / double(crossings.size() - 1);
-  const double expected_s = 2.0 * kPi / FreeCartOmega_rad_per_s(plant::Table1().cart_pendulum);
+  const double expected_s = 2.0 * std::numbers::pi / FreeCartOmega_rad_per_s(plant::Table1().cart_pendulum);
   EXPECT_NEAR(period_s, expected_s, 1e-3 * expected_s);
   EXPECT_EQ(r.outcome, Outcome::kCompleted);
 }
 
 TEST(MilRunnerTest, UprightWithoutControlFallsNoSoonerThanTheLinearModelSays) {
-  const double theta0_rad = 1.0 * kPi / 180.0;
+  const double theta0_rad = 1.0 * std::numbers::pi / 180.0;
   const Scenario s = Uncontrolled(theta0_rad, 5.0);
   const RunResult r = RunModelInTheLoop(s);
   ASSERT_EQ(r.outcome, Outcome::kFell);
@@ -61,7 +59,7 @@ TEST(MilRunnerTest, UprightWithoutControlFallsNoSoonerThanTheLinearModelSays) {
   // Linearised, theta = theta0 cosh(lambda t) with lambda^2 = the omega^2
   // above; sin(theta) < theta, so the real pendulum reaches 90 deg later.
   const double lambda = FreeCartOmega_rad_per_s(plant::Table1().cart_pendulum);
-  const double linear_s = std::acosh((kPi / 2) / theta0_rad) / lambda;
+  const double linear_s = std::acosh((std::numbers::pi / 2) / theta0_rad) / lambda;
   EXPECT_GT(*r.fell_at_s, linear_s);
   EXPECT_LT(*r.fell_at_s, 1.5 * linear_s);
 }
@@ -69,7 +67,7 @@ TEST(MilRunnerTest, UprightWithoutControlFallsNoSoonerThanTheLinearModelSays) {
 // The model's cart has no stops: it passes them, and each crossing from
 // inside the track is an end-stop hit, at the interpolated instant.
 TEST(MilRunnerTest, CrossingATrackEndIsAnEndStopHit) {
-  Scenario s = Uncontrolled(-kPi, 1.0);  // hanging at rest: the cart coasts (Table I: no friction)
+  Scenario s = Uncontrolled(-std::numbers::pi, 1.0);  // hanging at rest: the cart coasts (Table I: no friction)
   s.initial.cart_velocity_m_per_s = 1.0;
   const plant::TrackParams track = plant::Table1().track;
   const RunResult r = RunModelInTheLoop(s);
@@ -100,7 +98,7 @@ TEST(MilRunnerTest, CrossingATrackEndIsAnEndStopHit) {
 TEST(MilRunnerTest, StopOnFallEndsTheRunAtTheFall) {
   MilOptions options;
   options.stop_on_fall = true;
-  const RunResult r = RunModelInTheLoop(Uncontrolled(1.0 * kPi / 180.0, 5.0), options);
+  const RunResult r = RunModelInTheLoop(Uncontrolled(1.0 * std::numbers::pi / 180.0, 5.0), options);
   ASSERT_EQ(r.outcome, Outcome::kFell);
   EXPECT_NEAR(r.simulated_s, *r.fell_at_s, 1e-9);
   ASSERT_FALSE(r.samples.empty());

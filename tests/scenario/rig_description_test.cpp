@@ -16,8 +16,6 @@
 namespace cosim {
 namespace {
 
-constexpr double kPi = std::numbers::pi;
-
 // Relative closeness.
 void ExpectNear(double actual, double expected, double relative, const char* what) {
   EXPECT_NEAR(actual, expected, relative * std::abs(expected)) << what;
@@ -29,7 +27,7 @@ TEST(RigDescription, FiguresOfTheRigPresetMatchTheHandWorkedValues) {
   const double supply_v = 12.0, stall_current_a = 1.8, no_load_rpm = 800.0;
   const double stall_torque_n_m = 1.8 * 0.0980665;  // 1.8 kgf cm at the output
   const double gear = 10.0, rotor_kg_m2 = 5e-7, inductance_h = 2e-3;
-  const double pulley_m = 20 * 2e-3 / kPi / 2;  // GT2, 20 teeth
+  const double pulley_m = 20 * 2e-3 / std::numbers::pi / 2;  // GT2, 20 teeth
   const double cart_kg = 0.5672, pole_kg = 0.0374, com_m = 0.19, pole_i_kg_m2 = 4.5017e-4, g = 9.81;
   const double resistance_ohm = supply_v / stall_current_a;
 
@@ -41,13 +39,13 @@ TEST(RigDescription, FiguresOfTheRigPresetMatchTheHandWorkedValues) {
   // At stall the output gives its rated torque: the belt force is that over r.
   ExpectNear(f.stall_force_n, stall_torque_n_m / pulley_m, 1e-9, "stall force");
   ExpectNear(f.stall_force_n, 27.73, 1e-3, "the issue's 27.7 N");
-  ExpectNear(f.no_load_speed_m_per_s, no_load_rpm * 2 * kPi / 60 * pulley_m, 1e-9, "no-load speed");
+  ExpectNear(f.no_load_speed_m_per_s, no_load_rpm * 2 * std::numbers::pi / 60 * pulley_m, 1e-9, "no-load speed");
   ExpectNear(f.electrical_time_constant_s, inductance_h / resistance_ohm, 1e-12, "L/R");
   const double j_pivot = pole_i_kg_m2 + pole_kg * com_m * com_m;
   const double omega = std::sqrt(pole_kg * g * com_m / j_pivot);
-  ExpectNear(f.pendulum_natural_frequency_hz, omega / (2 * kPi), 1e-12, "hanging frequency");
+  ExpectNear(f.pendulum_natural_frequency_hz, omega / (2 * std::numbers::pi), 1e-12, "hanging frequency");
   ExpectNear(f.pendulum_unstable_pole_per_s, omega, 1e-12, "upright pole, pivot held");
-  ExpectNear(f.encoder_counts_per_rad, 2400 / (2 * kPi), 1e-12, "counts per rad");
+  ExpectNear(f.encoder_counts_per_rad, 2400 / (2 * std::numbers::pi), 1e-12, "counts per rad");
   EXPECT_EQ(f.encoder_power_on_count, -1200);
   ExpectNear(f.sonar_echo_us_per_cm, 2 * 0.01 / (331.3 + 0.606 * 20) * 1e6, 1e-12, "echo us per cm");
   EXPECT_EQ(f.track_min_m, -0.05);

@@ -114,13 +114,13 @@ class RigFileTest : public ::testing::Test {
   fs::path dir_;
 };
 
-constexpr const char* kHead = "name: t\nfirmware: fw/hello.elf\nduration: 1 s\n";
+constexpr const char* kRigFileHead = "name: t\nfirmware: fw/hello.elf\nduration: 1 s\n";
 
 TEST_F(RigFileTest, ScenarioTakesTheFileWithItsOwnKeysOnTop) {
   std::string rig = ShippedRigWith("  gear_ratio: 10\n", "  gear_ratio: 19.2\n");
   rig.replace(rig.find("  ppr: 600\n"), 11, "  ppr: 1024\n");
   Write("rigs/mine.yaml", rig);
-  const fs::path scenario = Write("s.yaml", std::string(kHead) +
+  const fs::path scenario = Write("s.yaml", std::string(kRigFileHead) +
                                                 "plant: {file: rigs/mine.yaml, cart_mass: 800 g}\n"
                                                 "sensors: {encoder: {power_on_count: -2048}}\n");
   const Scenario s = LoadScenario(scenario);
@@ -140,7 +140,7 @@ TEST_F(RigFileTest, ScenarioTakesTheFileWithItsOwnKeysOnTop) {
 
 TEST_F(RigFileTest, AMissingPhysicalParameterIsAnErrorInTheRigFile) {
   Write("rigs/mine.yaml", ShippedRigWith("  motor_inductance: 0.002 H\n", ""));
-  const fs::path scenario = Write("s.yaml", std::string(kHead) + "plant: {file: rigs/mine.yaml}\n");
+  const fs::path scenario = Write("s.yaml", std::string(kRigFileHead) + "plant: {file: rigs/mine.yaml}\n");
   EXPECT_EQ(ErrorOf(scenario),
             "rigs/mine.yaml:5:3: expected `motor_inductance` (an inductance, which every rig file states) in "
             "`plant`, got none");
@@ -148,13 +148,13 @@ TEST_F(RigFileTest, AMissingPhysicalParameterIsAnErrorInTheRigFile) {
 
 TEST_F(RigFileTest, ABadUnitInTheRigFileNamesItsLineAndColumn) {
   Write("rigs/mine.yaml", ShippedRigWith("  pulley_radius: 0.006366197723675814 m\n", "  pulley_radius: 6.4 ms\n"));
-  const fs::path scenario = Write("s.yaml", std::string(kHead) + "plant: {file: rigs/mine.yaml}\n");
+  const fs::path scenario = Write("s.yaml", std::string(kRigFileHead) + "plant: {file: rigs/mine.yaml}\n");
   EXPECT_EQ(ErrorOf(scenario),
             "rigs/mine.yaml:26:18: expected a length (m, cm, mm, um) for `plant.pulley_radius`, got a time `6.4 ms`");
 }
 
 TEST_F(RigFileTest, AMissingRigFileIsAnErrorInTheScenario) {
-  const fs::path scenario = Write("s.yaml", std::string(kHead) + "plant: {file: rigs/none.yaml}\n");
+  const fs::path scenario = Write("s.yaml", std::string(kRigFileHead) + "plant: {file: rigs/none.yaml}\n");
   EXPECT_EQ(ErrorOf(scenario),
             "s.yaml:4:15: expected an existing rig file relative to the scenario for "
             "`plant.file`, got `rigs/none.yaml` (no file " +
@@ -163,20 +163,21 @@ TEST_F(RigFileTest, AMissingRigFileIsAnErrorInTheScenario) {
 
 TEST_F(RigFileTest, PresetAndFileTogetherAreAnError) {
   fs::copy_file(ShippedRig("rig"), dir_ / "rigs" / "rig.yaml");
-  const fs::path scenario = Write("s.yaml", std::string(kHead) + "plant: {preset: rig, file: rigs/rig.yaml}\n");
+  const fs::path scenario = Write("s.yaml", std::string(kRigFileHead) + "plant: {preset: rig, file: rigs/rig.yaml}\n");
   EXPECT_EQ(ErrorOf(scenario), "s.yaml:4:22: expected one of `plant.preset` and `plant.file`, got both");
 }
 
 TEST_F(RigFileTest, ATrackOverrideIsCheckedAgainstTheFilesOtherEnd) {
   fs::copy_file(ShippedRig("rig"), dir_ / "rigs" / "rig.yaml");
-  const fs::path scenario = Write("s.yaml", std::string(kHead) + "plant: {file: rigs/rig.yaml, track_min: 50 cm}\n");
+  const fs::path scenario =
+      Write("s.yaml", std::string(kRigFileHead) + "plant: {file: rigs/rig.yaml, track_min: 50 cm}\n");
   EXPECT_EQ(ErrorOf(scenario),
             "s.yaml:4:41: expected a `plant.track_max` beyond `plant.track_min` (0.5 m), got `50 cm`");
 }
 
 TEST_F(RigFileTest, IsRigFileTellsARigFromAScenario) {
   EXPECT_TRUE(IsRigFile(ShippedRig("table1")));
-  EXPECT_FALSE(IsRigFile(Write("s.yaml", kHead)));
+  EXPECT_FALSE(IsRigFile(Write("s.yaml", kRigFileHead)));
   EXPECT_FALSE(IsRigFile(dir_ / "none.yaml"));
 }
 

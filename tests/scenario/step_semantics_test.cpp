@@ -13,11 +13,12 @@
 #include "cosim/mil_runner.h"
 #include "fixture_path.h"
 #include "scenario_dir_test.h"
+#include "test_units.h"
 
 namespace cosim {
 namespace {
 
-constexpr double kDeg = std::numbers::pi / 180.0;
+using test::kDeg;
 
 TimedStep StepAt(double time_s, StepAction action) {
   TimedStep step;

@@ -17,7 +17,7 @@ namespace {
 
 using SweepKindsLoaderTest = test::ScenarioDirTest;
 
-constexpr const char* kHead = "name: t\nfirmware: fw/hello.elf\nduration: 10 s\n";
+constexpr const char* kSweepKindsHead = "name: t\nfirmware: fw/hello.elf\nduration: 10 s\n";
 // steps[0] a hold, steps[1] the template.
 constexpr const char* kSerialSteps =
     "steps:\n  - {at: 0 s, hold: 0 deg}\n  - {at: 1 s, serial_write: \"gp ${value} 0 ${value}\\n\"}\n";
@@ -39,7 +39,7 @@ TEST(SweepKinds, NamesTellTheKind) {
 }
 
 TEST_F(SweepKindsLoaderTest, SerialTemplateFillsEveryPlaceholder) {
-  const Scenario s = Load(std::string(kHead) + kSerialSteps +
+  const Scenario s = Load(std::string(kSweepKindsHead) + kSerialSteps +
                           "sweep: {parameter: \"steps[1].serial_write\", values: [20, 25, \"30.5\", \"a b/c\"]}\n");
   ASSERT_TRUE(s.sweep);
   EXPECT_EQ(s.sweep->kind, SweepKind::kSerialText);
@@ -62,7 +62,7 @@ TEST_F(SweepKindsLoaderTest, SerialTemplateFillsEveryPlaceholder) {
 }
 
 TEST_F(SweepKindsLoaderTest, SerialTemplateWithNumbersHasTrends) {
-  const Scenario s = Load(std::string(kHead) + kSerialSteps +
+  const Scenario s = Load(std::string(kSweepKindsHead) + kSerialSteps +
                           "sweep:\n  parameter: steps[1].serial_write\n  values: [0.1, 0.2, 0.3]\n"
                           "  expect:\n    - {metric: overshoot, trend: decreasing}\n"
                           "    - {outcome: completed, up_to: [0.15, 0.25]}\n");
@@ -73,7 +73,7 @@ TEST_F(SweepKindsLoaderTest, SerialTemplateWithNumbersHasTrends) {
 
 TEST_F(SweepKindsLoaderTest, SeedsAreWholeNumbers) {
   const Scenario s =
-      Load(std::string(kHead) + "seed: 9\nsweep: {parameter: seed, values: [1, 2, 18446744073709551615]}\n");
+      Load(std::string(kSweepKindsHead) + "seed: 9\nsweep: {parameter: seed, values: [1, 2, 18446744073709551615]}\n");
   ASSERT_TRUE(s.sweep);
   EXPECT_EQ(s.sweep->kind, SweepKind::kSeed);
   EXPECT_EQ(s.sweep->values[2].text, "18446744073709551615");
@@ -90,8 +90,8 @@ TEST_F(SweepKindsLoaderTest, FirmwareFilesResolveAsFirmwareDoes) {
   std::filesystem::create_directories(dir_ / "other");
   std::filesystem::copy_file(dir_ / "fw" / "hello.hex", dir_ / "other" / "hello-2.hex");
   ::setenv("SWEEP_DIR", (dir_ / "other").c_str(), 1);  // as ${COSIM_FIRMWARE_DIR} would be
-  const Scenario s =
-      Load(std::string(kHead) + "sweep: {parameter: firmware, values: [fw/hello.elf, \"${SWEEP_DIR}/hello-2.hex\"]}\n");
+  const Scenario s = Load(std::string(kSweepKindsHead) +
+                          "sweep: {parameter: firmware, values: [fw/hello.elf, \"${SWEEP_DIR}/hello-2.hex\"]}\n");
   ASSERT_TRUE(s.sweep);
   EXPECT_EQ(s.sweep->kind, SweepKind::kFirmware);
   EXPECT_EQ(s.sweep->values[0].text, (dir_ / "fw" / "hello.elf").lexically_normal().string());
@@ -105,22 +105,22 @@ TEST_F(SweepKindsLoaderTest, FirmwareFilesResolveAsFirmwareDoes) {
 }
 
 TEST_F(SweepKindsLoaderTest, PlaceholderNothingSweepsIsAnError) {
-  EXPECT_EQ(ErrorOf(std::string(kHead) + kSerialSteps),
+  EXPECT_EQ(ErrorOf(std::string(kSweepKindsHead) + kSerialSteps),
             "s.yaml:6:29: expected no `${value}` in `steps[1].serial_write` (only a sweep fills it in: `sweep: "
             "{parameter: \"steps[1].serial_write\", values: [...]}`), got \"gp ${value} 0 ${value}\\n\"");
-  EXPECT_EQ(ErrorOf(std::string(kHead) + kSerialSteps + "sweep: {parameter: seed, values: [1, 2]}\n"),
+  EXPECT_EQ(ErrorOf(std::string(kSweepKindsHead) + kSerialSteps + "sweep: {parameter: seed, values: [1, 2]}\n"),
             "s.yaml:6:29: expected no `${value}` in `steps[1].serial_write` (only a sweep fills it in: `sweep: "
             "{parameter: \"steps[1].serial_write\", values: [...]}`), got \"gp ${value} 0 ${value}\\n\"");
 }
 
 TEST_F(SweepKindsLoaderTest, SerialSweepNeedsATemplateStep) {
-  const std::string head = std::string(kHead) + kSerialSteps;
+  const std::string head = std::string(kSweepKindsHead) + kSerialSteps;
   EXPECT_EQ(ErrorOf(head + "sweep: {parameter: \"steps[0].serial_write\", values: [1, 2]}\n"),
             "s.yaml:7:20: expected `steps[0]` to be a serial_write step for `sweep.parameter`, got another action");
   EXPECT_EQ(ErrorOf(head + "sweep: {parameter: \"steps[2].serial_write\", values: [1, 2]}\n"),
             "s.yaml:7:20: expected a step index below 2 (the scenario's steps) in `sweep.parameter`, got "
             "steps[2].serial_write");
-  EXPECT_EQ(ErrorOf(std::string(kHead) + "steps:\n  - {at: 1 s, serial_write: \"st\\n\"}\n" +
+  EXPECT_EQ(ErrorOf(std::string(kSweepKindsHead) + "steps:\n  - {at: 1 s, serial_write: \"st\\n\"}\n" +
                     "sweep: {parameter: \"steps[0].serial_write\", values: [1, 2]}\n"),
             "s.yaml:6:20: expected a `${value}` in `steps[0].serial_write` for the sweep to fill, got \"st\\n\"");
   EXPECT_EQ(ErrorOf(head + "sweep: {parameter: \"steps[1].serial_write\", values: [1, [2]]}\n"),
@@ -128,44 +128,46 @@ TEST_F(SweepKindsLoaderTest, SerialSweepNeedsATemplateStep) {
 }
 
 TEST_F(SweepKindsLoaderTest, SeedsMustBeWhole) {
-  EXPECT_EQ(ErrorOf(std::string(kHead) + "sweep: {parameter: seed, values: [1, 2.5]}\n"),
+  EXPECT_EQ(ErrorOf(std::string(kSweepKindsHead) + "sweep: {parameter: seed, values: [1, 2.5]}\n"),
             "s.yaml:4:38: expected a whole number from 0 to 18446744073709551615 for `sweep.values[1]`, got `2.5`");
 }
 
 TEST_F(SweepKindsLoaderTest, FirmwareMustExistAndRunFirmware) {
-  EXPECT_EQ(ErrorOf(std::string(kHead) + "sweep: {parameter: firmware, values: [fw/hello.elf, fw/gone.elf]}\n"),
-            "s.yaml:4:53: expected an existing firmware file (ELF or HEX) relative to the scenario for "
-            "`sweep.values[1]`, got `fw/gone.elf` (no file " +
-                (dir_ / "fw" / "gone.elf").string() + ")");
+  EXPECT_EQ(
+      ErrorOf(std::string(kSweepKindsHead) + "sweep: {parameter: firmware, values: [fw/hello.elf, fw/gone.elf]}\n"),
+      "s.yaml:4:53: expected an existing firmware file (ELF or HEX) relative to the scenario for "
+      "`sweep.values[1]`, got `fw/gone.elf` (no file " +
+          (dir_ / "fw" / "gone.elf").string() + ")");
   std::ofstream(dir_ / "fw" / "junk.elf") << "not an ELF";
-  EXPECT_EQ(ErrorOf(std::string(kHead) + "sweep: {parameter: firmware, values: [fw/junk.elf, fw/hello.elf]}\n")
-                .rfind("s.yaml:4:39: expected an ATmega2560 ELF or Intel HEX file for `sweep.values[0]`, got "
-                       "`fw/junk.elf` (",
-                       0),
-            0u);
+  EXPECT_EQ(
+      ErrorOf(std::string(kSweepKindsHead) + "sweep: {parameter: firmware, values: [fw/junk.elf, fw/hello.elf]}\n")
+          .rfind("s.yaml:4:39: expected an ATmega2560 ELF or Intel HEX file for `sweep.values[0]`, got "
+                 "`fw/junk.elf` (",
+                 0),
+      0u);
   EXPECT_EQ(ErrorOf("name: m\ncontroller: model\nduration: 5 s\nmodel: {gains: {kp_angle: 1}}\n"
                     "sweep: {parameter: firmware, values: [a.elf, b.elf]}\n"),
             "s.yaml:5:20: expected a firmware scenario for `sweep.parameter: firmware`, got `controller: model` (it "
             "runs no firmware)");
   LoadOptions options;
   options.firmware_override = dir_ / "fw" / "hello.hex";
-  EXPECT_THROW(
-      LoadScenario(Write(std::string(kHead) + "sweep: {parameter: firmware, values: [fw/hello.elf, fw/hello.hex]}\n"),
-                   options),
-      InputError)
+  EXPECT_THROW(LoadScenario(Write(std::string(kSweepKindsHead) +
+                                  "sweep: {parameter: firmware, values: [fw/hello.elf, fw/hello.hex]}\n"),
+                            options),
+               InputError)
       << "--firmware would be lost";
 }
 
 TEST_F(SweepKindsLoaderTest, TrendsAndLimitsNeedNumbers) {
-  EXPECT_EQ(ErrorOf(std::string(kHead) +
+  EXPECT_EQ(ErrorOf(std::string(kSweepKindsHead) +
                     "sweep: {parameter: seed, values: [1, 2], expect: [{metric: overshoot, trend: increasing}]}\n"),
             "s.yaml:4:50: expected numeric `sweep.values` for the sweep's trends and limits (`expect`), got "
             "`sweep.values[0]` `1` (a seed is no magnitude)");
-  EXPECT_EQ(ErrorOf(std::string(kHead) + "sweep: {parameter: firmware, values: [fw/hello.elf, fw/hello.hex], "
-                                         "expect: [{outcome: completed, up_to: [1, 2]}]}\n"),
+  EXPECT_EQ(ErrorOf(std::string(kSweepKindsHead) + "sweep: {parameter: firmware, values: [fw/hello.elf, fw/hello.hex], "
+                                                   "expect: [{outcome: completed, up_to: [1, 2]}]}\n"),
             "s.yaml:4:76: expected numeric `sweep.values` for the sweep's trends and limits (`expect`), got "
             "`sweep.values[0]` `fw/hello.elf`");
-  EXPECT_EQ(ErrorOf(std::string(kHead) + kSerialSteps +
+  EXPECT_EQ(ErrorOf(std::string(kSweepKindsHead) + kSerialSteps +
                     "sweep: {parameter: \"steps[1].serial_write\", values: [1, fast], "
                     "expect: [{metric: overshoot, trend: increasing}]}\n"),
             "s.yaml:7:72: expected numeric `sweep.values` for the sweep's trends and limits (`expect`), got "
@@ -173,11 +175,11 @@ TEST_F(SweepKindsLoaderTest, TrendsAndLimitsNeedNumbers) {
 }
 
 TEST_F(SweepKindsLoaderTest, MonteCarloDrawsOnlyNumbers) {
-  EXPECT_EQ(ErrorOf(std::string(kHead) + "monte_carlo:\n  runs: 4\n  parameters:\n"
-                                         "    - {parameter: seed, choice: [1, 2]}\n"),
+  EXPECT_EQ(ErrorOf(std::string(kSweepKindsHead) + "monte_carlo:\n  runs: 4\n  parameters:\n"
+                                                   "    - {parameter: seed, choice: [1, 2]}\n"),
             "s.yaml:7:19: expected a numeric parameter for `monte_carlo.parameters[0].parameter` (a Monte Carlo "
             "gives each run its own seed; firmware files and serial text are `sweep:`'s to vary), got `seed`");
-  EXPECT_EQ(ErrorOf(std::string(kHead) + kSerialSteps + "monte_carlo:\n  runs: 4\n"),
+  EXPECT_EQ(ErrorOf(std::string(kSweepKindsHead) + kSerialSteps + "monte_carlo:\n  runs: 4\n"),
             "s.yaml:6:29: expected no `${value}` in `steps[1].serial_write` (only a sweep fills it in: `sweep: "
             "{parameter: \"steps[1].serial_write\", values: [...]}`), got \"gp ${value} 0 ${value}\\n\"");
 }

@@ -14,7 +14,7 @@ namespace {
 
 using SweepLimitLoaderTest = test::ScenarioDirTest;
 
-constexpr const char* kHead =
+constexpr const char* kSweepLimitHead =
     "name: t\nfirmware: fw/hello.elf\nduration: 10 s\n"
     "steps:\n  - {at: 1 s, hold: 0 deg}\n  - {at: 2 s, disturb: {force: 1 N, duration: 100 ms, point: tip}}\n";
 
@@ -48,7 +48,7 @@ TEST(StepParameter, EachRunGetsItsOwnForce) {
 }
 
 TEST_F(SweepLimitLoaderTest, ReadsALimit) {
-  const Scenario s = Load(std::string(kHead) +
+  const Scenario s = Load(std::string(kSweepLimitHead) +
                           "sweep:\n  parameter: steps[1].disturb.force\n  values: [20 mN, 40 mN, 60 mN]\n"
                           "  expect:\n    - {outcome: completed, up_to: [30 mN, 50 mN]}\n"
                           "    - {metric: peak_angle, trend: increasing}\n");
@@ -66,7 +66,7 @@ TEST_F(SweepLimitLoaderTest, ReadsALimit) {
 }
 
 TEST_F(SweepLimitLoaderTest, BadStepSweeps) {
-  const std::string head = kHead;
+  const std::string head = kSweepLimitHead;
   EXPECT_EQ(ErrorOf(head + "sweep:\n  parameter: steps[2].disturb.force\n  values: [1 N, 2 N]\n"),
             "s.yaml:8:14: expected a step index below 2 (the scenario's steps) in `sweep.parameter`, got "
             "steps[2].disturb.force");

@@ -6,10 +6,12 @@
 
 #include <numbers>
 
+#include "test_units.h"
+
 namespace cosim {
 namespace {
 
-constexpr double kDeg = std::numbers::pi / 180.0;
+using test::kDeg;
 
 TEST(FallWatch, PeakCountsFromTheReleaseAndSurvivesAHold) {
   FallWatch w(90 * kDeg);

@@ -23,5 +23,7 @@ inline std::string HexRecord(std::uint8_t type, std::uint16_t address, const std
 }
 
 inline const std::string kHexEof = ":00000001FF\n";
+// The ATmega2560's flash.
+inline constexpr std::uint32_t kFlashBytes = 256 * 1024;
 
 }  // namespace cosim::test

@@ -2,6 +2,13 @@
 
 namespace cosim {
 
+std::string SerialText(const std::vector<SerialByte>& bytes) {
+  std::string text;
+  text.reserve(bytes.size());
+  for (const SerialByte& b : bytes) text.push_back(char(b.value));
+  return text;
+}
+
 std::vector<SerialLine> SplitLines(const std::vector<SerialByte>& bytes, bool include_partial) {
   std::vector<SerialLine> lines;
   SerialLine current;

@@ -12,10 +12,6 @@
 namespace cosim {
 namespace {
 
-bool EndsWith(const std::string& s, std::string_view end) {
-  return s.size() >= end.size() && std::string_view(s).substr(s.size() - end.size()) == end;
-}
-
 [[noreturn]] void Fail(const std::filesystem::path& file, const YAML::Node& at, const std::string& detail) {
   const int line = at.IsDefined() ? at.Mark().line + 1 : 0;
   throw InputError(file.string() + (line > 0 ? ":" + std::to_string(line) : std::string()) + ": " + detail);
@@ -79,8 +75,8 @@ RunOutputs LocateRunOutputs(const std::filesystem::path& dir) {
   std::vector<std::filesystem::path> summaries;
   for (const auto& entry : std::filesystem::directory_iterator(dir, ec)) {
     const std::string name = entry.path().filename().string();
-    if (!entry.is_regular_file(ec) || !EndsWith(name, ".json")) continue;
-    if (EndsWith(name, ".profile.json") || EndsWith(name, ".compare.json")) continue;
+    if (!entry.is_regular_file(ec) || !name.ends_with(".json")) continue;
+    if (name.ends_with(".profile.json") || name.ends_with(".compare.json")) continue;
     summaries.push_back(entry.path());
   }
   if (summaries.empty()) {

@@ -11,6 +11,7 @@
 #include <memory>
 
 #include "cosim/input_error.h"
+#include "elf_handle.h"
 
 namespace cosim {
 namespace {
@@ -22,10 +23,6 @@ constexpr std::uintmax_t kMaxElfBytes = 64u << 20;
 // simavr's avr_mcu_section.h: a .mmcu section is {tag, length, data} records,
 // tag 1 the MCU's name.
 constexpr std::uint8_t kMmcuTagName = 1;
-
-struct ElfCloser {
-  void operator()(Elf* e) const noexcept { elf_end(e); }
-};
 
 [[noreturn]] void Fail(const std::filesystem::path& path, const std::string& what) {
   throw InputError(path.string() + ": " + what);
@@ -79,7 +76,7 @@ ElfImage ReadElfImage(const std::filesystem::path& path, const ElfLimits& limits
   if (!in.eof() && in.fail()) Fail(path, "cannot read the ELF file");
 
   if (elf_version(EV_CURRENT) == EV_NONE) throw std::runtime_error("libelf is out of date");
-  std::unique_ptr<Elf, ElfCloser> elf(elf_memory(file.data(), file.size()));
+  ElfHandle elf(elf_memory(file.data(), file.size()));
   GElf_Ehdr ehdr;
   if (!elf || elf_kind(elf.get()) != ELF_K_ELF || gelf_getehdr(elf.get(), &ehdr) == nullptr) {
     Fail(path, "unreadable ELF");

@@ -13,6 +13,7 @@
 #include <stdexcept>
 
 #include "cosim/input_error.h"
+#include "elf_handle.h"
 
 namespace cosim {
 namespace {
@@ -23,10 +24,6 @@ struct FdCloser {
     delete fd;
   }
 };
-struct ElfCloser {
-  void operator()(Elf* e) const noexcept { elf_end(e); }
-};
-
 // "_ZL5ticks" -> "ticks", "_Z6OnEdgev" -> "OnEdge", "_ZL5count.lto_priv.0"
 // -> "count"; "" if not mangled.
 std::string PlainName(const std::string& name, bool is_function) {
@@ -50,7 +47,7 @@ ElfSymbols ElfSymbols::Read(const std::filesystem::path& elf_path) {
   if (elf_version(EV_CURRENT) == EV_NONE) throw std::runtime_error("libelf is out of date");
   std::unique_ptr<int, FdCloser> fd(new int(::open(elf_path.c_str(), O_RDONLY)));
   if (*fd < 0) throw InputError(elf_path.string() + ": cannot open ELF");
-  std::unique_ptr<Elf, ElfCloser> elf(elf_begin(*fd, ELF_C_READ, nullptr));
+  ElfHandle elf(elf_begin(*fd, ELF_C_READ, nullptr));
   if (!elf) throw InputError(elf_path.string() + ": cannot read ELF");
 
   ElfSymbols table;

@@ -18,7 +18,6 @@ extern "C" {
 
 namespace cosim {
 
-using engine_units::kRadToDeg;
 using engine_units::WrapAngle;
 namespace {
 

@@ -12,7 +12,6 @@
 
 namespace cosim {
 
-using engine_units::kRadToDeg;
 using engine_units::WrapAngle;
 
 void Engine::FeedSaturation(Cycles upto) {

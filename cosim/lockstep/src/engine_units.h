@@ -4,9 +4,9 @@
 #include <cstdint>
 #include <numbers>
 
-namespace cosim::engine_units {
+#include "cosim/math_constants.h"
 
-inline constexpr double kRadToDeg = 180.0 / std::numbers::pi;
+namespace cosim::engine_units {
 
 // The angle from upright in [-pi, pi): what a person calls the angle. The
 // hanging pendulum (the plant's -pi) reads -180 from the first sample on.

@@ -8,13 +8,12 @@
 #include <limits>
 
 #include "cosim/compare_defaults.h"
+#include "cosim/math_constants.h"
 #include "cosim/sample.h"
 #include "loader_sections.h"
 
 namespace cosim::detail {
 namespace {
-
-constexpr double kInf = std::numeric_limits<double>::infinity();
 
 // The dimension a tolerance of a column is written in, and how many SI units
 // one of the column's units is (1 deg = pi/180 rad).

@@ -1,4 +1,5 @@
 #include "cosim/metrics.h"
+#include "cosim/math_constants.h"
 
 #include <algorithm>
 #include <cmath>
@@ -6,8 +7,6 @@
 
 namespace cosim::metrics {
 namespace {
-
-constexpr double kInf = std::numeric_limits<double>::infinity();
 
 double Sign(double v) { return v > 0.0 ? 1.0 : (v < 0.0 ? -1.0 : 0.0); }
 

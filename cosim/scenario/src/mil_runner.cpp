@@ -12,6 +12,7 @@
 #include "cosim/disturbances.h"
 #include "cosim/fall_watch.h"
 #include "cosim/hand.h"
+#include "cosim/math_constants.h"
 #include "cosim/model_controller.h"
 #include "cosim/parameter_path.h"
 #include "cosim/plant_config.h"
@@ -21,7 +22,6 @@
 namespace cosim {
 namespace {
 
-constexpr double kDegPerRad = 180.0 / std::numbers::pi;
 constexpr double kFallAngleRad = std::numbers::pi / 2;
 
 // Plant (5) + controller (4) states + the integrals of F and |F| (2) as one
@@ -98,7 +98,7 @@ class MilRun final : private StepTarget {
     result_.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
     result_.realtime_factor = result_.wall_s > 0 ? result_.simulated_s / result_.wall_s : 0.0;
     result_.final_cart_position_m = y_[0];
-    result_.final_theta_deg = y_[2] * kDegPerRad;
+    result_.final_theta_deg = y_[2] * kRadToDeg;
     result_.detail = "reached the end time";
     if (result_.fell_at_s) {
       result_.outcome = Outcome::kFell;
@@ -165,8 +165,8 @@ class MilRun final : private StepTarget {
     s[kColTime_s] = ToSeconds(now, kMegaCpuHz);
     s[kColCartPosition_m] = y_[0];
     s[kColCartVelocity_m_per_s] = y_[1];
-    s[kColTheta_deg] = y_[2] * kDegPerRad;
-    s[kColThetaRate_deg_per_s] = y_[3] * kDegPerRad;
+    s[kColTheta_deg] = y_[2] * kRadToDeg;
+    s[kColThetaRate_deg_per_s] = y_[3] * kRadToDeg;
     const double force = CurrentForce();
     s[kColForce_n] = force;
     s[kColForceMean_n] = s[kColForceAbsMean_n] = s[kColForceMin_n] = s[kColForceMax_n] = force;

@@ -11,6 +11,7 @@
 #include "cosim/counter_check.h"
 #include "cosim/elf_symbols.h"
 #include "cosim/firmware_image.h"
+#include "cosim/math_constants.h"
 #include "cosim/mega_pins.h"
 #include "cosim/report_text.h"
 #include "cosim/rig_file.h"
@@ -32,8 +33,6 @@ namespace {
 using detail::Backticked;
 using detail::MapReader;
 using detail::YamlContext;
-
-constexpr double kInf = std::numeric_limits<double>::infinity();
 
 // ${NAME} -> variables[NAME] or the environment; the first undefined is an error.
 std::string ExpandVariables(const YamlContext& ctx, const YAML::Node& node, const std::string& text,

@@ -1,4 +1,5 @@
 #include "cosim/scenario_parameters.h"
+#include "cosim/math_constants.h"
 #include "cosim/report_text.h"
 
 #include <array>
@@ -9,7 +10,6 @@
 namespace cosim {
 namespace {
 
-constexpr double kInf = std::numeric_limits<double>::infinity();
 using D = Dimension;
 
 constexpr double kRadToDeg = 180.0 / 3.14159265358979323846;
@@ -273,7 +273,8 @@ std::string DescribeRange(double min, double max, bool min_exclusive, Dimension 
   const bool has_min = min > -kInf;
   const bool has_max = max < kInf;
   if (has_min && has_max) {
-    return std::string("in ") + (min_exclusive ? "(" : "[") + FormatDouble(min, "%g") + ", " + FormatDouble(max, "%g") + "]" + unit;
+    return std::string("in ") + (min_exclusive ? "(" : "[") + FormatDouble(min, "%g") + ", " + FormatDouble(max, "%g") +
+           "]" + unit;
   }
   if (has_min) return (min_exclusive ? "> " : ">= ") + FormatDouble(min, "%g") + unit;
   if (has_max) return "<= " + FormatDouble(max, "%g") + unit;

@@ -28,7 +28,7 @@ std::string Num(double v) {
   return ShortestDouble(v);
 }
 
-std::string Expectation(const ExpectationResult& e) {
+std::string ShardExpectationJson(const ExpectationResult& e) {
   return "{\"name\": " + JsonString(e.name) + ", \"passed\": " + (e.passed ? "true" : "false") +
          ", \"message\": " + JsonString(e.message) + ", \"measured\": " + (e.measured ? Num(*e.measured) : "null") +
          ", \"unit\": " + JsonString(e.unit) + ", \"line\": " + std::to_string(e.source_line) + "}";
@@ -49,7 +49,7 @@ std::string Report(const RunReport& r) {
                   ", \"outcome\": " + JsonString(std::string(OutcomeName(r.outcome))) +
                   ", \"outcome_detail\": " + JsonString(r.outcome_detail) + ", \"simulated_s\": " + Num(r.simulated_s) +
                   ", \"wall_s\": " + Num(r.wall_s) + ",\n     \"results\": [";
-  for (std::size_t i = 0; i < r.results.size(); ++i) j += (i == 0 ? "" : ", ") + Expectation(r.results[i]);
+  for (std::size_t i = 0; i < r.results.size(); ++i) j += (i == 0 ? "" : ", ") + ShardExpectationJson(r.results[i]);
   j += "],\n     \"metrics\": [";
   for (std::size_t i = 0; i < r.metrics.size(); ++i) {
     j += (i == 0 ? "" : ", ") + std::string("[") + JsonString(r.metrics[i].name) + ", " + Num(r.metrics[i].value) + "]";

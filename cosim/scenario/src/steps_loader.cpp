@@ -3,6 +3,7 @@
 #include <regex>
 
 #include "cosim/compare_op.h"
+#include "cosim/math_constants.h"
 #include "cosim/mega_pins.h"
 #include "cosim/scenario_parameters.h"
 #include "loader_sections.h"
@@ -11,7 +12,6 @@ namespace cosim::detail {
 namespace {
 
 constexpr double kPi = 3.14159265358979323846;
-constexpr double kInf = std::numeric_limits<double>::infinity();
 
 const std::vector<std::string_view> kActions = {"hold",       "release", "disturb", "serial_write", "wait_serial",
                                                 "wait_until", "set",     "fault",   "pin"};

@@ -9,15 +9,13 @@
 
 #include "cosim/compare_op.h"
 #include "cosim/counter_check.h"
+#include "cosim/math_constants.h"
 #include "cosim/metrics.h"
-#include "cosim/scenario_parameters.h"
 #include "cosim/report_text.h"
+#include "cosim/scenario_parameters.h"
 
 namespace cosim {
 namespace {
-
-constexpr double kInf = std::numeric_limits<double>::infinity();
-constexpr double kDegPerRad = 180.0 / std::numbers::pi;
 
 double WindowEnd(const Expectation& e) { return e.to_s.value_or(std::numeric_limits<double>::infinity()); }
 
@@ -65,7 +63,7 @@ class WindowMeters {
   void Add(const Sample& s) {
     const double t = s[kColTime_s];
     const double x = s[kColCartPosition_m];
-    const double theta_rad = s[kColTheta_deg] / kDegPerRad;
+    const double theta_rad = s[kColTheta_deg] / kRadToDeg;
     const double peak_force = std::max(std::abs(s[kColForceMin_n]), std::abs(s[kColForceMax_n]));
     overshoot_.Add(x);
     undershoot_.Add(x);
@@ -92,7 +90,7 @@ class WindowMeters {
     if (name == "rise_time") return {rise_.value(), "s"};
     if (name == "settling_time") return {settling_.value(), "s"};
     if (name == "steady_state_error") return {steady_.value(), "m"};
-    if (name == "peak_angle") return {angle_.value() * kDegPerRad, "deg"};
+    if (name == "peak_angle") return {angle_.value() * kRadToDeg, "deg"};
     if (name == "peak_force") return {force_.value(), "N"};
     if (name == "max_cart_travel") return {travel_.value(), "m"};
     if (name == "time_to_fall") return {fall_.value(), "s"};
@@ -119,7 +117,7 @@ namespace {
 
 // The threshold of a metric expectation in the metric's display unit.
 double DisplayThreshold(const std::string& metric, double si_value) {
-  return metric == "peak_angle" ? si_value * kDegPerRad : si_value;
+  return metric == "peak_angle" ? si_value * kRadToDeg : si_value;
 }
 
 // What a bound's message reports: the sample nearest its limit. An upper

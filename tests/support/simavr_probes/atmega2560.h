@@ -12,6 +12,7 @@ inline constexpr std::uint16_t kGpior2 = 0x4B;
 inline constexpr std::uint16_t kTccr0b = 0x45;
 inline constexpr std::uint16_t kTcnt0 = 0x46;
 inline constexpr std::uint8_t kInt4Vector = 5;
+inline constexpr std::uint8_t kInt5Vector = 6;
 inline constexpr std::uint8_t kTimer0OverflowVector = 23;
 inline constexpr std::uint64_t kFcpuHz = 16'000'000;
 

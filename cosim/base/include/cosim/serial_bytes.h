@@ -21,6 +21,9 @@ struct SerialLine {
   std::string text;  // without the line end
 };
 
+// The bytes as one string, line ends and all.
+std::string SerialText(const std::vector<SerialByte>& bytes);
+
 // Splits bytes into lines at '\n' (a '\r' before it is dropped); a last
 // unterminated line is included if `include_partial`.
 std::vector<SerialLine> SplitLines(const std::vector<SerialByte>& bytes, bool include_partial = true);
