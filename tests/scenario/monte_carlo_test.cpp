@@ -152,7 +152,7 @@ TEST(MonteCarloTest, LoadsTheSectionWithStoredNamesAndUnits) {
   EXPECT_DOUBLE_EQ(mc.rates[0].rate, 0.99);
   EXPECT_DOUBLE_EQ(mc.rates[0].confidence, 0.95);
   ASSERT_EQ(mc.quantiles.size(), 1u);
-  EXPECT_EQ(mc.quantiles[0].op, "<");
+  EXPECT_EQ(mc.quantiles[0].op, CompareOp::kBelow);
   EXPECT_NEAR(mc.quantiles[0].bound, 5.0, 1e-12);  // peak_angle_deg is in degrees
 }
 
@@ -204,7 +204,7 @@ TEST(MonteCarloTest, ChecksNameTheWorstRuns) {
   mc.runs = 4;
   mc.worst_runs = 2;
   mc.rates.push_back({"rate", "completed", 0.5, 0.95, 3});
-  mc.quantiles.push_back({"q", "peak_angle", 0.5, "<", 2.0, 4});
+  mc.quantiles.push_back({"q", "peak_angle", 0.5, CompareOp::kBelow, 2.0, 4});
   std::vector<MonteCarloRunInfo> runs;
   for (std::uint32_t n = 1; n <= 4; ++n) runs.push_back({n, "mc" + std::to_string(n), n * 10ull, {}});
   const std::vector<std::string> outcomes = {"completed", "fell", "completed", "fell"};

@@ -8,6 +8,7 @@
 #include <limits>
 #include <stdexcept>
 
+#include "cosim/compare_op.h"
 #include "cosim/scenario_parameters.h"
 #include "cosim/sweep.h"
 #include "cosim/report_text.h"
@@ -31,13 +32,6 @@ double MetricOf(const std::vector<MetricValue>& metrics, const std::string& name
     if (m.name == name) return m.value;
   }
   return std::nan("");
-}
-
-bool Compare(double v, const std::string& op, double bound) {
-  if (op == "<") return v < bound;
-  if (op == "<=") return v <= bound;
-  if (op == ">") return v > bound;
-  return v >= bound;
 }
 
 }  // namespace
@@ -190,9 +184,9 @@ MonteCarloCheck QuantileCheck(const MonteCarlo& mc, const MonteCarloQuantile& qu
   }
   const double q = EmpiricalQuantile(values, quantile.quantile);
   c.result.measured = q;
-  c.result.passed = !missing && !values.empty() && Compare(q, quantile.op, quantile.bound);
+  c.result.passed = !missing && !values.empty() && Compare(quantile.op, q, quantile.bound);
   // Worst: the runs furthest on the failing side of the bound.
-  const bool high_is_bad = quantile.op == "<" || quantile.op == "<=";
+  const bool high_is_bad = quantile.op == CompareOp::kBelow || quantile.op == CompareOp::kAtMost;
   std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
     const double va = MetricOf(metrics[a], summary), vb = MetricOf(metrics[b], summary);
     return high_is_bad ? va > vb : va < vb;
@@ -203,7 +197,7 @@ MonteCarloCheck QuantileCheck(const MonteCarlo& mc, const MonteCarloQuantile& qu
   char q_text[32];
   std::snprintf(q_text, sizeof q_text, "%g", quantile.quantile);
   c.result.message = quantile.metric + " quantile " + q_text + " over " + std::to_string(values.size()) +
-                     " runs: " + VerdictNumber(q) + " " + c.result.unit + ", expected " + quantile.op + " " +
+                     " runs: " + VerdictNumber(q) + " " + c.result.unit + ", expected " + std::string(CompareSymbol(quantile.op)) + " " +
                      VerdictNumber(quantile.bound) + " " + c.result.unit +
                      (missing ? " (a run has no value for the metric)" : "");
   return c;

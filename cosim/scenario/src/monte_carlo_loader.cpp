@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "cosim/compare_op.h"
+#include "cosim/math_constants.h"
 #include "cosim/scenario_parameters.h"
 #include "cosim/sweep.h"
 #include "loader_sections.h"
@@ -135,10 +137,8 @@ MonteCarloParameter ReadParameter(const YamlContext& ctx, const YAML::Node& node
 }
 
 std::string OperatorOf(const MapReader& map) {
-  static constexpr std::pair<std::string_view, std::string_view> kOps[] = {
-      {"below", "<"}, {"at_most", "<="}, {"above", ">"}, {"at_least", ">="}};
   std::string found;
-  for (const auto& [key, symbol] : kOps) {
+  for (const char* key : {"below", "at_most", "above", "at_least"}) {
     if (!map.Has(key)) continue;
     if (!found.empty())
       map.ctx().Fail(map.KeyMark(key),
@@ -190,10 +190,10 @@ std::string ReadQuantile(const YamlContext& ctx, const MapReader& map, int line,
       ctx.Fail(map.KeyMark(key), "expected no " + Backticked(key) + " with `metric` in " + map.Where() + ", got one");
   }
   const std::string op = OperatorOf(map);
-  q.op = op == "below" ? "<" : op == "at_most" ? "<=" : op == "above" ? ">" : ">=";
+  q.op = *CompareOpFromKey(op);
   q.bound = ReadQuantity(ctx, map.Get(op), map.Field(op), spec->dimension);
   // The summary metrics keep angles in degrees (verdict.h); the rest are SI.
-  if (SummaryMetricName(q.metric).ends_with("_deg")) q.bound *= 180.0 / 3.14159265358979323846;
+  if (SummaryMetricName(q.metric).ends_with("_deg")) q.bound *= kRadToDeg;
   q.name = map.Has("name")
                ? ReadString(ctx, map.Get("name"), map.Field("name"))
                : q.metric + " quantile " + map.Get("quantile").Scalar() + " " + op + " " + map.Get(op).Scalar();

@@ -7,6 +7,8 @@
 #include <string>
 #include <vector>
 
+#include "cosim/compare_op_kind.h"
+
 namespace cosim {
 
 // One varied parameter, by its stored name (scenario_parameters.h's
@@ -52,7 +54,7 @@ struct MonteCarloQuantile {
   std::string name;
   std::string metric;     // as expectations name it: "peak_angle"
   double quantile = 0.5;  // in [0, 1]
-  std::string op;         // "<", "<=", ">", ">="
+  CompareOp op = CompareOp::kBelow;  // below, at_most, above or at_least
   double bound = 0.0;     // in the summary metric's unit (peak_angle_deg: deg)
   int source_line = 0;
 };

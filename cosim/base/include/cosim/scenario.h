@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "cosim/compare_config.h"
+#include "cosim/compare_op_kind.h"
 #include "cosim/monte_carlo_config.h"
 
 namespace cosim {
@@ -96,10 +97,6 @@ struct WaitSerialStep {
   std::string pattern;  // ECMAScript regex matched against each received line
   double timeout_s = 1.0;
 };
-// A comparison, as the file's keys name them (below, above, at_most,
-// at_least, abs_below, abs_above); cosim/compare_op.h evaluates and names them.
-enum class CompareOp { kBelow, kAbove, kAtMost, kAtLeast, kAbsBelow, kAbsAbove };
-
 // A condition on a recorded signal: `signal` is a column name of
 // cosim/sample.h and `value` is in that column's unit, e.g. "theta_deg"
 // kAbsBelow 3.0 (the loader converts the file's `3 deg`).
