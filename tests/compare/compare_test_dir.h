@@ -1,27 +1,17 @@
 #pragma once
 // A comparison test's fixture: a fresh directory per test, with helpers that
 // write the files a run leaves (CSV, serial log, JSON summary, profile).
-#include <gtest/gtest.h>
-
 #include <filesystem>
 #include <fstream>
 #include <string>
 
 #include "cosim/comparison.h"
+#include "fresh_dir_test.h"
 
 namespace cosim::test {
 
-class CompareDirTest : public ::testing::Test {
+class CompareDirTest : public FreshDirTest {
  protected:
-  void SetUp() override {
-    const ::testing::TestInfo* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    dir_ = std::filesystem::temp_directory_path() /
-           ("cosim_" + std::string(info->test_suite_name()) + "_" + std::string(info->name()));
-    std::filesystem::remove_all(dir_);
-    std::filesystem::create_directories(dir_);
-  }
-  void TearDown() override { std::filesystem::remove_all(dir_); }
-
   std::filesystem::path Write(const std::string& relative, const std::string& text) {
     const std::filesystem::path file = dir_ / relative;
     std::filesystem::create_directories(file.parent_path());
@@ -50,8 +40,6 @@ class CompareDirTest : public ::testing::Test {
     }
     return nullptr;
   }
-
-  std::filesystem::path dir_;
 };
 
 }  // namespace cosim::test

@@ -19,13 +19,9 @@ namespace {
 
 using simavr_probes::atmega2560::kInt4Vector;
 using simavr_probes::atmega2560::kInt5Vector;
-constexpr std::uint64_t kAfterSetup = 32'000;  // 2 ms: setup() has attached the interrupts
-
-// A leads B: the fixture counts up, one per edge.
-template <typename Interval>
-std::vector<test::PinChange> Quadrature(std::size_t edges, Interval interval) {
-  return test::QuadratureOnPe4Pe5(kAfterSetup, edges, interval);
-}
+// 2 ms: setup() has attached the interrupts. The edges from here
+// (test::QuadratureOnPe4Pe5, A leading) count the fixture up, one per edge.
+constexpr std::uint64_t kAfterSetup = 32'000;
 
 struct Rig {
   explicit Rig(const std::vector<test::PinChange>& changes)
@@ -53,7 +49,7 @@ struct Rig {
 
 TEST(EncoderIntegrity, ExactAtAComfortableRate) {
   // 5000 edges/s: 3200 cycles between edges, far above the ISR's length.
-  const auto changes = Quadrature(100, [](std::size_t) { return 3'200u; });
+  const auto changes = test::QuadratureOnPe4Pe5(kAfterSetup, 100, [](std::size_t) { return 3'200u; });
   Rig rig(changes);
   rig.RunPastEnd(changes.back().cycle);
   const auto& r = rig.integrity.report();
@@ -70,7 +66,7 @@ TEST(EncoderIntegrity, RampPastTheLimitReportsTheFirstLostEdge) {
   const auto interval = [](std::size_t k) {
     return std::max<std::uint64_t>(20, std::uint64_t(2000.0 * std::pow(0.99, double(k))));
   };
-  const auto changes = Quadrature(600, interval);
+  const auto changes = test::QuadratureOnPe4Pe5(kAfterSetup, 600, interval);
   Rig rig(changes);
   rig.RunPastEnd(changes.back().cycle);
   const auto& r = rig.integrity.report();

@@ -22,14 +22,10 @@ namespace {
 using simavr_probes::atmega2560::kInt4Vector;
 using simavr_probes::atmega2560::kInt5Vector;
 // 3 ms: setup() has attached both interrupts (it does so before the banner).
+// The edges from here (test::QuadratureOnPe4Pe5, A toggling first) count the
+// paper firmware down, one per edge.
 constexpr std::uint64_t kAfterBanner = 48'000;
 constexpr double kEdgesPerTurn = 2400.0;  // 600 ppr decoded x4 (config.h)
-
-// A toggling first: the paper firmware counts down, one per edge.
-template <typename Interval>
-std::vector<test::PinChange> PaperQuadrature(std::size_t edges, Interval interval) {
-  return test::QuadratureOnPe4Pe5(kAfterBanner, edges, interval);
-}
 
 struct PaperFirmwareRig {
   explicit PaperFirmwareRig(const std::vector<test::PinChange>& changes)
@@ -66,7 +62,7 @@ struct PaperFirmwareRig {
 TEST(PaperFirmwareEncoder, CountsEveryEdgeOfAFastSwing) {
   // 20 000 edges/s (800 cycles apart): 52 rad/s, several times what a
   // pendulum falling from upright reaches.
-  const auto changes = PaperQuadrature(400, [](std::size_t) { return 800u; });
+  const auto changes = test::QuadratureOnPe4Pe5(kAfterBanner, 400, [](std::size_t) { return 800u; });
   PaperFirmwareRig rig(changes);
   EXPECT_EQ(rig.initial_count, -1200) << "hanging at power-on (config.h)";
   const auto& r = rig.RunPast(changes.back().cycle);
@@ -81,7 +77,7 @@ TEST(PaperFirmwareEncoder, FirstLostEdgeOnARisingRate) {
   const auto interval = [](std::size_t k) {
     return std::max<std::uint64_t>(40, std::uint64_t(3200.0 * std::pow(0.995, double(k))));
   };
-  const auto changes = PaperQuadrature(1'200, interval);
+  const auto changes = test::QuadratureOnPe4Pe5(kAfterBanner, 1'200, interval);
   PaperFirmwareRig rig(changes);
   const auto& r = rig.RunPast(changes.back().cycle);
   ASSERT_TRUE(r.miscounted);
@@ -112,7 +108,7 @@ TEST(PaperFirmwareEncoder, SustainedRateSweep) {
   std::uint64_t slowest_lost = 0, fastest_exact_above = 0;
   std::uint64_t worst_service = 0;
   for (std::uint64_t spacing = 400; spacing >= 140; spacing -= 10) {
-    const auto changes = PaperQuadrature(20'000, [spacing](std::size_t) { return spacing; });
+    const auto changes = test::QuadratureOnPe4Pe5(kAfterBanner, 20'000, [spacing](std::size_t) { return spacing; });
     PaperFirmwareRig rig(changes);
     const auto& r = rig.RunPast(changes.back().cycle);
     if (r.miscounted && slowest_lost == 0) slowest_lost = spacing;

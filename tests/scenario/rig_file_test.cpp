@@ -51,8 +51,9 @@ TEST(ShippedRigFiles, StateEveryParameterTheTableHas) {
   }
 }
 
-// The one table: every name a scenario or rig file may write is a field of
-// plant_config.h, and every physical field there has a name to write.
+// The one table (parameter_table.h): every name a scenario or rig file may
+// write sets a member, and every plant field it knows has a scenario name
+// but the integrator's.
 TEST(ParameterTable, CoversThePlantFieldsOneToOne) {
   const plant::PlantParams params;
   const SensorParams sensors;

@@ -10,22 +10,19 @@
 
 #include "cosim/scenario_loader.h"
 #include "fixture_path.h"
+#include "fresh_dir_test.h"
 #include "scenario_text.h"
 
 namespace cosim::test {
 
-class ScenarioDirTest : public ::testing::Test {
+class ScenarioDirTest : public FreshDirTest {
  protected:
   void SetUp() override {
-    const ::testing::TestInfo* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    dir_ = std::filesystem::temp_directory_path() /
-           ("cosim_" + std::string(info->test_suite_name()) + "_" + std::string(info->name()));
-    std::filesystem::remove_all(dir_);
+    FreshDirTest::SetUp();
     std::filesystem::create_directories(dir_ / "fw");
     std::filesystem::copy_file(FixtureElf("hello"), dir_ / "fw" / "hello.elf");
     std::filesystem::copy_file(FixtureHex("hello"), dir_ / "fw" / "hello.hex");
   }
-  void TearDown() override { std::filesystem::remove_all(dir_); }
 
   // s.yaml (WithDefaultWiring: the tests here are about other sections).
   std::filesystem::path Write(const std::string& text) {
@@ -47,8 +44,6 @@ class ScenarioDirTest : public ::testing::Test {
     }
     return "no error";
   }
-
-  std::filesystem::path dir_;
 };
 
 }  // namespace cosim::test

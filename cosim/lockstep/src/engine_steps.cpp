@@ -10,6 +10,7 @@
 
 #include "cosim/compare_op.h"
 #include "cosim/engine.h"
+#include "cosim/math_constants.h"
 #include "cosim/parameter_path.h"
 
 namespace cosim {
@@ -212,7 +213,7 @@ bool Engine::ConditionHolds(const Condition& c) {
 
 // At each sample: the recorded (wrapped) angle, so the fall is where the CSV shows it.
 void Engine::WatchFall(const Sample& sample, Cycles now) {
-  const double theta_rad = sample[kColTheta_deg] / (180.0 / std::numbers::pi);
+  const double theta_rad = sample[kColTheta_deg] / kRadToDeg;
   const bool fell = fall_.Observe(sample[kColTime_s], theta_rad, hand_.holding());
   result_.max_abs_theta_deg = fall_.peak_deg();
   if (!fell) return;

@@ -23,9 +23,8 @@ struct ColumnDimension {
 };
 
 ColumnDimension DimensionOf(std::string_view unit) {
-  constexpr double kPi = 3.14159265358979323846;
-  if (unit == "deg") return {Dimension::kAngle, kPi / 180.0};
-  if (unit == "deg/s") return {Dimension::kAngularVelocity, kPi / 180.0};
+  if (unit == "deg") return {Dimension::kAngle, kDegToRad};
+  if (unit == "deg/s") return {Dimension::kAngularVelocity, kDegToRad};
   if (unit == "m") return {Dimension::kLength, 1.0};
   if (unit == "m/s") return {Dimension::kVelocity, 1.0};
   if (unit == "N") return {Dimension::kForce, 1.0};

@@ -7,6 +7,7 @@
 #include <cstdlib>
 #include <fstream>
 #include <limits>
+#include <numbers>
 
 #include "cosim/counter_check.h"
 #include "cosim/elf_symbols.h"
@@ -296,7 +297,6 @@ void ReadSensors(const YamlContext& ctx, const YAML::Node& node, const std::file
 
 void ReadInitial(const YamlContext& ctx, const YAML::Node& node, InitialState& initial) {
   const MapReader map(ctx, node, "initial", {"cart_position", "cart_velocity", "theta", "theta_rate"});
-  constexpr double kPi = 3.14159265358979323846;
   if (map.Has("cart_position")) {
     initial.cart_position_m =
         detail::ReadQuantity(ctx, map.Get("cart_position"), "initial.cart_position", Dimension::kLength);
@@ -306,8 +306,8 @@ void ReadInitial(const YamlContext& ctx, const YAML::Node& node, InitialState& i
         detail::ReadQuantity(ctx, map.Get("cart_velocity"), "initial.cart_velocity", Dimension::kVelocity);
   }
   if (map.Has("theta")) {
-    initial.theta_rad =
-        detail::ReadQuantity(ctx, map.Get("theta"), "initial.theta", Dimension::kAngle, -kPi, kPi, false);
+    initial.theta_rad = detail::ReadQuantity(ctx, map.Get("theta"), "initial.theta", Dimension::kAngle,
+                                             -std::numbers::pi, std::numbers::pi, false);
   }
   if (map.Has("theta_rate")) {
     initial.theta_rate_rad_per_s =
@@ -384,7 +384,7 @@ void ReadModel(const YamlContext& ctx, const YAML::Node& node, ModelControllerCo
   }
   if (map.Has("angle_unit")) {
     const std::string unit = detail::ReadChoice(ctx, map.Get("angle_unit"), "model.angle_unit", {"rad", "deg"});
-    model.angle_units_per_rad = unit == "rad" ? 1.0 : 180.0 / 3.14159265358979323846;
+    model.angle_units_per_rad = unit == "rad" ? 1.0 : kRadToDeg;
   }
   if (map.Has("lqr")) {
     if (model.inner != "lqr") {

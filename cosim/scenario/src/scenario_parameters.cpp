@@ -12,78 +12,6 @@ namespace {
 
 using D = Dimension;
 
-constexpr double kRadToDeg = 180.0 / 3.14159265358979323846;
-
-// A physical parameter every rig file states.
-constexpr ParameterSpec Rig(ParameterSpec p) {
-  p.rig_required = true;
-  return p;
-}
-
-// stored_name: cosim/plant_config.cpp's field names (the engine sets them 1:1;
-// a test checks every one resolves there).
-constexpr std::array kPlant{
-    Rig({"cart_mass", "cart_pendulum.cart_mass_kg", D::kMass, 0.0, kInf, true}),
-    Rig({"pole_mass", "cart_pendulum.pole_mass_kg", D::kMass, 0.0, kInf, true}),
-    Rig({"pole_length", "cart_pendulum.pole_length_m", D::kLength, 0.0, kInf, true}),
-    Rig({"pivot_to_com", "cart_pendulum.pivot_to_com_m", D::kLength, 0.0, kInf, true}),
-    Rig({"pole_inertia", "cart_pendulum.pole_inertia_com_kg_m2", D::kInertia, 0.0, kInf, false}),
-    ParameterSpec{"gravity", "cart_pendulum.gravity_m_per_s2", D::kAcceleration, 0.0, 100.0, false},
-    Rig({"cart_viscous_friction", "friction.cart_viscous_n_s_per_m", D::kLinearDamping, 0.0, kInf, false}),
-    Rig({"cart_coulomb_friction", "friction.cart_coulomb_n", D::kForce, 0.0, kInf, false}),
-    Rig({"pivot_viscous_friction", "friction.pivot_viscous_n_m_s_per_rad", D::kRotaryDamping, 0.0, kInf, false}),
-    Rig({"pivot_coulomb_friction", "friction.pivot_coulomb_n_m", D::kTorque, 0.0, kInf, false}),
-    // Widths of the smooth Coulomb step (plant/friction.h): numerical, not the rig's.
-    ParameterSpec{"cart_coulomb_speed", "friction.cart_coulomb_speed_m_per_s", D::kVelocity, 0.0, kInf, true},
-    ParameterSpec{"pivot_coulomb_rate", "friction.pivot_coulomb_rate_rad_per_s", D::kAngularVelocity, 0.0, kInf, true},
-    Rig({"track_min", "track.min_cart_pos_m", D::kLength, -kInf, kInf, false}),
-    Rig({"track_max", "track.max_cart_pos_m", D::kLength, -kInf, kInf, false}),
-    Rig({"track_restitution", "track.restitution", D::kDimensionless, 0.0, 1.0, false}),
-    ParameterSpec{"track_rest_speed", "track.rest_speed_m_per_s", D::kVelocity, 0.0, kInf, false},
-    Rig({"supply_voltage", "bridge.supply_voltage_v", D::kVoltage, 0.0, 48.0, true}),
-    Rig({"bridge_drop_knee", "bridge.drop_knee_v", D::kVoltage, 0.0, kInf, false}),
-    Rig({"bridge_drop_knee_current", "bridge.drop_knee_current_a", D::kCurrent, 0.0, kInf, true}),
-    Rig({"bridge_drop_resistance", "bridge.drop_resistance_ohm", D::kResistance, 0.0, kInf, false}),
-    Rig({"bridge_diode_forward", "bridge.diode_forward_v", D::kVoltage, 0.0, kInf, false}),
-    Rig({"pulley_radius", "belt.pulley_radius_m", D::kLength, 0.0, kInf, true}),
-    Rig({"gear_ratio", "motor.gear_ratio", D::kDimensionless, 0.0, kInf, true}),
-    Rig({"gear_efficiency", "motor.gear_efficiency", D::kDimensionless, 0.0, 1.0, true}),
-    Rig({"motor_resistance", "motor.resistance_ohm", D::kResistance, 0.0, kInf, true}),
-    Rig({"motor_inductance", "motor.inductance_h", D::kInductance, 0.0, kInf, false}),
-    Rig({"motor_torque_constant", "motor.torque_constant_n_m_per_a", D::kTorqueConstant, 0.0, kInf, true}),
-    Rig({"motor_viscous_friction", "motor.viscous_friction_n_m_s_per_rad", D::kRotaryDamping, 0.0, kInf, false}),
-    Rig({"rotor_inertia", "motor.rotor_inertia_kg_m2", D::kInertia, 0.0, kInf, false}),
-    ParameterSpec{"ideal_force_limit", "ideal.max_force_n", D::kForce, 0.0, kInf, true},
-    Rig({"sonar_position", "sonar_mount.sonar_face_pos_m", D::kLength, -kInf, kInf, false}),
-    Rig({"cart_face_offset", "sonar_mount.cart_face_offset_m", D::kLength, -kInf, kInf, false}),
-    Rig({"hand_frequency", "hand.natural_frequency_hz", D::kFrequency, 0.0, kInf, true}),
-    Rig({"hand_damping", "hand.damping_ratio", D::kDimensionless, 0.0, kInf, false}),
-};
-
-constexpr std::array kEncoder{
-    ParameterSpec{"ppr", "encoder.pulses_per_rev", D::kDimensionless, 0.0, 100000.0, true, 1.0, true},
-    ParameterSpec{"jitter", "encoder.edge_jitter_s", D::kTime, 0.0, 1e-3, false},
-    ParameterSpec{"phase_error", "encoder.b_phase_error_deg", D::kAngle, -1.5707963267948966, 1.5707963267948966, false,
-                  kRadToDeg},
-    ParameterSpec{"power_on_count", "encoder.power_on_count", D::kDimensionless, -1e9, 1e9, false, 1.0, true},
-};
-
-constexpr std::array kSonar{
-    ParameterSpec{"temperature", "sonar.air_temperature_c", D::kTemperature, -40.0, 85.0, false},
-    ParameterSpec{"jitter", "sonar.jitter_sigma_s", D::kTime, 0.0, 1e-2, false},
-    ParameterSpec{"outlier_probability", "sonar.outlier_probability", D::kDimensionless, 0.0, 1.0, false},
-    ParameterSpec{"dropout_probability", "sonar.dropout_probability", D::kDimensionless, 0.0, 1.0, false},
-    // The module's echo cycle (datasheet: 60 ms trigger to trigger): sooner pings are noted;
-    // a ping sooner than `lockout` after the last answered one gets no echo (cosim/hcsr04.h).
-    ParameterSpec{"echo_cycle", "sonar.min_cycle_s", D::kTime, 0.0, 1.0, false},
-    ParameterSpec{"lockout", "sonar.lockout_s", D::kTime, 0.0, 1.0, false},
-};
-
-// The hand that holds and releases the pendulum: how fast it moves it.
-constexpr std::array kHand{
-    ParameterSpec{"max_rate", "hand.max_rate_rad_per_s", D::kAngularVelocity, 0.0, 1000.0, true},
-};
-
 // column: cosim/sample.h's CSV header names.
 constexpr std::array kSignals{
     SignalSpec{"cart_position", "cart_position_m", D::kLength},
@@ -146,10 +74,6 @@ std::optional<ResolvedParameter> FromTable(std::span<const ParameterSpec> table,
 
 }  // namespace
 
-std::span<const ParameterSpec> PlantParameters() { return kPlant; }
-std::span<const ParameterSpec> EncoderParameters() { return kEncoder; }
-std::span<const ParameterSpec> SonarParameters() { return kSonar; }
-std::span<const ParameterSpec> HandParameters() { return kHand; }
 std::span<const SignalSpec> Signals() { return kSignals; }
 std::span<const MetricSpec> Metrics() { return kMetrics; }
 
@@ -173,10 +97,10 @@ std::optional<ResolvedParameter> ResolveParameter(std::string_view name) {
     name.remove_prefix(prefix.size());
     return true;
   };
-  if (strip("plant.")) return FromTable(kPlant, "plant.", name);
-  if (strip("sensors.encoder.")) return FromTable(kEncoder, "sensors.", name);
-  if (strip("sensors.sonar.")) return FromTable(kSonar, "sensors.", name);
-  if (strip("sensors.hand.")) return FromTable(kHand, "sensors.", name);
+  if (strip("plant.")) return FromTable(PlantParameters(), "plant.", name);
+  if (strip("sensors.encoder.")) return FromTable(EncoderParameters(), "sensors.", name);
+  if (strip("sensors.sonar.")) return FromTable(SonarParameters(), "sensors.", name);
+  if (strip("sensors.hand.")) return FromTable(HandParameters(), "sensors.", name);
   if (name == "model.setpoint") return ResolvedParameter{"model.setpoint_m", D::kLength, -kInf, kInf, false};
   if (name == "model.force_limit") {
     return ResolvedParameter{"model.force_limit_n", D::kForce, 0.0, kInf, true};
@@ -257,10 +181,10 @@ std::string KnownParameterNames() {
     if (!names.empty()) names += ", ";
     names += std::string(prefix) + std::string(name);
   };
-  for (const auto& p : kPlant) add("plant.", p.yaml_name);
-  for (const auto& p : kEncoder) add("sensors.encoder.", p.yaml_name);
-  for (const auto& p : kSonar) add("sensors.sonar.", p.yaml_name);
-  for (const auto& p : kHand) add("sensors.hand.", p.yaml_name);
+  for (const auto& p : PlantParameters()) add("plant.", p.yaml_name);
+  for (const auto& p : EncoderParameters()) add("sensors.encoder.", p.yaml_name);
+  for (const auto& p : SonarParameters()) add("sensors.sonar.", p.yaml_name);
+  for (const auto& p : HandParameters()) add("sensors.hand.", p.yaml_name);
   add("model.", "setpoint");
   add("model.", "force_limit");
   add("model.gains.", "<kp|ki|kd|n>_<angle|pos>");

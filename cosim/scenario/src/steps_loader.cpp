@@ -1,5 +1,6 @@
 // The `steps:` list: timed actions, Wokwi-style (`at:` absolute, `after:`
 // relative to the end of the previous step).
+#include <numbers>
 #include <regex>
 
 #include "cosim/compare_op.h"
@@ -10,8 +11,6 @@
 
 namespace cosim::detail {
 namespace {
-
-constexpr double kPi = 3.14159265358979323846;
 
 const std::vector<std::string_view> kActions = {"hold",       "release", "disturb", "serial_write", "wait_serial",
                                                 "wait_until", "set",     "fault",   "pin"};
@@ -33,7 +32,7 @@ double ReadTimeout(const MapReader& map) {
 }
 
 StepAction ReadHold(const YamlContext& ctx, const YAML::Node& node, const std::string& field) {
-  return HoldStep{ReadQuantity(ctx, node, field, Dimension::kAngle, -kPi, kPi, false)};
+  return HoldStep{ReadQuantity(ctx, node, field, Dimension::kAngle, -std::numbers::pi, std::numbers::pi, false)};
 }
 
 StepAction ReadRelease(const YamlContext& ctx, const YAML::Node& node, const std::string& field) {

@@ -1,4 +1,5 @@
 #include "cosim/units.h"
+#include "cosim/math_constants.h"
 
 #include <array>
 #include <charconv>
@@ -16,8 +17,6 @@ struct Unit {
   double offset;
 };
 
-constexpr double kDeg = std::numbers::pi / 180.0;
-
 // Listed in the order the messages show them; the first unit of each
 // dimension is its SI unit.
 constexpr std::array kUnits{
@@ -34,7 +33,7 @@ constexpr std::array kUnits{
     Unit{"mN", Dimension::kForce, 1e-3, 0.0},
     Unit{"rad", Dimension::kAngle, 1.0, 0.0},
     Unit{"mrad", Dimension::kAngle, 1e-3, 0.0},
-    Unit{"deg", Dimension::kAngle, kDeg, 0.0},
+    Unit{"deg", Dimension::kAngle, kDegToRad, 0.0},
     Unit{"rev", Dimension::kAngle, 2.0 * std::numbers::pi, 0.0},
     Unit{"V", Dimension::kVoltage, 1.0, 0.0},
     Unit{"mV", Dimension::kVoltage, 1e-3, 0.0},
@@ -48,7 +47,7 @@ constexpr std::array kUnits{
     Unit{"cm/s", Dimension::kVelocity, 1e-2, 0.0},
     Unit{"mm/s", Dimension::kVelocity, 1e-3, 0.0},
     Unit{"rad/s", Dimension::kAngularVelocity, 1.0, 0.0},
-    Unit{"deg/s", Dimension::kAngularVelocity, kDeg, 0.0},
+    Unit{"deg/s", Dimension::kAngularVelocity, kDegToRad, 0.0},
     Unit{"rpm", Dimension::kAngularVelocity, 2.0 * std::numbers::pi / 60.0, 0.0},
     Unit{"Hz", Dimension::kFrequency, 1.0, 0.0},
     Unit{"kHz", Dimension::kFrequency, 1e3, 0.0},

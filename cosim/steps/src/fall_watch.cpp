@@ -1,4 +1,5 @@
 #include "cosim/fall_watch.h"
+#include "cosim/math_constants.h"
 
 #include <algorithm>
 #include <cmath>
@@ -15,7 +16,7 @@ bool FallWatch::Observe(double t_s, double theta_rad, bool held) noexcept {
   const double abs_theta = std::fabs(wrapped);
   if (abs_theta < fall_angle_rad_) was_up_ = true;
   if (!was_up_) return false;
-  peak_deg_ = std::max(peak_deg_, abs_theta * (180.0 / std::numbers::pi));
+  peak_deg_ = std::max(peak_deg_, abs_theta * kRadToDeg);
   if (abs_theta < fall_angle_rad_ || fell_at_s_) return false;
   fell_at_s_ = t_s;
   return true;

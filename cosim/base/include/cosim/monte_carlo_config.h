@@ -52,10 +52,10 @@ struct MonteCarloRate {
 // metric over the runs compared with a bound.
 struct MonteCarloQuantile {
   std::string name;
-  std::string metric;     // as expectations name it: "peak_angle"
-  double quantile = 0.5;  // in [0, 1]
+  std::string metric;                // as expectations name it: "peak_angle"
+  double quantile = 0.5;             // in [0, 1]
   CompareOp op = CompareOp::kBelow;  // below, at_most, above or at_least
-  double bound = 0.0;     // in the summary metric's unit (peak_angle_deg: deg)
+  double bound = 0.0;                // in the summary metric's unit (peak_angle_deg: deg)
   int source_line = 0;
 };
 

@@ -1,42 +1,18 @@
 #pragma once
-// The names a scenario may use for plant and sensor parameters, recorded
-// signals and metrics, each with its dimension: one table the loader, the
-// sweep and `set` steps share, so a name means the same thing everywhere.
+// The names a scenario may use for recorded signals, metrics, gains and the
+// initial state, each with its dimension, and the dotted names of the plant
+// and sensor parameters (cosim/parameter_table.h): what the loader, the sweep
+// and `set` steps share, so a name means the same thing everywhere.
 #include <optional>
 #include <span>
 #include <string>
 #include <string_view>
 
+#include "cosim/parameter_table.h"
 #include "cosim/scenario.h"
 #include "cosim/units.h"
 
 namespace cosim {
-
-// A settable number: written `yaml_name: <quantity>` in its section, stored
-// under `stored_name` in Scenario::plant_overrides / sensor_overrides, the
-// engine's names (cosim/plant_config.h), in the unit the name ends with
-// (SI but for the few names in degrees: value = SI * store_scale).
-struct ParameterSpec {
-  std::string_view yaml_name;    // "cart_mass"
-  std::string_view stored_name;  // "cart_pendulum.cart_mass_kg"
-  Dimension dimension;
-  double min;  // allowed range, SI
-  double max;
-  bool min_exclusive;  // true: value must be > min
-  double store_scale = 1.0;
-  bool integer = false;
-  // A physical property of the rig that a rig file (rig_file.h) must state;
-  // the rest (numerical regularisation, gravity, the ideal actuator) default.
-  bool rig_required = false;
-};
-
-// Section `plant` of a scenario and of a rig file: every physical parameter
-// of cart, pole, friction, track, bridge, motor, gearbox, pulley, sonar mount
-// and hand, by the one name both use.
-std::span<const ParameterSpec> PlantParameters();
-std::span<const ParameterSpec> EncoderParameters();  // section `sensors.encoder`
-std::span<const ParameterSpec> SonarParameters();    // section `sensors.sonar`
-std::span<const ParameterSpec> HandParameters();     // section `sensors.hand`
 
 // A recorded signal: `yaml_name` in conditions, `column` the recording's
 // column (cosim/sample.h), whose unit is SI * column_scale (theta_deg: 180/pi).
