@@ -3,17 +3,15 @@
 
 #include <gtest/gtest.h>
 
-#include "test_units.h"
+#include "cosim/cycles.h"
 
 namespace cosim {
 namespace {
 
-using test::kCpuHz;
-
-Cycles At(double t_s) { return FromSeconds(t_s, kCpuHz); }
+Cycles At(double t_s) { return FromSeconds(t_s, kMegaCpuHz); }
 
 TEST(Disturbances, OverlappingPushesAddUpAndEndOneByOne) {
-  Disturbances d(kCpuHz);
+  Disturbances d(kMegaCpuHz);
   d.Push({1.0, 0.3, ForcePoint::kCart}, At(0.2));     // 0.2 .. 0.5 s
   d.Push({0.5, 0.1, ForcePoint::kCart}, At(0.3));     // 0.3 .. 0.4 s
   d.Push({-0.25, 0.2, ForcePoint::kCart}, At(0.35));  // 0.35 .. 0.55 s
@@ -30,7 +28,7 @@ TEST(Disturbances, OverlappingPushesAddUpAndEndOneByOne) {
 }
 
 TEST(Disturbances, CartAndPendulumPushesAreKeptApart) {
-  Disturbances d(kCpuHz);
+  Disturbances d(kMegaCpuHz);
   d.Push({2.0, 1.0, ForcePoint::kCart}, At(0.0));
   d.Push({0.2, 1.0, ForcePoint::kPendulumCom}, At(0.0));
   d.Push({0.3, 0.5, ForcePoint::kPendulumCom}, At(0.1));
@@ -41,7 +39,7 @@ TEST(Disturbances, CartAndPendulumPushesAreKeptApart) {
 }
 
 TEST(Disturbances, ZeroDurationLastsTheRun) {
-  Disturbances d(kCpuHz);
+  Disturbances d(kMegaCpuHz);
   d.Push({1.0, 0.0, ForcePoint::kPendulumTip}, At(1.0));
   EXPECT_FALSE(d.Expire(At(1e6)));
   EXPECT_DOUBLE_EQ(d.Sum().pendulum_force_n, 1.0);

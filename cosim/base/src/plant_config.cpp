@@ -1,5 +1,6 @@
 #include "cosim/plant_config.h"
 
+#include <array>
 #include <cmath>
 #include <span>
 #include <stdexcept>
@@ -11,12 +12,19 @@
 namespace cosim {
 namespace {
 
-using Tables = std::vector<std::span<const ParameterSpec>>;
+// Where each kind's stored names are looked up: built once, not per call.
+using Tables = std::span<const std::span<const ParameterSpec>>;
 
-Tables PlantTables() { return {PlantParameters(), UnnamedPlantParameters()}; }
-Tables SensorTables() { return {EncoderParameters(), SonarParameters(), HandParameters(), UnnamedSensorParameters()}; }
+Tables PlantTables() {
+  static const std::array tables{PlantParameters(), UnnamedPlantParameters()};
+  return tables;
+}
+Tables SensorTables() {
+  static const std::array tables{EncoderParameters(), SonarParameters(), HandParameters(), UnnamedSensorParameters()};
+  return tables;
+}
 
-const ParameterSpec& FindStored(const Tables& tables, const std::string& name, const char* what) {
+const ParameterSpec& FindStored(Tables tables, const std::string& name, const char* what) {
   for (auto table : tables) {
     for (const ParameterSpec& p : table) {
       if (p.stored_name == name) return p;
@@ -25,7 +33,7 @@ const ParameterSpec& FindStored(const Tables& tables, const std::string& name, c
   throw std::invalid_argument(std::string("unknown ") + what + " parameter '" + name + "'");
 }
 
-std::vector<std::string> StoredNames(const Tables& tables) {
+std::vector<std::string> StoredNames(Tables tables) {
   std::vector<std::string> names;
   for (auto table : tables) {
     for (const ParameterSpec& p : table) names.emplace_back(p.stored_name);
