@@ -127,7 +127,11 @@ double EffectiveDuty(const Drive& u) {
 }
 
 Evaluation Dynamics::Evaluate(const StateVector& y, const Drive& u, Contact contact) const {
-  return EvaluateWith(y, u, contact, TrigAt(y[2]));
+  return EvaluateWith(y, u, contact, Surroundings{}, TrigAt(y[2]));
+}
+
+Evaluation Dynamics::Evaluate(const StateVector& y, const Drive& u, Contact contact, const Surroundings& around) const {
+  return EvaluateWith(y, u, contact, around, TrigAt(y[2]));
 }
 
 // sin and cos by angle addition from the nearest multiple of 1 mrad, whose
@@ -158,7 +162,10 @@ Trig Dynamics::TrigAt(double theta_rad) const {
           anchor_.cos_theta * cos_d - anchor_.sin_theta * sin_d};
 }
 
-Evaluation Dynamics::EvaluateWith(const StateVector& y, const Drive& u, Contact contact, const Trig& trig) const {
+Evaluation Dynamics::EvaluateWith(const StateVector& y, const Drive& u, Contact contact, const Surroundings& around,
+                                  const Trig& trig) const {
+  const Disturbance& disturbance = around.disturbance;
+  const HandState& hand = around.hand;
   const CartPendulumParams& cp = p_.cart_pendulum;
   const double v = y[1];
   const double w = y[3];

@@ -76,13 +76,6 @@ void Plant::SetState(const State& s) {
   start_integral_ = integral_;
 }
 
-void Plant::ContinueIntegral(const ActuationIntegral& from) {
-  integral_ = from;
-  start_integral_ = from;
-  for (std::size_t i = 0; i < trace_.size(); ++i)
-    piece_starts_[i].integral_at_start = piece_starts_[i].integral_at_end = from;
-}
-
 Actuation Plant::ActuationOf(const Evaluation& e, const Drive& u) const {
   return {e.actuator_force_n, e.terminal_v, e.current_a, EffectiveDuty(u)};
 }
@@ -94,26 +87,44 @@ std::optional<EndStop> Plant::contact() const {
 }
 
 void Plant::SetDisturbance(const Disturbance& d) {
-  dyn_.disturbance = d;
+  around_.disturbance = d;
   Invalidate();
 }
 
 void Plant::Grab(double theta_rad) {
-  dyn_.hand = {true, theta_rad};
+  around_.hand = {true, theta_rad};
   Invalidate();
 }
 
 void Plant::Release() {
-  dyn_.hand.holding = false;
+  around_.hand.holding = false;
   Invalidate();
 }
 
-void Plant::Advance(double dt_s, const ActuatorInput& input) {
-  if (!(dt_s > 0.0)) throw std::invalid_argument("Plant::Advance: dt_s must be > 0, got " + std::to_string(dt_s));
+void Plant::SetSurroundings(const Surroundings& around) {
+  around_ = around;
+  Invalidate();
+}
+
+void Plant::SetParams(const PlantParams& params) {
+  Validate(params);
+  dyn_ = Dynamics(params);
+  // The last step's pieces were integrated with the old model: re-integrating
+  // them (RewindTo, ObserveAt) with the new one would give another past.
+  CloseStep();
+  Invalidate();
+}
+
+void Plant::CloseStep() {
   if (trace_.size() > 0) start_actuation_ = piece_starts_[trace_.size() - 1].at_end;
   start_integral_ = integral_;
   trace_.Reset(y_);
   event_count_ = 0;
+}
+
+void Plant::Advance(double dt_s, const ActuatorInput& input) {
+  if (!(dt_s > 0.0)) throw std::invalid_argument("Plant::Advance: dt_s must be > 0, got " + std::to_string(dt_s));
+  CloseStep();
   Continue(dt_s, input);
 }
 
@@ -175,12 +186,12 @@ Observation Plant::ObserveAt(double t_s) const {
     return {FromVector(piece.y0), piece_starts_[i - 1].at_end, start.integral_at_start};
   }
   const Drive& u = start.drive;
-  const Evaluation e0 = dyn_.Evaluate(piece.y0, u, start.contact);
+  const Evaluation e0 = dyn_.Evaluate(piece.y0, u, start.contact, around_);
   Stepped st = Rk4(piece.y0, e0, t_s - piece.t0_s, StagesFor(u, piece.y0), start.contact);
   AfterStep(st.y, piece.y0, u, start.contact);
   ActuationIntegral integral = start.integral_at_start;
   integral += st.integral;
-  return {FromVector(st.y), ActuationOf(dyn_.Evaluate(st.y, u, start.contact), u), integral};
+  return {FromVector(st.y), ActuationOf(dyn_.Evaluate(st.y, u, start.contact, around_), u), integral};
 }
 
 void Plant::ForceRangeOfPieces(double t0_s, double t1_s, double& lo_n, double& hi_n) const {
@@ -251,7 +262,7 @@ void Plant::Integrate(double t0_s, double t1_s, const Drive& u) {
 
 const Evaluation& Plant::EvaluateHere(const Drive& u) {
   if (!cache_valid_ || cached_contact_ != contact_ || !(cached_drive_ == u)) {
-    Remember(dyn_.Evaluate(y_, u, contact_), u);
+    Remember(dyn_.Evaluate(y_, u, contact_, around_), u);
   }
   return cached_eval_;
 }
@@ -313,9 +324,9 @@ Plant::Stepped Plant::Rk4(const StateVector& y, const Evaluation& e0, double h_s
   const double lambda = dyn_.CurrentDecayRate_per_s(u);
   const StateVector& f0 = e0.dydt;
   if (lambda == 0.0) {
-    const Evaluation e2 = dyn_.Evaluate(y + 0.5 * h_s * f0, u, contact);
-    const Evaluation e3 = dyn_.Evaluate(y + 0.5 * h_s * e2.dydt, u, contact);
-    const Evaluation e4 = dyn_.Evaluate(y + h_s * e3.dydt, u, contact);
+    const Evaluation e2 = dyn_.Evaluate(y + 0.5 * h_s * f0, u, contact, around_);
+    const Evaluation e3 = dyn_.Evaluate(y + 0.5 * h_s * e2.dydt, u, contact, around_);
+    const Evaluation e4 = dyn_.Evaluate(y + h_s * e3.dydt, u, contact, around_);
     Stepped step{y + (h_s / 6.0) * (f0 + 2.0 * (e2.dydt + e3.dydt) + e4.dydt), StageQuadrature(e0, e2, e3, e4, h_s, u)};
     StageRange(e0, e2, e3, e4, step.force_lo_n, step.force_hi_n);
     if (refine && DrivetrainTurns(e0, e2, e3, e4)) RefineForce(y, e0, h_s, u, contact, step);
@@ -335,17 +346,17 @@ Plant::Stepped Plant::Rk4(const StateVector& y, const Evaluation& e0, double h_s
   const double n1 = residual(f0, y);
   StateVector y2 = y + 0.5 * h_s * f0;
   y2[4] = e_half * y[4] + q * n1;
-  const Evaluation e2 = dyn_.Evaluate(y2, u, contact);
+  const Evaluation e2 = dyn_.Evaluate(y2, u, contact, around_);
   const StateVector& k2 = e2.dydt;
   const double n2 = residual(k2, y2);
   StateVector y3 = y + 0.5 * h_s * k2;
   y3[4] = e_half * y[4] + q * n2;
-  const Evaluation e3 = dyn_.Evaluate(y3, u, contact);
+  const Evaluation e3 = dyn_.Evaluate(y3, u, contact, around_);
   const StateVector& k3 = e3.dydt;
   const double n3 = residual(k3, y3);
   StateVector y4 = y + h_s * k3;
   y4[4] = e_half * y2[4] + q * (2.0 * n3 - n1);
-  const Evaluation e4 = dyn_.Evaluate(y4, u, contact);
+  const Evaluation e4 = dyn_.Evaluate(y4, u, contact, around_);
   const StateVector& k4 = e4.dydt;
   const double n4 = residual(k4, y4);
   StateVector y1 = y + (h_s / 6.0) * (f0 + 2.0 * (k2 + k3) + k4);
@@ -415,7 +426,7 @@ void Plant::RefineForce(const StateVector& y, const Evaluation& e0, double h_s, 
     if (j > 0) {
       StateVector at = Rk4(y, e0, j * h, u, contact, false).y;
       AfterStep(at, y, u, contact);
-      force_n = dyn_.Evaluate(at, u, contact).actuator_force_n;
+      force_n = dyn_.Evaluate(at, u, contact, around_).actuator_force_n;
     }
     force_n_s += weight * force_n;
     abs_force_n_s += weight * std::abs(force_n);
@@ -559,7 +570,7 @@ void Plant::Substep(double t0_s, double h_s, const Drive& u) {
       StateVector& yc = end.y;
       yc[4] = 0.0;
       AfterStep(yc, y_, u, contact_);
-      AppendPiece(t, t + hc, yc, e0, dyn_.Evaluate(yc, u, contact_), u, end);
+      AppendPiece(t, t + hc, yc, e0, dyn_.Evaluate(yc, u, contact_, around_), u, end);
       y_ = yc;
       t += hc;
       Invalidate();
@@ -597,7 +608,7 @@ void Plant::Substep(double t0_s, double h_s, const Drive& u) {
       }
       if (hc <= 0.0) yc = y_;
       yc[0] = limit;
-      if (hc > 0.0) AppendPiece(t, t + hc, yc, e0, dyn_.Evaluate(yc, u, contact_), u, end);
+      if (hc > 0.0) AppendPiece(t, t + hc, yc, e0, dyn_.Evaluate(yc, u, contact_, around_), u, end);
       y_ = yc;
       t += hc;
       Impact(y_, past_max ? EndStop::kMax : EndStop::kMin, t, split >= kMaxSplits / 4);
@@ -608,7 +619,7 @@ void Plant::Substep(double t0_s, double h_s, const Drive& u) {
       end_flyback(FlybackEnd_s(e0, h, current_end_a, stages, end), end);
       continue;
     }
-    const Evaluation e1 = dyn_.Evaluate(y1, u, contact_);
+    const Evaluation e1 = dyn_.Evaluate(y1, u, contact_, around_);
     AppendPiece(t, t_end, y1, e0, e1, u, step);
     y_ = y1;
     Remember(e1, u);

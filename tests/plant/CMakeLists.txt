@@ -10,6 +10,7 @@ add_executable(plant_tests
   linearize_test.cpp
   plant_params_test.cpp
   plant_rewind_test.cpp
+  plant_set_params_test.cpp
   plant_test.cpp
   rng_test.cpp
   step_trace_test.cpp

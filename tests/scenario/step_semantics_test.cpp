@@ -146,6 +146,49 @@ TEST(StepSemantics, FirmwareEngineAndModelRunnerRunTheSameStepsAlike) {
   EXPECT_NEAR(fw.max_abs_theta_deg, mil.max_abs_theta_deg, 2.0);
 }
 
+// A `set` changes the plant's parameters and nothing the steps did: the hand
+// still holds, and a wait at the same instant reads the state there (the
+// engine used to fail: the plant it rebuilt had no step to read).
+TEST(StepSemantics, ASetKeepsTheHoldAndAWaitRightAfterItReadsTheState) {
+  WaitUntilStep tilted;
+  tilted.condition = {"theta_deg", CompareOp::kAbsAbove, 5.0, std::nullopt};
+  tilted.timeout_s = 1.0;
+  const std::vector<TimedStep> steps = {
+      StepAt(0.0, HoldStep{10 * kDeg}),
+      StepAt(0.3, SetStep{"plant.cart_pendulum.pole_mass_kg", 0.05}),
+      StepAfter(0.0, tilted),
+      StepAfter(0.0, ReleaseStep{}),
+  };
+  const RunResult fw = RunFirmware(steps);
+  const RunResult mil = RunModel(steps);
+  for (const RunResult* r : {&fw, &mil}) {
+    SCOPED_TRACE(r == &fw ? "firmware engine" : "model runner");
+    EXPECT_EQ(SampleAt(*r, 0.299)[kColHeld], 1.0);
+    EXPECT_NEAR(SampleAt(*r, 0.299)[kColTheta_deg], 10.0, 0.5);
+    EXPECT_EQ(SampleAt(*r, 0.301)[kColHeld], 0.0) << "the wait held at once: released at the set";
+    EXPECT_EQ(r->outcome, Outcome::kFell);
+  }
+}
+
+// The hand's rate set mid-run slows the hand from then on, in both runners
+// (the model runner used to note it as a sensor setting with no effect).
+TEST(StepSemantics, ASetHandRateTakesEffectInBothRunners) {
+  const std::vector<TimedStep> steps = {
+      StepAt(0.0, HoldStep{10 * kDeg}),
+      StepAt(0.1, SetStep{"sensors.hand.max_rate_rad_per_s", 10 * kDeg}),
+      StepAfter(0.0, HoldStep{0.0}),  // from 10 deg to 0 at 10 deg/s: there at 1.1 s
+      StepAt(1.5, ReleaseStep{}),
+  };
+  const RunResult fw = RunFirmware(steps);
+  const RunResult mil = RunModel(steps);
+  for (const RunResult* r : {&fw, &mil}) {
+    SCOPED_TRACE(r == &fw ? "firmware engine" : "model runner");
+    EXPECT_NEAR(SampleAt(*r, 0.6)[kColTheta_deg], 5.0, 0.5);
+    EXPECT_NEAR(SampleAt(*r, 1.4)[kColTheta_deg], 0.0, 0.5);
+    EXPECT_TRUE(r->step_notes.empty()) << r->step_notes.front();
+  }
+}
+
 // Disagreement 1: the model runner cleared the peak at a hold, the engine at
 // the release. The peak is the free pendulum's since the last release (the
 // metrics' default window), so a run that ends held keeps its free swing.

@@ -46,10 +46,8 @@ void Engine::AttachParts() {
 void Engine::StartTimers() {
   avr_t* avr = avr_->raw();
   normal_run_ = avr->run;
-  if (options_.plan_ahead_quanta == 0) throw std::invalid_argument("plan_ahead_quanta must be > 0");
   monitor_->ArmStackFloor(&Engine::OnStackAlarm, this);
   yield_due_ = Cycles{kYieldQuanta * quantum_.count};
-  plan_quanta_ = options_.plan_ahead_quanta;
   in_wake_ = true;
   Wake(Cycles{0});
   in_wake_ = false;
@@ -99,20 +97,21 @@ bool Engine::BetweenSlices(std::chrono::steady_clock::time_point wall_start, dou
       return false;
     }
   }
-  if (options_.realtime) Pace(step_start_, wall_s);
+  if (options_.realtime) Pace(schedule_->start(), wall_s);
   wiring_usage_->Poll();
-  for (EngineHook* hook : hooks_) hook->OnYield(*this, step_start_);
+  for (EngineHook* hook : hooks_) hook->OnYield(*this, schedule_->start());
   if (options_.on_progress && wall_s - last_progress_s >= 1.0) {
     last_progress_s = wall_s;
-    options_.on_progress({ToSeconds(step_start_, f_cpu_hz_), scenario_.duration_s, wall_s, last_sample_[kColTheta_deg],
-                          last_sample_[kColCartPosition_m]});
+    const Sample last = sampler_->last().value_or(Sample{});
+    options_.on_progress({ToSeconds(schedule_->start(), f_cpu_hz_), scenario_.duration_s, wall_s, last[kColTheta_deg],
+                          last[kColCartPosition_m]});
   }
   return true;
 }
 
 // The plant's, encoder's and sonar's share of the result.
 void Engine::FillPartResults() {
-  const plant::State final_state = plant_->state();
+  const plant::State final_state = schedule_->plant().state();
   result_.final_cart_position_m = final_state.cart_pos_m;
   result_.final_theta_deg = WrapAngle(final_state.theta_rad) * kRadToDeg;
   result_.encoder_edges_sent = encoder_->edges_sent();
@@ -153,8 +152,9 @@ RunResult Engine::Run() {
   avr_cycle_timer_cancel(avr, &Engine::OnWakeTimer, this);
   avr_cycle_timer_cancel(avr, &Engine::OnSampleTimer, this);
   if (error_) std::rethrow_exception(error_);
-  FeedSaturation(std::min(plan_end_, result_.simulated.count > 0 ? result_.simulated : Cycles{avr->cycle}));
-  EmitSaturation(saturation_.Close());
+  sampler_->FeedSaturation(
+      std::min(schedule_->end(), result_.simulated.count > 0 ? result_.simulated : Cycles{avr->cycle}));
+  sampler_->CloseSaturation();
 
   const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
   result_.wall_s = wall_s;
@@ -229,7 +229,7 @@ void Engine::Wake(Cycles now) {
   ++result_.engine_wakes;
   CutPlan(now);
   if (now.count > 0) last_bridge_ = motor_->Quantum(now.count / quantum_.count - 1);
-  if (now >= end_) FeedSaturation(now);
+  if (now >= end_) sampler_->FeedSaturation(now);
   if (now.count == 0 || now >= end_) {
     TakeSample(now);
     if (now.count == 0) next_sample_ = sample_period_;
@@ -240,8 +240,8 @@ void Engine::Wake(Cycles now) {
       return;
     }
   }
-  FoldWindow(now);
-  FeedSaturation(now);
+  sampler_->FoldWindow(now);
+  sampler_->FeedSaturation(now);
   have_snapshot_ = false;
   snapshot_.cycle = now;
   if (now >= sequencer_->next_due()) sequencer_->Poll(now, *this, result_.step_notes);
@@ -249,8 +249,8 @@ void Engine::Wake(Cycles now) {
     Disturb(injected_.front().second, now);
     injected_.erase(injected_.begin());
   }
-  if (now >= NextEffectEnd()) UpdateTimedEffects(now);
-  if (hand_.holding()) UpdateHand(now);
+  if (now >= faults_.next_end()) UpdateTimedEffects(now);
+  UpdateStimuli(now);
 
   Plan(now);
 

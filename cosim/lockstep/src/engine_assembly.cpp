@@ -51,7 +51,10 @@ void Engine::MakePlant() {
   initial.cart_vel_m_per_s = scenario_.initial.cart_velocity_m_per_s;
   initial.theta_rad = WrapAngle(scenario_.initial.theta_rad);  // hanging is -pi: the encoder reads -1200
   initial.theta_dot_rad_per_s = scenario_.initial.theta_rate_rad_per_s;
-  plant_ = std::make_unique<plant::Plant>(plant_params_, initial);
+  schedule_ = std::make_unique<PlantSchedule>(std::make_unique<plant::Plant>(plant_params_, initial), quantum_,
+                                              f_cpu_hz_, options_.plan_ahead_quanta);
+  sampler_ = std::make_unique<PlantSampler>(*schedule_, f_cpu_hz_,
+                                            [this](const SaturationSpan& span) { EmitSaturation(span); });
   encoder_model_ = std::make_unique<plant::Encoder>(sensor_params_.encoder, plant::Rng(scenario_.seed, kEncoderStream));
   sonar_model_ = std::make_unique<plant::Hcsr04Model>(sensor_params_.sonar, plant::Rng(scenario_.seed, kSonarStream));
   count_offset_ = PowerOnCount() - encoder_model_->Count(initial.theta_rad);

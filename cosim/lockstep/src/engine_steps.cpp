@@ -32,9 +32,7 @@ std::string SensorName(const SetStep& step) {
 }  // namespace
 
 void Engine::PrepareSteps() {
-  hand_ = Hand(f_cpu_hz_);
-  fall_ = FallWatch(options_.fall_angle_rad);
-  disturbances_ = Disturbances(f_cpu_hz_);
+  stimuli_ = Stimuli(f_cpu_hz_, options_.fall_angle_rad, sensor_params_.hand_max_rate_rad_per_s);
   faults_ = TimedFaults(f_cpu_hz_);
   // Everything a step names must exist before the run starts.
   for (const TimedStep& step : scenario_.steps) {
@@ -68,25 +66,23 @@ void Engine::PrepareSteps() {
 }
 
 void Engine::Hold(double angle_rad, Cycles now) {
-  hand_.Hold(angle_rad, plant_->state().theta_rad, now);
-  fall_.OnHold();
-  plant_->Grab(hand_.held_at_rad());
+  stimuli_.Hold(angle_rad, schedule_->plant().state().theta_rad, now);
+  schedule_->plant().SetSurroundings(stimuli_.surroundings());
 }
 
-void Engine::UpdateHand(Cycles now) {
-  if (hand_.Follow(now, sensor_params_.hand_max_rate_rad_per_s)) plant_->Grab(hand_.held_at_rad());
+void Engine::UpdateStimuli(Cycles now) {
+  if (stimuli_.Update(now)) schedule_->plant().SetSurroundings(stimuli_.surroundings());
 }
 
 void Engine::Release(Cycles) {
-  plant_->Release();
-  hand_.Release();
-  fall_.OnRelease();
-  result_.max_abs_theta_deg = fall_.peak_deg();
+  stimuli_.Release();
+  schedule_->plant().SetSurroundings(stimuli_.surroundings());
+  result_.max_abs_theta_deg = stimuli_.fall().peak_deg();
 }
 
 void Engine::Disturb(const DisturbStep& step, Cycles now) {
-  disturbances_.Push(step, now);
-  plant_->SetDisturbance(disturbances_.Sum());
+  stimuli_.Disturb(step, now);
+  schedule_->plant().SetSurroundings(stimuli_.surroundings());
 }
 
 void Engine::InjectDisturbance(const DisturbStep& step, Cycles at) {
@@ -105,7 +101,7 @@ void Engine::InjectDisturbance(const DisturbStep& step, Cycles at) {
 }
 
 Cycles Engine::EarliestInjectable() const noexcept {
-  return CeilToQuantum(std::max(farthest_plan_end_, step_start_ + quantum_));
+  return schedule_->CeilToQuantum(std::max(schedule_->farthest_end(), schedule_->start() + quantum_));
 }
 
 void Engine::UpdateTimedEffects(Cycles now) {
@@ -118,30 +114,23 @@ void Engine::UpdateTimedEffects(Cycles now) {
         sonar_dropout_ = false;
         break;
       case FaultKind::kMotorSupplySag:
-        Set(SetStep{"plant.bridge.supply_voltage_v", nominal_supply_v_}, now);
+        SetSupplyVoltage(nominal_supply_v_, now);
         break;
     }
   }
-  if (disturbances_.Expire(now)) plant_->SetDisturbance(disturbances_.Sum());
 }
 
 void Engine::SerialWrite(const std::string& text, Cycles) { serial_->Send(text); }
 
-void Engine::Set(const SetStep& step, Cycles) {
+void Engine::Set(const SetStep& step, Cycles now) {
   const ParameterPath path = SplitParameter(step.parameter);
   if (path.group == ParameterPath::Group::kPlant) {
     SetPlantParameter(plant_params_, path.name, step.value);
-    // The plant has no setters: a new one continues from the same state.
-    const plant::State state = plant_->state();
-    const plant::Disturbance disturbance = plant_->disturbance();
-    const plant::ActuationIntegral integral = plant_->integral();
-    plant_ = std::make_unique<plant::Plant>(plant_params_, state);
-    plant_->ContinueIntegral(integral);
-    plant_->SetDisturbance(disturbance);
-    if (hand_.holding()) plant_->Grab(hand_.held_at_rad());
+    schedule_->SetParams(plant_params_, now);
     return;
   }
   SetSensorParameter(sensor_params_, SensorName(step), step.value);
+  stimuli_.SetHandRate(sensor_params_.hand_max_rate_rad_per_s);
   if (step.parameter.find("encoder.") != std::string::npos) {
     encoder_model_ = std::make_unique<plant::Encoder>(sensor_params_.encoder,
                                                       plant::Rng(scenario_.seed, kEncoderStream + 16 * ++set_count_));
@@ -151,6 +140,11 @@ void Engine::Set(const SetStep& step, Cycles) {
     sonar_->SetTiming(sensor_params_.sonar.min_trigger_high_s, sensor_params_.sonar.min_cycle_s,
                       sensor_params_.sonar.lockout_s);
   }
+}
+
+void Engine::SetSupplyVoltage(double supply_v, Cycles now) {
+  plant_params_.bridge.supply_voltage_v = supply_v;
+  schedule_->SetParams(plant_params_, now);
 }
 
 void Engine::PressPin(const PinStep& step, Cycles now) { switches_->Press(step, now); }
@@ -164,7 +158,7 @@ void Engine::Fault(const FaultStep& step, Cycles now) {
       sonar_dropout_ = true;
       break;
     case FaultKind::kMotorSupplySag:
-      Set(SetStep{"plant.bridge.supply_voltage_v", step.supply_v}, now);
+      SetSupplyVoltage(step.supply_v, now);
       break;
   }
   faults_.Begin(step, now);
@@ -197,7 +191,8 @@ bool Engine::ConditionHolds(const Condition& c) {
   // The signals at this wake (instant values: a period mean would depend on
   // the sample period).
   if (!have_snapshot_) {
-    FillPlantColumns(snapshot_, snapshot_.cycle, false);
+    sampler_->FillInstant(snapshot_, snapshot_.cycle);
+    FillPartColumns(snapshot_);
     have_snapshot_ = true;
   }
   double value = 0.0;
@@ -214,10 +209,10 @@ bool Engine::ConditionHolds(const Condition& c) {
 // At each sample: the recorded (wrapped) angle, so the fall is where the CSV shows it.
 void Engine::WatchFall(const Sample& sample, Cycles now) {
   const double theta_rad = sample[kColTheta_deg] / kRadToDeg;
-  const bool fell = fall_.Observe(sample[kColTime_s], theta_rad, hand_.holding());
-  result_.max_abs_theta_deg = fall_.peak_deg();
+  const bool fell = stimuli_.Observe(sample[kColTime_s], theta_rad);
+  result_.max_abs_theta_deg = stimuli_.fall().peak_deg();
   if (!fell) return;
-  result_.fell_at_s = fall_.fell_at_s();
+  result_.fell_at_s = stimuli_.fall().fell_at_s();
   if (options_.stop_on_fall) {
     result_.simulated = now;
     Stop(Outcome::kFell, "the pendulum fell at t = " + std::to_string(sample[kColTime_s]) + " s", std::nullopt);

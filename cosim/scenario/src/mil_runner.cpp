@@ -9,14 +9,12 @@
 
 #include "cosim/compare_op.h"
 #include "cosim/csv_recorder.h"
-#include "cosim/disturbances.h"
-#include "cosim/fall_watch.h"
-#include "cosim/hand.h"
 #include "cosim/math_constants.h"
 #include "cosim/model_controller.h"
 #include "cosim/parameter_path.h"
 #include "cosim/plant_config.h"
 #include "cosim/step_sequencer.h"
+#include "cosim/stimuli.h"
 #include "plant/dynamics.h"
 
 namespace cosim {
@@ -37,10 +35,11 @@ class MilRun final : private StepTarget {
       : scenario_(scenario),
         options_(options),
         params_(MakePlantParams(scenario.plant_preset, scenario.plant_overrides)),
-        dyn_(std::make_unique<plant::Dynamics>(params_)),
+        dyn_(params_),
         controller_(scenario.model, params_),
         setpoint_m_(scenario.model.setpoint_m),
-        hand_max_rate_rad_per_s_(MakeSensorParams(scenario.sensor_overrides).hand_max_rate_rad_per_s) {
+        sensors_(MakeSensorParams(scenario.sensor_overrides)),
+        stimuli_(kMegaCpuHz, kFallAngleRad, sensors_.hand_max_rate_rad_per_s) {
     const double step_s = scenario.model.integration_step_s;
     step_ = Cycles{std::uint64_t(std::llround(step_s * kMegaCpuHz))};
     if (step_.count == 0) throw std::invalid_argument("model.integration_step_s is below one CPU cycle");
@@ -71,8 +70,7 @@ class MilRun final : private StepTarget {
     for (std::uint64_t k = 0;; ++k) {
       const Cycles now{k * step_.count};
       sequencer.Poll(now, *this, result_.step_notes);
-      if (disturbances_.Expire(now)) dyn_->disturbance = disturbances_.Sum();
-      if (hand_.holding() && hand_.Follow(now, hand_max_rate_rad_per_s_)) dyn_->hand.target_rad = hand_.held_at_rad();
+      stimuli_.Update(now);
       if (control_every_ > 0 && k % control_every_ == 0) held_force_n_ = Force(y_);
       const bool fell_before = result_.fell_at_s.has_value();
       WatchFall(now);
@@ -126,7 +124,7 @@ class MilRun final : private StepTarget {
     drive.force_n = control_every_ > 0 ? held_force_n_ : Force(y);
     const plant::StateVector plant_state = y.head<5>();
     Augmented d;
-    const plant::Evaluation e = dyn_->Evaluate(plant_state, drive, plant::Contact::kNone);
+    const plant::Evaluation e = dyn_.Evaluate(plant_state, drive, plant::Contact::kNone, stimuli_.surroundings());
     d.head<5>() = e.dydt;
     if (control_every_ > 0) {
       d.segment<4>(5).setZero();
@@ -180,9 +178,10 @@ class MilRun final : private StepTarget {
     }
     // The count an ideal 600 ppr x4 encoder would show, upright = 0.
     s[kColEncoderCountSent] = std::floor(y_[2] / (2.0 * std::numbers::pi) * 2400.0);
-    s[kColDisturbanceCart_n] = dyn_->disturbance.cart_force_n;
-    s[kColDisturbancePendulum_n] = dyn_->disturbance.pendulum_force_n;
-    s[kColHeld] = dyn_->hand.holding ? 1.0 : 0.0;
+    const plant::Surroundings& around = stimuli_.surroundings();
+    s[kColDisturbanceCart_n] = around.disturbance.cart_force_n;
+    s[kColDisturbancePendulum_n] = around.disturbance.pendulum_force_n;
+    s[kColHeld] = around.hand.holding ? 1.0 : 0.0;
     s.firmware[0] = setpoint_m_;
     s.firmware_count = 1;
     return s;
@@ -203,8 +202,8 @@ class MilRun final : private StepTarget {
 
   // At every integration step: the fall is found to the step.
   void WatchFall(Cycles now) {
-    if (fall_.Observe(ToSeconds(now, kMegaCpuHz), y_[2], dyn_->hand.holding)) result_.fell_at_s = fall_.fell_at_s();
-    result_.max_abs_theta_deg = fall_.peak_deg();
+    if (stimuli_.Observe(ToSeconds(now, kMegaCpuHz), y_[2])) result_.fell_at_s = stimuli_.fall().fell_at_s();
+    result_.max_abs_theta_deg = stimuli_.fall().peak_deg();
   }
 
   // The model's cart has no rail (ideal actuator, as in the paper's Simulink
@@ -241,21 +240,12 @@ class MilRun final : private StepTarget {
   }
 
   // StepTarget
-  void Hold(double angle_rad, Cycles now) override {
-    hand_.Hold(angle_rad, y_[2], now);
-    fall_.OnHold();
-    dyn_->hand = {true, hand_.held_at_rad()};
-  }
+  void Hold(double angle_rad, Cycles now) override { stimuli_.Hold(angle_rad, y_[2], now); }
   void Release(Cycles) override {
-    dyn_->hand.holding = false;
-    hand_.Release();
-    fall_.OnRelease();
-    result_.max_abs_theta_deg = fall_.peak_deg();
+    stimuli_.Release();
+    result_.max_abs_theta_deg = stimuli_.fall().peak_deg();
   }
-  void Disturb(const DisturbStep& step, Cycles now) override {
-    disturbances_.Push(step, now);
-    dyn_->disturbance = disturbances_.Sum();
-  }
+  void Disturb(const DisturbStep& step, Cycles now) override { stimuli_.Disturb(step, now); }
   void SerialWrite(const std::string&, Cycles) override {}
   void Fault(const FaultStep&, Cycles) override {}
   void PressPin(const PinStep&, Cycles) override {}  // refused at load: a model run has no pins
@@ -271,10 +261,10 @@ class MilRun final : private StepTarget {
       controller_.SetGain(path.name.substr(6), step.value);
     } else if (path.group == ParameterPath::Group::kPlant) {
       SetPlantParameter(params_, path.name, step.value);
-      auto next = std::make_unique<plant::Dynamics>(params_);
-      next->disturbance = dyn_->disturbance;
-      next->hand = dyn_->hand;
-      dyn_ = std::move(next);
+      dyn_ = plant::Dynamics(params_);  // the stimuli are the run's: they stay
+    } else if (path.group == ParameterPath::Group::kSensors && path.name == "hand.max_rate_rad_per_s") {
+      SetSensorParameter(sensors_, path.name, step.value);
+      stimuli_.SetHandRate(sensors_.hand_max_rate_rad_per_s);
     } else {
       result_.step_notes.push_back("set " + step.parameter + ": no effect on a model run (no sensors)");
     }
@@ -289,7 +279,7 @@ class MilRun final : private StepTarget {
   const Scenario& scenario_;
   MilOptions options_;
   plant::PlantParams params_;
-  std::unique_ptr<plant::Dynamics> dyn_;
+  plant::Dynamics dyn_;
   ModelController controller_;
   double setpoint_m_;
   Cycles step_{0};
@@ -304,10 +294,8 @@ class MilRun final : private StepTarget {
   bool have_sample_ = false;
   double last_integral_n_s_ = 0.0, last_abs_integral_n_s_ = 0.0;
   double window_lo_n_ = 0.0, window_hi_n_ = 0.0;
-  double hand_max_rate_rad_per_s_;
-  Hand hand_{kMegaCpuHz};
-  FallWatch fall_{kFallAngleRad};
-  Disturbances disturbances_{kMegaCpuHz};
+  SensorParams sensors_;  // only the hand's rate matters here: the model has no sensors
+  Stimuli stimuli_;       // the hand, the pushes, the fall watch
   std::unique_ptr<CsvRecorder> csv_;
   RunResult result_;
   Sample last_sample_;

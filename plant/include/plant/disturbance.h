@@ -30,4 +30,18 @@ struct HandParams {
   double damping_ratio = 1.0;
 };
 
+/// Whether the hand holds the pendulum, and at which angle.
+struct HandState {
+  bool holding = false;
+  double target_rad = 0.0;
+};
+
+/// What acts on the plant from outside it at an instant: the scenario's
+/// forces and the hand. Part of a run's data, not of the model: a plant whose
+/// parameters change (a `set` step) keeps them.
+struct Surroundings {
+  Disturbance disturbance;
+  HandState hand;
+};
+
 }  // namespace plant

@@ -1,7 +1,8 @@
 #pragma once
 // The plant's right-hand side: cart-pendulum + friction + drivetrain + bridge +
-// disturbances + hand + end-stop contact. Used by Plant and the
-// linearisation; pure apart from the disturbance/hand settings it holds.
+// disturbances + hand + end-stop contact. Used by Plant, the model runner and
+// the linearisation. Immutable once built: what acts from outside (forces, the
+// hand) is the caller's and comes with each evaluation.
 // Drive::Kind::kTerminalVoltage (an ideal voltage source on the motor) exists
 // for the linearisation and bench tests; the engine uses ActuatorInput.
 #include <cstdint>
@@ -52,16 +53,13 @@ struct Evaluation {
 /// The effective duty a drive applies (actuation.h): +duty forward, -duty reverse, else 0.
 double EffectiveDuty(const Drive& u);
 
-struct HandState {
-  bool holding = false;
-  double target_rad = 0.0;
-};
-
 class Dynamics {
  public:
   explicit Dynamics(const PlantParams& p);
 
+  /// dy/dt at y under u, with nothing acting from outside.
   Evaluation Evaluate(const StateVector& y, const Drive& u, Contact contact) const;
+  Evaluation Evaluate(const StateVector& y, const Drive& u, Contact contact, const Surroundings& around) const;
   /// The current that the quasi-static electrical model assigns [A].
   double QuasiStaticCurrent_a(double cart_vel_m_per_s, const Drive& u) const;
 
@@ -78,11 +76,9 @@ class Dynamics {
   double CurrentDecayRate_per_s(const Drive& u) const;
   const PlantParams& params() const { return p_; }
 
-  Disturbance disturbance;
-  HandState hand;
-
  private:
-  Evaluation EvaluateWith(const StateVector& y, const Drive& u, Contact contact, const Trig& trig) const;
+  Evaluation EvaluateWith(const StateVector& y, const Drive& u, Contact contact, const Surroundings& around,
+                          const Trig& trig) const;
   Trig TrigAt(double theta_rad) const;
 
   PlantParams p_;
@@ -96,7 +92,8 @@ class Dynamics {
   double pivot_inertia_kg_m2_ = 0.0;
   double hand_stiffness_n_m_per_rad_ = 0.0;
   double hand_damping_n_m_s_per_rad_ = 0.0;
-  // TrigAt's last grid angle (index times 1 mrad), starting at 0 exactly.
+  // TrigAt's last grid angle (index times 1 mrad), starting at 0 exactly: a
+  // memo, TrigAt's result depends on theta alone.
   mutable Trig anchor_{0.0, 0.0, 1.0};
   mutable std::int64_t anchor_index_ = 0;
 };

@@ -81,19 +81,24 @@ class Plant {
   }
   /// The actuation integrals at the end of the last step.
   const ActuationIntegral& integral() const { return integral_; }
-  /// A plant rebuilt mid-run (new parameters) continues the old one's integrals.
-  void ContinueIntegral(const ActuationIntegral& from);
   /// End-stop hits during the last step, in time order.
   std::span<const EndStopEvent> end_stop_events() const { return {events_.data(), event_count_}; }
   /// The stop the cart rests against, if any.
   std::optional<EndStop> contact() const;
 
   void SetDisturbance(const Disturbance& d);
-  const Disturbance& disturbance() const { return dyn_.disturbance; }
+  const Disturbance& disturbance() const { return around_.disturbance; }
   /// The hand takes the pendulum and holds it at theta_rad (see HandParams).
   void Grab(double theta_rad);
   void Release();
-  bool holding() const { return dyn_.hand.holding; }
+  bool holding() const { return around_.hand.holding; }
+  /// The forces and the hand together, as a runner's steps have them.
+  void SetSurroundings(const Surroundings& around);
+  /// New parameters from now on (a `set` step). Everything else stays: the
+  /// state, the stop contact, the integrals, the hand and the disturbance.
+  /// The last step ends here: the next Advance starts a new one. Throws
+  /// std::invalid_argument for bad parameters, leaving the plant as it was.
+  void SetParams(const PlantParams& params);
 
   /// Force the actuator (belt or ideal) put on the cart at the end of the last step [N].
   double actuator_force_n() const { return actuator_force_n_; }
@@ -134,8 +139,13 @@ class Plant {
   void Remember(const Evaluation& e, const Drive& u);
   void UpdateContact(const Drive& u);
   void Invalidate() { cache_valid_ = false; }
+  // The last step is over: the next piece starts a new one at y_.
+  void CloseStep();
 
+  // The model: replaced whole by SetParams, never changed.
   Dynamics dyn_;
+  // The run's data, from here down: what SetParams keeps.
+  Surroundings around_;
   StateVector y_;
   Contact contact_ = Contact::kNone;
   StepTrace trace_;

@@ -34,12 +34,16 @@
 // to check the wall clock, pace to real time (--realtime only), report
 // progress and let hooks run. No threads, no sleeping unless pacing.
 //
-// One class, its member functions in files by job: engine.cpp (the run
-// loop, the wake and the timers), engine_assembly.cpp (checking and building
-// the run), engine_plan.cpp (plan, cut, rewind, edges, state at a cycle),
-// engine_sampling.cpp, engine_health.cpp (outcomes from the MCU and simavr),
-// engine_recording.cpp (files, serial forwarding) and engine_steps.cpp (the
-// scenario's steps, whose meaning is cosim::steps').
+// The engine composes: the plant's schedule (plant_schedule.h: plan, cut,
+// rewind, the state at a cycle), the plant's side of the samples
+// (plant_sampler.h), the parts, the steps' state (cosim::steps: hand, fall,
+// disturbances, timed faults, shared with the model runner), the recorders.
+// Its own member functions are in files by job: engine.cpp (the run loop,
+// the wake and the timers), engine_assembly.cpp (checking and building the
+// run), engine_plan.cpp (a wake's cut and plan, end-stop hits, encoder edges,
+// the sonar's echo), engine_sampling.cpp, engine_health.cpp (outcomes from
+// the MCU and simavr), engine_recording.cpp (files, serial forwarding) and
+// engine_steps.cpp (what each step does to the parts and the plant).
 #include <algorithm>
 #include <chrono>
 #include <cstdint>
@@ -55,17 +59,16 @@
 
 #include "cosim/avr.h"
 #include "cosim/counter_check.h"
-#include "cosim/disturbances.h"
 #include "cosim/elf_symbols.h"
-#include "cosim/fall_watch.h"
 #include "cosim/fault_monitor.h"
 #include "cosim/firmware_variables.h"
-#include "cosim/hand.h"
 #include "cosim/hcsr04.h"
 #include "cosim/input_pins.h"
 #include "cosim/input_switch.h"
 #include "cosim/motor_driver.h"
 #include "cosim/plant_config.h"
+#include "cosim/plant_sampler.h"
+#include "cosim/plant_schedule.h"
 #include "cosim/quadrature_encoder.h"
 #include "cosim/recording_sink.h"
 #include "cosim/run_result.h"
@@ -73,6 +76,7 @@
 #include "cosim/scenario.h"
 #include "cosim/serial_port.h"
 #include "cosim/step_sequencer.h"
+#include "cosim/stimuli.h"
 #include "cosim/timed_faults.h"
 #include "plant/plant.h"
 
@@ -173,7 +177,7 @@ class Engine final : private StepTarget, private SonarEchoSource {
 
   Avr& avr() noexcept { return *avr_; }
   const ElfSymbols& symbols() const noexcept { return symbols_; }
-  const plant::Plant& plant() const noexcept { return *plant_; }
+  const plant::Plant& plant() const noexcept { return schedule_->plant(); }
   QuadratureEncoder& encoder() noexcept { return *encoder_; }
   Hcsr04& sonar() noexcept { return *sonar_; }
   MotorDriver& motor() noexcept { return *motor_; }
@@ -203,30 +207,23 @@ class Engine final : private StepTarget, private SonarEchoSource {
   void Wake(Cycles now);
   void CutPlan(Cycles at);
   void Plan(Cycles now);
-  Cycles CeilToQuantum(Cycles c) const noexcept;
   void TakeSample(Cycles now);
-  // The plant's columns of a sample at `now` inside the plan; `period`: the
-  // means and extremes since the last sample, else the instant values.
-  void FillPlantColumns(Sample& sample, Cycles now, bool period);
-  // Folds the plan's knots since the last sample into the window's extremes.
-  void FoldWindow(Cycles now);
-  double PlanSeconds(Cycles cycle) const noexcept;
-  // The bridge's full-drive spans over the plan up to `upto` (final there).
-  void FeedSaturation(Cycles upto);
-  void EmitSaturation(const std::optional<SaturationSpan>& span);
+  // The columns of the parts (encoder, sonar, hand) and of the firmware's variables.
+  void FillPartColumns(Sample& sample);
+  void EmitSaturation(const SaturationSpan& span);
   void CheckEncoderCounter(const Sample& sample, Cycles now);
   void QueueEncoderEdges(Cycles step_start);
   // The steps' side of the run (engine_steps.cpp).
-  void PrepareSteps();  // checks what the steps name, builds the sequencer
-  void UpdateHand(Cycles now);
-  void UpdateTimedEffects(Cycles now);
-  Cycles NextEffectEnd() const noexcept { return std::min(disturbances_.next_end(), faults_.next_end()); }
+  void PrepareSteps();                                 // checks what the steps name, builds the sequencer
+  void UpdateStimuli(Cycles now);                      // pushes that end, the hand's move
+  void UpdateTimedEffects(Cycles now);                 // faults that end
+  void SetSupplyVoltage(double supply_v, Cycles now);  // a supply sag's start and end
+  Cycles NextEffectEnd() const noexcept { return std::min(stimuli_.next_push_end(), faults_.next_end()); }
   void WatchFall(const Sample& sample, Cycles now);
   void Stop(Outcome outcome, std::string detail, std::optional<FirmwareSite> site) noexcept;
   FirmwareSite SiteHere(Cycles cycle) const;
   void HandleMcuReset();
   void CheckEmulatorLog();
-  plant::State StateAtCycle(Cycles cycle) const noexcept;
   void OpenRecording();
   void FinishRecording(RunResult& result);
   void Pace(Cycles now, double wall_s);
@@ -258,7 +255,8 @@ class Engine final : private StepTarget, private SonarEchoSource {
 
   plant::PlantParams plant_params_;
   SensorParams sensor_params_;
-  std::unique_ptr<plant::Plant> plant_;
+  std::unique_ptr<PlantSchedule> schedule_;  // the plant, planned ahead of the CPU
+  std::unique_ptr<PlantSampler> sampler_;    // the plant's columns of the samples
   std::unique_ptr<plant::Encoder> encoder_model_;
   std::unique_ptr<plant::Hcsr04Model> sonar_model_;
   plant::EncoderEdges edges_;
@@ -275,7 +273,6 @@ class Engine final : private StepTarget, private SonarEchoSource {
   std::unique_ptr<StepSequencer> sequencer_;
   std::vector<EngineHook*> hooks_;
   std::vector<std::pair<Cycles, DisturbStep>> injected_;  // InjectDisturbance(), by cycle
-  Cycles farthest_plan_end_{0};
 
   std::vector<FirmwareVariable> firmware_vars_;
   int encoder_counter_index_ = -1;               // in firmware_vars_
@@ -288,24 +285,9 @@ class Engine final : private StepTarget, private SonarEchoSource {
 
   // Run state.
   RunResult result_;
-  Sample last_sample_;
-  bool have_sample_ = false;
-  // The window since the last sample: the integrals there, the force's extremes
-  // at the knots of plans since folded.
-  plant::ActuationIntegral last_integral_;
-  double window_lo_n_ = 0.0, window_hi_n_ = 0.0;
-  SaturationTracker saturation_{kMinBridgeSpan_s};
-  Cycles saturation_fed_{0};
   Sample snapshot_;  // the state at the last wake, for wait conditions
   bool have_snapshot_ = false;
   BridgeQuantum last_bridge_;
-  Cycles step_start_{0};  // the plan's start: the plant's last step begins here
-  Cycles plan_end_{0};
-  // The next plan's length [quanta] while no edge is expected: halved
-  // towards what the last cut plan lasted, doubled back after a plan that was
-  // not cut, at most plan_ahead_quanta. Pins changing with no pattern would
-  // otherwise throw away nearly a whole plan at every edge.
-  std::uint64_t plan_quanta_ = 1;
   Cycles next_wake_{0};
   Cycles changed_quantum_end_{0};  // a pin change the wake does not cover yet
   bool in_wake_ = false;
@@ -325,10 +307,8 @@ class Engine final : private StepTarget, private SonarEchoSource {
   Cycles serial_flushed_{0};  // the log holds every line before this
 
   // The hand, the fall, disturbances and faults with an end time (cosim::steps);
-  // their clocks are set to the MCU's once the firmware is loaded.
-  Hand hand_{0.0};
-  FallWatch fall_{std::numbers::pi / 2};
-  Disturbances disturbances_{0.0};
+  // their clocks (and the hand's rate) are set once the firmware is loaded.
+  Stimuli stimuli_{0.0, std::numbers::pi / 2, 0.0};
   TimedFaults faults_{0.0};
   // Per-consumer random streams (plant::Rng's stream ids); a `set` step that
   // rebuilds a sensor model gives it a stream of its own.
