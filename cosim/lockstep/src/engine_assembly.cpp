@@ -45,7 +45,7 @@ void Engine::MakePlant() {
   plant_params_ = MakePlantParams(scenario_.plant_preset, scenario_.plant_overrides);
   sensor_params_ = MakeSensorParams(scenario_.sensor_overrides);
   plant_params_.integrator.input_hold_s = quantum_s_;
-  nominal_supply_v_ = plant_params_.bridge.supply_voltage_v;
+  applied_supply_v_ = plant_params_.bridge.supply_voltage_v;
   plant::State initial;
   initial.cart_pos_m = scenario_.initial.cart_position_m;
   initial.cart_vel_m_per_s = scenario_.initial.cart_velocity_m_per_s;

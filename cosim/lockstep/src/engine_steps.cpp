@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <optional>
 #include <stdexcept>
 #include <string>
 
@@ -105,19 +106,38 @@ Cycles Engine::EarliestInjectable() const noexcept {
 }
 
 void Engine::UpdateTimedEffects(Cycles now) {
-  for (const FaultStep& ended : faults_.Expire(now)) {
-    switch (ended.kind) {
-      case FaultKind::kEncoderChannelStuck:
-        encoder_->Unstick(ended.channel);
-        break;
-      case FaultKind::kSonarDropout:
-        sonar_dropout_ = false;
-        break;
-      case FaultKind::kMotorSupplySag:
-        SetSupplyVoltage(nominal_supply_v_, now);
-        break;
+  if (!faults_.Expire(now).empty()) ApplyFaults(now);
+}
+
+// What the faults acting now do; of each kind the latest begun is in force.
+void Engine::ApplyFaults(Cycles now) {
+  for (const char channel : {'A', 'B'}) {
+    const FaultStep* stuck = faults_.Latest(FaultKind::kEncoderChannelStuck, channel);
+    const std::optional<bool> level = stuck ? std::optional<bool>(stuck->stuck_level) : std::nullopt;
+    std::optional<bool>& applied = stuck_levels_[channel == 'A' ? 0 : 1];
+    if (level == applied) continue;
+    applied = level;
+    if (level) {
+      encoder_->Stick(channel, *level);
+    } else {
+      encoder_->Unstick(channel);
     }
   }
+  sonar_dropout_ = faults_.Latest(FaultKind::kSonarDropout) != nullptr;
+  if (PlantParamsNow().bridge.supply_voltage_v != applied_supply_v_) ApplyPlantParams(now);
+}
+
+// The steps' parameters, with the supply a sag holds down.
+plant::PlantParams Engine::PlantParamsNow() const {
+  plant::PlantParams p = plant_params_;
+  if (const FaultStep* sag = faults_.Latest(FaultKind::kMotorSupplySag)) p.bridge.supply_voltage_v = sag->supply_v;
+  return p;
+}
+
+void Engine::ApplyPlantParams(Cycles now) {
+  const plant::PlantParams p = PlantParamsNow();
+  applied_supply_v_ = p.bridge.supply_voltage_v;
+  schedule_->SetParams(p, now);
 }
 
 void Engine::SerialWrite(const std::string& text, Cycles) { serial_->Send(text); }
@@ -126,7 +146,7 @@ void Engine::Set(const SetStep& step, Cycles now) {
   const ParameterPath path = SplitParameter(step.parameter);
   if (path.group == ParameterPath::Group::kPlant) {
     SetPlantParameter(plant_params_, path.name, step.value);
-    schedule_->SetParams(plant_params_, now);
+    ApplyPlantParams(now);
     return;
   }
   SetSensorParameter(sensor_params_, SensorName(step), step.value);
@@ -142,26 +162,11 @@ void Engine::Set(const SetStep& step, Cycles now) {
   }
 }
 
-void Engine::SetSupplyVoltage(double supply_v, Cycles now) {
-  plant_params_.bridge.supply_voltage_v = supply_v;
-  schedule_->SetParams(plant_params_, now);
-}
-
 void Engine::PressPin(const PinStep& step, Cycles now) { switches_->Press(step, now); }
 
 void Engine::Fault(const FaultStep& step, Cycles now) {
-  switch (step.kind) {
-    case FaultKind::kEncoderChannelStuck:
-      encoder_->Stick(step.channel, step.stuck_level);
-      break;
-    case FaultKind::kSonarDropout:
-      sonar_dropout_ = true;
-      break;
-    case FaultKind::kMotorSupplySag:
-      SetSupplyVoltage(step.supply_v, now);
-      break;
-  }
   faults_.Begin(step, now);
+  ApplyFaults(now);
 }
 
 bool Engine::SerialLineMatches(const std::regex& pattern, std::size_t& cursor) {

@@ -29,4 +29,13 @@ std::vector<FaultStep> TimedFaults::Expire(Cycles now) {
   return ended;
 }
 
+const FaultStep* TimedFaults::Latest(FaultKind kind, char channel) const noexcept {
+  for (auto a = acting_.rbegin(); a != acting_.rend(); ++a) {
+    if (a->step.kind != kind) continue;
+    if (kind == FaultKind::kEncoderChannelStuck && a->step.channel != channel) continue;
+    return &a->step;
+  }
+  return nullptr;
+}
+
 }  // namespace cosim

@@ -214,10 +214,12 @@ class Engine final : private StepTarget, private SonarEchoSource {
   void CheckEncoderCounter(const Sample& sample, Cycles now);
   void QueueEncoderEdges(Cycles step_start);
   // The steps' side of the run (engine_steps.cpp).
-  void PrepareSteps();                                 // checks what the steps name, builds the sequencer
-  void UpdateStimuli(Cycles now);                      // pushes that end, the hand's move
-  void UpdateTimedEffects(Cycles now);                 // faults that end
-  void SetSupplyVoltage(double supply_v, Cycles now);  // a supply sag's start and end
+  void PrepareSteps();                  // checks what the steps name, builds the sequencer
+  void UpdateStimuli(Cycles now);       // pushes that end, the hand's move
+  void UpdateTimedEffects(Cycles now);  // faults that end
+  void ApplyFaults(Cycles now);         // after a fault begins or ends
+  plant::PlantParams PlantParamsNow() const;
+  void ApplyPlantParams(Cycles now);  // PlantParamsNow() to the plant, from `now`
   Cycles NextEffectEnd() const noexcept { return std::min(stimuli_.next_push_end(), faults_.next_end()); }
   void WatchFall(const Sample& sample, Cycles now);
   void Stop(Outcome outcome, std::string detail, std::optional<FirmwareSite> site) noexcept;
@@ -253,7 +255,7 @@ class Engine final : private StepTarget, private SonarEchoSource {
   Cycles sample_period_;
   Cycles next_sample_{0};
 
-  plant::PlantParams plant_params_;
+  plant::PlantParams plant_params_;  // as the scenario and its `set` steps have them (no faults)
   SensorParams sensor_params_;
   std::unique_ptr<PlantSchedule> schedule_;  // the plant, planned ahead of the CPU
   std::unique_ptr<PlantSampler> sampler_;    // the plant's columns of the samples
@@ -315,8 +317,9 @@ class Engine final : private StepTarget, private SonarEchoSource {
   static constexpr std::uint64_t kEncoderStream = 1;
   static constexpr std::uint64_t kSonarStream = 2;
   bool sonar_dropout_ = false;
-  std::uint64_t set_count_ = 0;  // sensor models rebuilt by `set` steps (new noise streams)
-  double nominal_supply_v_ = 12.0;
+  std::uint64_t set_count_ = 0;          // sensor models rebuilt by `set` steps (new noise streams)
+  double applied_supply_v_ = 12.0;       // the plant's supply, sag included
+  std::optional<bool> stuck_levels_[2];  // encoder A, B: the level a fault holds
 };
 
 }  // namespace cosim
