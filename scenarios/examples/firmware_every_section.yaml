@@ -68,13 +68,13 @@ steps:
     disturb: {force: 1 N, duration: 100 ms, point: cart}    # cart, tip or com
   - at: 5 s
     set: {parameter: plant.cart_viscous_friction, value: 1 N s/m}
-  - at: 6 s
+  - at: 6 s                     # faults of one kind may overlap: the latest begun holds, then the one before
     fault: {kind: sonar_dropout, duration: 200 ms}
   - at: 6.5 s
     fault: {kind: encoder_stuck, channel: A, level: high, duration: 1 ms}
   - at: 6.75 s                   # a button on pin 30 (unused by this firmware), with contact bounce
     pin: {pin: 30, level: low, for: 100 ms, bounce: 5 ms}
-  - at: 7 s
+  - at: 7 s                     # at its end the supply is what the `set` steps left
     fault: {kind: supply_sag, voltage: 9 V, duration: 300 ms}
 expect:
   - {name: acknowledges the setpoint, serial_seen: "^OK sp"}
