@@ -285,8 +285,8 @@ TEST_F(LoaderTest, BadSteps) {
             "sensors.sonar.outlier_probability, sensors.sonar.dropout_probability, sensors.sonar.echo_cycle, "
             "sensors.sonar.lockout, sensors.hand.max_rate, "
             "model.setpoint, "
-            "model.force_limit, model.gains.<kp|ki|kd|n>_<angle|pos>, initial.cart_position, initial.cart_velocity, "
-            "initial.theta, initial.theta_rate) for `steps[0].set.parameter`, got `plant.colour`");
+            "model.force_limit, model.gains.<kp|ki|kd|n>_<angle|pos>) for `steps[0].set.parameter`, "
+            "got `plant.colour`");  // no initial.*: a step cannot set them
   EXPECT_EQ(ErrorOf(std::string(kLoaderHead) + "steps:\n  - fault: {kind: sonar_dropout, voltage: 9 V}\n"),
             "s.yaml:5:34: expected no `voltage` for a sonar_dropout fault, got one");
 }

@@ -175,7 +175,7 @@ std::optional<ResolvedParameter> ResolveSweepParameter(std::string_view name) {
 
 std::string KnownSweepParameterNames() { return KnownParameterNames() + ", steps[<index>].disturb.<force|duration>"; }
 
-std::string KnownParameterNames() {
+std::string KnownParameterNames(InitialNames initial) {
   std::string names;
   auto add = [&names](std::string_view prefix, std::string_view name) {
     if (!names.empty()) names += ", ";
@@ -188,7 +188,9 @@ std::string KnownParameterNames() {
   add("model.", "setpoint");
   add("model.", "force_limit");
   add("model.gains.", "<kp|ki|kd|n>_<angle|pos>");
-  for (const auto& f : kInitial) add("initial.", f.yaml_name);
+  if (initial == InitialNames::kListed) {
+    for (const auto& f : kInitial) add("initial.", f.yaml_name);
+  }
   return names;
 }
 

@@ -104,7 +104,8 @@ StepAction ReadSet(const YamlContext& ctx, const YAML::Node& node, const std::st
   const std::string name = ReadString(ctx, param, map.Field("parameter"));
   const auto resolved = ResolveParameter(name);
   if (!resolved)
-    ctx.Expected(param, "a parameter name (" + KnownParameterNames() + ") for " + Backticked(map.Field("parameter")));
+    ctx.Expected(param, "a parameter name (" + KnownParameterNames(InitialNames::kLeftOut) + ") for " +
+                            Backticked(map.Field("parameter")));
   if (resolved->stored.starts_with("initial.")) {
     ctx.Expected(
         param, "a parameter that can change during the run (not initial.*) for " + Backticked(map.Field("parameter")));

@@ -51,8 +51,10 @@ struct ResolvedParameter {
   bool integer = false;
 };
 std::optional<ResolvedParameter> ResolveParameter(std::string_view dotted_yaml_name);
-// Every name ResolveParameter knows, for messages (gains listed as model.gains.<g>).
-std::string KnownParameterNames();
+// Every name ResolveParameter knows, for messages (gains listed as model.gains.<g>);
+// without the initial.* names for a `set` step, which cannot change them.
+enum class InitialNames { kListed, kLeftOut };
+std::string KnownParameterNames(InitialNames initial = InitialNames::kListed);
 
 // What only a sweep varies: a disturb step's size, by the step's index in
 // `steps` (from 0): steps[K].disturb.force | steps[K].disturb.duration, stored
