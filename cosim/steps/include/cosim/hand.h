@@ -12,7 +12,9 @@ class Hand {
   explicit Hand(double f_cpu_hz) : f_cpu_hz_(f_cpu_hz) {}
 
   // Holds (or, already holding, goes on to) angle_rad, or the same angle a
-  // whole turn nearer theta_now_rad: the run's angle is never wrapped.
+  // whole turn nearer theta_now_rad: the run's angle is never wrapped. From
+  // exactly half a turn away std::round's tie (away from zero) decides:
+  // hanging at -pi, as a run starts, hold 0 goes to -2 pi.
   void Hold(double angle_rad, double theta_now_rad, Cycles now) noexcept;
   void Release() noexcept { holding_ = false; }
   // Moves the hold angle towards the goal for the time since the last move;
