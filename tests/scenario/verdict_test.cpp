@@ -125,3 +125,50 @@ TEST(VerdictBuilder, LiveEqualsTheKeptRecording) {
 
 }  // namespace
 }  // namespace cosim
+
+namespace cosim {
+namespace {
+
+// A counter off the plant's count in a run with an encoder_stuck fault: the
+// message says the fault put edges on the pins (the decoder may be right).
+TEST(EncoderLossVerdict, NamesAnEncoderStuckFaultThatChangedThePins) {
+  Scenario s;
+  s.controller = Scenario::Controller::kFirmware;
+  s.recording.encoder_counter_symbol = "enc_count";
+  Expectation e;
+  e.kind = Expectation::Kind::kNoEncoderLoss;
+  e.name = "no_encoder_loss";
+  s.expectations = {e};
+  RunResult run;
+  run.encoder_edges_sent = 400;
+  EncoderCheck& c = run.encoder_check;
+  c.available = true;
+  c.first_written = Cycles{16'000};
+  c.changes_after_written = 90;
+  c.count_range_after_written_x4 = 200;
+  c.samples_checked = 100;
+  c.mismatches = 3;
+  c.first_mismatch = Cycles{1'600'000};
+  c.scale = 4;
+  c.sign = 1;
+  const std::vector<ExpectationResult> plain = EvaluateExpectations(s, run);
+  ASSERT_EQ(plain.size(), 1u);
+  EXPECT_FALSE(plain[0].passed);
+  EXPECT_EQ(plain[0].message.find("encoder_stuck"), std::string::npos) << plain[0].message;
+
+  FaultStep stuck;
+  stuck.kind = FaultKind::kEncoderChannelStuck;
+  TimedStep step;
+  step.source_line = 17;
+  step.action = stuck;
+  s.steps = {step};
+  const std::vector<ExpectationResult> faulted = EvaluateExpectations(s, run);
+  ASSERT_EQ(faulted.size(), 1u);
+  EXPECT_FALSE(faulted[0].passed);
+  EXPECT_EQ(faulted[0].message, plain[0].message +
+                                    "; the encoder_stuck fault at line 17 puts edges on the pins that the plant's "
+                                    "count does not have (a decoder of the pins may be right)");
+}
+
+}  // namespace
+}  // namespace cosim

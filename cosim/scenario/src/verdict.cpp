@@ -149,13 +149,24 @@ ExpectationResult EndStopHits(const Expectation& e, std::uint64_t hits, const st
 
 // The counter check in the firmware's convention (counter_check.h): a
 // convention that does not fit is a scale/sign mismatch, not lost edges.
-ExpectationResult EncoderLoss(const RunResult& run, const std::string& symbol) {
+// An encoder_stuck fault changes the pins by itself: a decoder that counts
+// them right can then differ from the plant's count, and the message says so.
+ExpectationResult EncoderLoss(const Scenario& scenario, const RunResult& run) {
+  const std::string& symbol = scenario.recording.encoder_counter_symbol;
   ExpectationResult r;
   const EncoderCheck& c = run.encoder_check;
   const CounterVerdict v = JudgeCounter(c, run.encoder_edges_sent, symbol.substr(0, symbol.find(':')), kMegaCpuHz);
   r.measured = double(c.mismatches);
   r.passed = v.passed;
   r.message = v.message;
+  if (r.passed || c.mismatches == 0) return r;
+  for (const TimedStep& step : scenario.steps) {
+    const auto* fault = std::get_if<FaultStep>(&step.action);
+    if (fault == nullptr || fault->kind != FaultKind::kEncoderChannelStuck) continue;
+    r.message += "; the encoder_stuck fault at line " + std::to_string(step.source_line) +
+                 " puts edges on the pins that the plant's count does not have (a decoder of the pins may be right)";
+    break;
+  }
   return r;
 }
 
@@ -332,7 +343,7 @@ ExpectationResult VerdictBuilder::AtEnd(const Check& c, const RunResult& run) co
       r.message = std::string(r.passed ? "not seen, as expected" : "never seen") + " (/" + e.pattern + "/)";
       break;
     case Expectation::Kind::kNoEncoderLoss:
-      r = EncoderLoss(run, scenario_.recording.encoder_counter_symbol);
+      r = EncoderLoss(scenario_, run);
       break;
     case Expectation::Kind::kNoWatchdogReset:
       r.measured = double(run.watchdog_resets);
