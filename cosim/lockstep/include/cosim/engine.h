@@ -36,8 +36,9 @@
 //
 // The engine composes: the plant's schedule (plant_schedule.h: plan, cut,
 // rewind, the state at a cycle), the plant's side of the samples
-// (plant_sampler.h), the parts, the steps' state (cosim::steps: hand, fall,
-// disturbances, timed faults, shared with the model runner), the recorders.
+// (plant_sampler.h), the parts, the steps' state (cosim::steps: the stimuli,
+// hand, pushes and fall watch, as the model runner has them; the faults'
+// clocks), the recorders.
 // Its own member functions are in files by job: engine.cpp (the run loop,
 // the wake and the timers), engine_assembly.cpp (checking and building the
 // run), engine_plan.cpp (a wake's cut and plan, end-stop hits, encoder edges,
