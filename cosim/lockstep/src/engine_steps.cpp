@@ -124,19 +124,18 @@ void Engine::ApplyFaults(Cycles now) {
     }
   }
   sonar_dropout_ = faults_.Latest(FaultKind::kSonarDropout) != nullptr;
-  if (PlantParamsNow().bridge.supply_voltage_v != applied_supply_v_) ApplyPlantParams(now);
+  if (SupplyNow_v() != applied_supply_v_) ApplyPlantParams(now);
 }
 
-// The steps' parameters, with the supply a sag holds down.
-plant::PlantParams Engine::PlantParamsNow() const {
-  plant::PlantParams p = plant_params_;
-  if (const FaultStep* sag = faults_.Latest(FaultKind::kMotorSupplySag)) p.bridge.supply_voltage_v = sag->supply_v;
-  return p;
+// The supply the steps set, or the one a sag holds it down to.
+double Engine::SupplyNow_v() const noexcept {
+  const FaultStep* sag = faults_.Latest(FaultKind::kMotorSupplySag);
+  return sag ? sag->supply_v : plant_params_.bridge.supply_voltage_v;
 }
 
 void Engine::ApplyPlantParams(Cycles now) {
-  const plant::PlantParams p = PlantParamsNow();
-  applied_supply_v_ = p.bridge.supply_voltage_v;
+  plant::PlantParams p = plant_params_;
+  p.bridge.supply_voltage_v = applied_supply_v_ = SupplyNow_v();
   schedule_->SetParams(p, now);
 }
 

@@ -219,8 +219,8 @@ class Engine final : private StepTarget, private SonarEchoSource {
   void UpdateStimuli(Cycles now);       // pushes that end, the hand's move
   void UpdateTimedEffects(Cycles now);  // faults that end
   void ApplyFaults(Cycles now);         // after a fault begins or ends
-  plant::PlantParams PlantParamsNow() const;
-  void ApplyPlantParams(Cycles now);  // PlantParamsNow() to the plant, from `now`
+  double SupplyNow_v() const noexcept;
+  void ApplyPlantParams(Cycles now);  // the steps' parameters, sag included, from `now`
   Cycles NextEffectEnd() const noexcept { return std::min(stimuli_.next_push_end(), faults_.next_end()); }
   void WatchFall(const Sample& sample, Cycles now);
   void Stop(Outcome outcome, std::string detail, std::optional<FirmwareSite> site) noexcept;
