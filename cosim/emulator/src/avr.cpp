@@ -111,6 +111,7 @@ Avr::Avr(const std::filesystem::path& firmware, const AvrOptions& options)
       avr_ioctl(avr_.get(), AVR_IOCTL_UART_SET_FLAGS(uart), &f);
     }
   }
+  if (options.core == ExecutionCore::kFast) fast_core_ = std::make_unique<FastCore>(avr_.get());
 }
 
 Avr::~Avr() {

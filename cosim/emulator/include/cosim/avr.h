@@ -7,6 +7,8 @@
 #include <vector>
 
 #include "cosim/cycles.h"
+#include "cosim/execution_core.h"
+#include "cosim/fast_core.h"
 #include "cosim/firmware_variables.h"
 
 extern "C" {
@@ -31,6 +33,7 @@ struct AvrOptions {
   std::string mcu = "atmega2560";
   std::uint32_t f_cpu_hz = kMegaCpuHz;
   bool batch_instructions = true;  // RunUntil: up to the next cycle timer per avr_run (instruction_batch.h)
+  ExecutionCore core = ExecutionCore::kFast;  // fast_core.h; kReference: simavr's interpreter
 };
 
 class Avr {
@@ -55,6 +58,7 @@ class Avr {
   Cycles cycle() const noexcept { return {avr_->cycle}; }
   std::uint32_t f_cpu_hz() const noexcept { return avr_->frequency; }
   const std::filesystem::path& firmware_path() const noexcept { return firmware_path_; }
+  ExecutionCore core() const noexcept { return fast_core_ ? ExecutionCore::kFast : ExecutionCore::kReference; }
 
   // Runs instructions until the cycle counter reaches `until` (the first
   // instruction boundary at or after it) or the CPU stops (crash, done),
@@ -94,6 +98,7 @@ class Avr {
   std::vector<AvrLogLine> log_;
   std::vector<std::uint8_t> firmware_eeprom_;
   bool batch_instructions_ = true;
+  std::unique_ptr<FastCore> fast_core_;  // before avr_ goes: it puts the interpreter back
 };
 
 }  // namespace cosim
