@@ -18,7 +18,8 @@ FastCore::FastCore(avr_t* avr) : avr_(avr) {
   if (avr->address_size != 3 || avr->eind == 0 || avr->rampz == 0) {
     throw std::invalid_argument(std::string("the fast core runs the ATmega2560 family, not ") + avr->mmcu);
   }
-  decoded_.resize((std::size_t(avr->flashend) + 1) / 2);
+  decoded_.resize((std::size_t(avr->flashend) + 1) / 2 + kGuardEntries);
+  Invalidate();
   avr->run_one = &FastCore::RunThunk;
   avr->run_one_param = this;
 }
@@ -28,15 +29,13 @@ FastCore::~FastCore() {
   avr_->run_one_param = nullptr;
 }
 
-void FastCore::Invalidate() noexcept { std::fill(decoded_.begin(), decoded_.end(), Decoded{}); }
+void FastCore::Invalidate() noexcept {
+  std::fill(decoded_.begin(), decoded_.end() - kGuardEntries, Decoded{});
+  // Past the flash: the interpreter's fetch fault.
+  std::fill(decoded_.end() - kGuardEntries, decoded_.end(), Decoded{Op::kDelegate, 0, 0, 2, 0});
+}
 
 avr_flashaddr_t FastCore::RunThunk(avr_t* avr) noexcept { return static_cast<FastCore*>(avr->run_one_param)->Run(); }
-
-const Decoded& FastCore::At(avr_flashaddr_t pc) noexcept {
-  Decoded& d = decoded_[pc >> 1];
-  if (d.op == Op::kUndecoded) d = fast_core::Decode({avr_->flash, avr_->flashend}, pc);
-  return d;
-}
 
 namespace {
 
@@ -113,476 +112,616 @@ struct Flags {
 }  // namespace
 
 // One batch, as avr_run_one runs it: instructions from avr->pc while the CPU
-// runs, run_cycle_count lasts and no interrupt is to be looked at. avr->pc,
-// avr->cycle and run_cycle_count are kept in memory exactly as the
-// interpreter keeps them, so every callback an instruction triggers sees
-// what it would see there: the instruction's own PC and its first cycle.
+// runs, run_cycle_count lasts and no interrupt is to be looked at.
+//
+// The PC, the cycle and the count live in locals and are written back
+// (sync) before anything outside is called and read again after it
+// (reload), so every callback an instruction triggers sees what it would
+// see in the interpreter: the instruction's own PC, its first cycle, the
+// count left. Only an instruction that called out can change the CPU state
+// or the interrupt state, so only those check them; a batch that starts
+// with an interrupt to look at is the interpreter's (it is one instruction
+// long unless that instruction clears it).
+//
+// Dispatch is threaded (labels as values, a GCC and Clang extension): each
+// handler jumps to the next one itself, which the host predicts far better
+// than one shared indirect jump.
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wpedantic"
+// The helpers below must inline, or the PC, cycle and count they touch live
+// on the stack instead of in registers.
+#define COSIM_ALWAYS_INLINE __attribute__((always_inline))
 avr_flashaddr_t FastCore::Run() noexcept {
   avr_t* const avr = avr_;
+  if ((avr->pc & 1) != 0 || avr->pc >= avr->flashend || avr->interrupt_state != 0) return avr_run_one(avr);
   std::uint8_t* const data = avr->data;
-  const Flags f{avr->sreg};
   std::uint8_t* const sreg = avr->sreg;
+  const Flags f{sreg};
+  Decoded* const table = decoded_.data();
   const std::uint32_t ramend = avr->ramend;
+  const std::uint32_t flashend = avr->flashend;
   // GDB's run never calls us, but a stub may be attached without running.
   const bool direct = avr->gdb == nullptr;
 
-  auto word_at = [data](unsigned r) { return std::uint16_t(data[r] | (data[r + 1] << 8)); };
-  auto load = [&](std::uint16_t address) -> std::uint8_t {
-    if (address >= kFirstDirectAddress && address <= ramend && direct) return data[address];
-    return avr_core_get_ram(avr, address);
+  avr_flashaddr_t pc = avr->pc;
+  avr_flashaddr_t next = pc;
+  // The cycle an instruction starts at is cycle_base + (count_base - count):
+  // one counter to keep per instruction, not two.
+  avr_cycle_count_t cycle_base = avr->cycle;
+  avr_cycle_count_t count_base = avr->run_cycle_count;
+  avr_cycle_count_t count = count_base;
+  int last_cycles = 0;  // the cycles of the instruction that ended the batch
+  Decoded* d = nullptr;
+
+  auto sync = [&]() COSIM_ALWAYS_INLINE {
+    avr->pc = pc;
+    avr->cycle = cycle_base + (count_base - count);
+    avr->run_cycle_count = count;
   };
-  auto store = [&](std::uint16_t address, std::uint8_t v) {
-    if (address >= kFirstDirectAddress && address <= ramend && direct) {
+  auto reload = [&]() COSIM_ALWAYS_INLINE {
+    cycle_base = avr->cycle;
+    count_base = count = avr->run_cycle_count;
+  };
+  auto word_at = [data](unsigned r) COSIM_ALWAYS_INLINE { return std::uint16_t(data[r] | (data[r + 1] << 8)); };
+  auto sram = [&](std::uint32_t first, std::uint32_t last) COSIM_ALWAYS_INLINE {
+    return first >= kFirstDirectAddress && last <= ramend && direct;
+  };
+  auto get_ram = [&](std::uint16_t address) COSIM_ALWAYS_INLINE -> std::uint8_t {
+    sync();
+    const std::uint8_t v = avr_core_get_ram(avr, address);
+    reload();
+    return v;
+  };
+  auto set_ram = [&](std::uint16_t address, std::uint8_t v) COSIM_ALWAYS_INLINE {
+    sync();
+    avr_core_set_ram(avr, address, v);
+    reload();
+  };
+  auto load = [&](std::uint16_t address) COSIM_ALWAYS_INLINE -> std::uint8_t {
+    return sram(address, address) ? data[address] : get_ram(address);
+  };
+  auto store = [&](std::uint16_t address, std::uint8_t v) COSIM_ALWAYS_INLINE {
+    if (sram(address, address)) {
       data[address] = v;
     } else {
-      avr_core_set_ram(avr, address, v);
+      set_ram(address, v);
     }
   };
   // The stack pointer directly unless a callback or an IRQ watches SPL/SPH
   // (then _avr_sp_set, which writes them through the I/O space).
-  auto set_sp = [&](std::uint16_t sp) {
+  auto set_sp = [&](std::uint16_t sp) COSIM_ALWAYS_INLINE {
     const auto& lo = avr->io[AVR_DATA_TO_IO(R_SPL)];
     const auto& hi = avr->io[AVR_DATA_TO_IO(R_SPH)];
-    if (lo.w.c || lo.irq || hi.w.c || hi.irq) {
+    if (lo.w.c || lo.irq || hi.w.c || hi.irq || sp < avr->stack_floor) {
+      sync();
       _avr_sp_set(avr, sp);
+      reload();
       return;
     }
     data[R_SPL] = std::uint8_t(sp);
     data[R_SPH] = std::uint8_t(sp >> 8);
-    if (sp < avr->stack_floor) avr_raise_irq(&avr->stack_floor_irq, sp);
   };
-  auto push8 = [&](std::uint8_t v) {
+  auto push8 = [&](std::uint8_t v) COSIM_ALWAYS_INLINE {
     const std::uint16_t sp = word_at(R_SPL);
-    if (sp <= ramend && sp >= kFirstDirectAddress && direct) {
+    if (sram(sp, sp)) {
       data[sp] = v;
       set_sp(std::uint16_t(sp - 1));
     } else {
+      sync();
       avr_core_push8(avr, v);
+      reload();
     }
   };
-  auto pop8 = [&]() -> std::uint8_t {
-    const std::uint16_t sp = std::uint16_t(word_at(R_SPL) + 1);
-    if (sp <= ramend && sp >= kFirstDirectAddress && direct) {
+  auto pop8 = [&]() COSIM_ALWAYS_INLINE -> std::uint8_t {
+    const auto sp = std::uint16_t(word_at(R_SPL) + 1);
+    if (sram(sp, sp)) {
       const std::uint8_t v = data[sp];
       set_sp(sp);
       return v;
     }
-    return avr_core_pop8(avr);
+    sync();
+    const std::uint8_t v = avr_core_pop8(avr);
+    reload();
+    return v;
   };
-  // _avr_push_addr for a 3-byte PC, directly when all three bytes are SRAM.
-  auto push_pc = [&](avr_flashaddr_t next) {
+  // _avr_push_addr and _avr_pop_addr for a 3-byte PC, directly when all
+  // three bytes are SRAM.
+  auto push_pc = [&](avr_flashaddr_t return_pc) COSIM_ALWAYS_INLINE {
     const std::uint16_t sp = word_at(R_SPL);
-    if (sp <= ramend && sp >= kFirstDirectAddress + 2 && direct) {
-      const avr_flashaddr_t word = next >> 1;
+    if (sram(std::uint32_t(sp) - 2, sp) && sp >= 2) {
+      const avr_flashaddr_t word = return_pc >> 1;
       data[sp] = std::uint8_t(word);
       data[sp - 1] = std::uint8_t(word >> 8);
       data[sp - 2] = std::uint8_t(word >> 16);
       set_sp(std::uint16_t(sp - 3));
     } else {
-      _avr_push_addr(avr, next);
+      sync();
+      _avr_push_addr(avr, return_pc);
+      reload();
     }
   };
-  auto pop_pc = [&]() -> avr_flashaddr_t {
+  auto pop_pc = [&]() COSIM_ALWAYS_INLINE -> avr_flashaddr_t {
     const std::uint16_t sp = word_at(R_SPL);
-    if (std::uint32_t(sp) + 3 <= ramend && std::uint32_t(sp) + 1 >= kFirstDirectAddress && direct) {
-      const avr_flashaddr_t word = (avr_flashaddr_t(data[sp + 1]) << 16) | (data[sp + 2] << 8) | data[sp + 3];
+    if (sram(std::uint32_t(sp) + 1, std::uint32_t(sp) + 3)) {
+      const avr_flashaddr_t word = (avr_flashaddr_t(data[sp + 1]) << 16) | avr_flashaddr_t(data[sp + 2] << 8) |
+                                   data[sp + 3];
       set_sp(std::uint16_t(sp + 3));
       return word << 1;
     }
-    return _avr_pop_addr(avr);
-  };
-  auto jump_target = [&](const char* what, avr_flashaddr_t target) {
-    if (target >= avr->codeend || target > avr->flashend) return avr_core_jump_target(avr, what, target);
+    sync();
+    const avr_flashaddr_t target = _avr_pop_addr(avr);
+    reload();
     return target;
   };
+  auto jump_target = [&](const char* what, avr_flashaddr_t target) COSIM_ALWAYS_INLINE {
+    if (target < avr->codeend && target <= flashend) return target;
+    sync();
+    const avr_flashaddr_t checked = avr_core_jump_target(avr, what, target);
+    reload();
+    return checked;
+  };
+  auto skip = [&](bool taken) COSIM_ALWAYS_INLINE {
+    next = pc + 2;
+    if (taken) next += d->k;
+    return taken ? 1 + int(d->k / 2) : 1;
+  };
 
-  for (;;) {
-    const avr_flashaddr_t pc = avr->pc;
-    if (pc >= avr->flashend || (pc & 1)) return avr_run_one(avr);  // the fetch fault, as it reports it
-    const Decoded& d = At(pc);
-    avr_flashaddr_t next = pc + 2;
-    int cycle = 1;
-    bool impure = false;  // called out: the CPU state or an interrupt may have changed
-    const std::uint8_t vd = data[d.a];
-    const std::uint8_t vr = data[d.b & 31];
-    switch (d.op) {
-      case Op::kUndecoded:
-      case Op::kCount:
-      case Op::kDelegate: return avr_run_one(avr);
-      case Op::kNop: break;
-      case Op::kAdd: {
-        const std::uint8_t res = vd + vr;
-        data[d.a] = res;
-        f.AddZns(res, vd, vr);
-      } break;
-      case Op::kAdc: {
-        const auto res = std::uint8_t(vd + vr + sreg[S_C]);
-        data[d.a] = res;
-        f.AddZns(res, vd, vr);
-      } break;
-      case Op::kSub: {
-        const std::uint8_t res = vd - vr;
-        data[d.a] = res;
-        f.SubZns(res, vd, vr);
-      } break;
-      case Op::kSbc: {
-        const auto res = std::uint8_t(vd - vr - sreg[S_C]);
-        data[d.a] = res;
-        f.SubRzns(res, vd, vr);
-      } break;
-      case Op::kCp: f.SubZns(std::uint8_t(vd - vr), vd, vr); break;
-      case Op::kCpc: f.SubRzns(std::uint8_t(vd - vr - sreg[S_C]), vd, vr); break;
-      case Op::kAnd: {
-        const std::uint8_t res = vd & vr;
-        data[d.a] = res;
-        f.Znv0s(res);
-      } break;
-      case Op::kEor: {
-        const std::uint8_t res = vd ^ vr;
-        data[d.a] = res;
-        f.Znv0s(res);
-      } break;
-      case Op::kOr: {
-        const std::uint8_t res = vd | vr;
-        data[d.a] = res;
-        f.Znv0s(res);
-      } break;
-      case Op::kMov: data[d.a] = vr; break;
-      case Op::kMovw:
-        data[d.a] = data[d.b];
-        data[d.a + 1] = data[d.b + 1];
-        break;
-      case Op::kMuls:
-      case Op::kMulsu:
-      case Op::kFmul:
-      case Op::kFmuls:
-      case Op::kFmulsu:
-      case Op::kMul: {
-        std::int16_t res = 0;
-        std::uint8_t c = 0;
-        switch (d.op) {
-          case Op::kMuls: res = std::int16_t(std::int8_t(vr) * std::int8_t(vd)); break;
-          case Op::kMulsu: res = std::int16_t(vr * std::int8_t(vd)); break;
-          case Op::kFmul: res = std::int16_t(vr * vd); break;
-          case Op::kFmuls: res = std::int16_t(std::int8_t(vr) * std::int8_t(vd)); break;
-          case Op::kFmulsu: res = std::int16_t(vr * std::int8_t(vd)); break;
-          default: res = std::int16_t(std::uint16_t(vd * vr)); break;
-        }
-        c = std::uint8_t((std::uint16_t(res) >> 15) & 1);
-        if (d.op == Op::kFmul || d.op == Op::kFmuls || d.op == Op::kFmulsu) {
-          res = std::int16_t(std::uint16_t(std::uint16_t(res) << 1));
-        }
-        data[0] = std::uint8_t(res);
-        data[1] = std::uint8_t(std::uint16_t(res) >> 8);
-        sreg[S_C] = c;
-        sreg[S_Z] = res == 0;
-        cycle = 2;
-      } break;
-      case Op::kCpse:
-        if (vd == vr) {
-          next += d.k;
-          cycle += int(d.k / 2);
-        }
-        break;
-      case Op::kCpi: f.SubZns(std::uint8_t(vd - d.b), vd, d.b); break;
-      case Op::kSbci: {
-        const auto res = std::uint8_t(vd - d.b - sreg[S_C]);
-        data[d.a] = res;
-        f.SubRzns(res, vd, d.b);
-      } break;
-      case Op::kSubi: {
-        const std::uint8_t res = vd - d.b;
-        data[d.a] = res;
-        f.SubZns(res, vd, d.b);
-      } break;
-      case Op::kOri: {
-        const std::uint8_t res = vd | d.b;
-        data[d.a] = res;
-        f.Znv0s(res);
-      } break;
-      case Op::kAndi: {
-        const std::uint8_t res = vd & d.b;
-        data[d.a] = res;
-        f.Znv0s(res);
-      } break;
-      case Op::kLdi: data[d.a] = d.b; break;
-      case Op::kCom: {
-        const std::uint8_t res = 0xff - vd;
-        data[d.a] = res;
-        f.Znv0s(res);
-        sreg[S_C] = 1;
-      } break;
-      case Op::kNeg: {
-        const std::uint8_t res = 0x00 - vd;
-        data[d.a] = res;
-        sreg[S_H] = ((res >> 3) | (vd >> 3)) & 1;
-        sreg[S_V] = res == 0x80;
-        sreg[S_C] = res != 0;
-        f.Zns(res);
-      } break;
-      case Op::kSwap: data[d.a] = std::uint8_t((vd >> 4) | (vd << 4)); break;
-      case Op::kInc: {
-        const std::uint8_t res = vd + 1;
-        data[d.a] = res;
-        sreg[S_V] = res == 0x80;
-        f.Zns(res);
-      } break;
-      case Op::kDec: {
-        const std::uint8_t res = vd - 1;
-        data[d.a] = res;
-        sreg[S_V] = res == 0x7f;
-        f.Zns(res);
-      } break;
-      case Op::kAsr: {
-        const std::uint8_t res = (vd >> 1) | (vd & 0x80);
-        data[d.a] = res;
-        f.Zcnvs(res, vd);
-      } break;
-      case Op::kLsr: {
-        const std::uint8_t res = vd >> 1;
-        data[d.a] = res;
-        sreg[S_N] = 0;
-        f.Zcvs(res, vd);
-      } break;
-      case Op::kRor: {
-        const std::uint8_t res = (sreg[S_C] ? 0x80 : 0) | vd >> 1;
-        data[d.a] = res;
-        f.Zcnvs(res, vd);
-      } break;
-      case Op::kPush:
-        push8(vd);
-        cycle = 2;
-        impure = true;
-        break;
-      case Op::kPop: {
-        const std::uint8_t v = pop8();
-        data[d.a] = v;
-        cycle = 2;
-        impure = true;
-      } break;
-      case Op::kAdiw:
-      case Op::kSbiw: {
-        const std::uint16_t vp = word_at(d.a);
-        const bool add = d.op == Op::kAdiw;
-        const std::uint16_t res = add ? std::uint16_t(vp + d.b) : std::uint16_t(vp - d.b);
-        data[d.a + 1] = std::uint8_t(res >> 8);
-        data[d.a] = std::uint8_t(res);
-        if (add) {
-          sreg[S_V] = ((~vp & res) >> 15) & 1;
-          sreg[S_C] = ((~res & vp) >> 15) & 1;
-        } else {
-          sreg[S_V] = ((vp & ~res) >> 15) & 1;
-          sreg[S_C] = ((res & ~vp) >> 15) & 1;
-        }
-        f.Zns16(res);
-        cycle = 2;
-      } break;
-      case Op::kLddY:
-      case Op::kLddZ: {
-        const std::uint16_t base = word_at(d.op == Op::kLddY ? R_YL : R_ZL);
-        const std::uint8_t v = load(std::uint16_t(base + d.b));
-        data[d.a] = v;
-        cycle = 2;
-        impure = true;
-      } break;
-      case Op::kStdY:
-      case Op::kStdZ: {
-        const std::uint16_t base = word_at(d.op == Op::kStdY ? R_YL : R_ZL);
-        store(std::uint16_t(base + d.b), vd);
-        cycle = 2;
-        impure = true;
-      } break;
-      case Op::kLdX:
-      case Op::kLdXInc:
-      case Op::kLdXDec:
-      case Op::kLdYInc:
-      case Op::kLdYDec:
-      case Op::kLdZInc:
-      case Op::kLdZDec: {
-        const unsigned pointer = (d.op <= Op::kLdXDec) ? R_XL : (d.op <= Op::kLdYDec ? R_YL : R_ZL);
-        const bool inc = d.op == Op::kLdXInc || d.op == Op::kLdYInc || d.op == Op::kLdZInc;
-        const bool dec = d.op == Op::kLdXDec || d.op == Op::kLdYDec || d.op == Op::kLdZDec;
-        std::uint16_t p = word_at(pointer);
-        if (dec) --p;
-        const std::uint8_t v = load(p);
-        if (inc) ++p;
-        data[pointer + 1] = std::uint8_t(p >> 8);
-        data[pointer] = std::uint8_t(p);
-        data[d.a] = v;
-        cycle = 2;
-        impure = true;
-      } break;
-      case Op::kStX:
-      case Op::kStXInc:
-      case Op::kStXDec:
-      case Op::kStYInc:
-      case Op::kStYDec:
-      case Op::kStZInc:
-      case Op::kStZDec: {
-        const unsigned pointer = (d.op <= Op::kStXDec) ? R_XL : (d.op <= Op::kStYDec ? R_YL : R_ZL);
-        const bool inc = d.op == Op::kStXInc || d.op == Op::kStYInc || d.op == Op::kStZInc;
-        const bool dec = d.op == Op::kStXDec || d.op == Op::kStYDec || d.op == Op::kStZDec;
-        std::uint16_t p = word_at(pointer);
-        if (dec) --p;
-        store(p, vd);
-        if (inc) ++p;
-        data[pointer + 1] = std::uint8_t(p >> 8);
-        data[pointer] = std::uint8_t(p);
-        cycle = 2;
-        impure = true;
-      } break;
-      case Op::kLds: {
-        const std::uint8_t v = load(std::uint16_t(d.k));
-        data[d.a] = v;
-        next = pc + 4;
-        cycle = 2;
-        impure = true;
-      } break;
-      case Op::kSts:
-        store(std::uint16_t(d.k), vd);
-        next = pc + 4;
-        cycle = 2;
-        impure = true;
-        break;
-      case Op::kLpmR0:
-      case Op::kLpm:
-      case Op::kLpmInc:
-      case Op::kElpmR0:
-      case Op::kElpm:
-      case Op::kElpmInc: {
-        const bool extended = d.op >= Op::kElpmR0;
-        std::uint32_t z = word_at(R_ZL);
-        if (extended) z |= std::uint32_t(data[avr->rampz]) << 16;
-        const std::uint8_t v = avr_core_flash_read8(avr, z);
-        data[(d.op == Op::kLpmR0 || d.op == Op::kElpmR0) ? 0 : d.a] = v;
-        if (d.op == Op::kLpmInc || d.op == Op::kElpmInc) {
-          ++z;
-          if (extended) avr_core_set_ram(avr, avr->rampz, std::uint8_t(z >> 16));
-          data[R_ZH] = std::uint8_t(z >> 8);
-          data[R_ZL] = std::uint8_t(z);
-        }
-        cycle = 3;
-        impure = true;
-      } break;
-      case Op::kIn: {
-        const std::uint8_t v = avr_core_get_ram(avr, std::uint16_t(d.k));
-        data[d.a] = v;
-        impure = true;
-      } break;
-      case Op::kOut:
-        avr_core_set_ram(avr, std::uint16_t(d.k), vd);
-        impure = true;
-        break;
-      case Op::kCbi:
-      case Op::kSbi: {
-        const std::uint8_t v = avr_core_get_ram(avr, d.a);
-        avr_core_set_ram(avr, d.a, d.op == Op::kSbi ? std::uint8_t(v | d.b) : std::uint8_t(v & ~d.b));
-        cycle = 2;
-        impure = true;
-      } break;
-      case Op::kSbic:
-      case Op::kSbis: {
-        const bool set = (avr_core_get_ram(avr, d.a) & d.b) != 0;
-        if (set == (d.op == Op::kSbis)) {
-          next += d.k;
-          cycle += int(d.k / 2);
-        }
-        impure = true;
-      } break;
-      case Op::kBld: data[d.a] = std::uint8_t((vd & ~d.b) | (sreg[S_T] ? d.b : 0)); break;
-      case Op::kBst: sreg[S_T] = (vd >> d.b) & 1; break;
-      case Op::kSbrc:
-      case Op::kSbrs:
-        if (((vd & d.b) != 0) == (d.op == Op::kSbrs)) {
-          next += d.k;
-          cycle += int(d.k / 2);
-        }
-        break;
-      case Op::kBset:
-        if (d.a == S_I) {
-          avr_sreg_set(avr, S_I, d.b);
-          impure = true;
-        } else {
-          sreg[d.a] = d.b;
-        }
-        break;
-      case Op::kBrbs:
-      case Op::kBrbc:
-        if ((sreg[d.a] != 0) == (d.op == Op::kBrbs)) {
-          cycle = 2;
-          next = d.k;
-        }
-        break;
-      case Op::kRjmp:
-        next = d.k;
-        cycle = 2;
-        break;
-      case Op::kRcall:
-        push_pc(next);
-        next = d.k;
-        cycle = 4;
-        impure = true;
-        break;
-      case Op::kJmp:
-        next = jump_target("jmp", d.k);
-        cycle = 3;
-        impure = true;
-        break;
-      case Op::kCall:
-        push_pc(pc + 4);
-        next = jump_target("call", d.k);
-        cycle = 5;
-        impure = true;
-        break;
-      case Op::kIjmp:
-      case Op::kEijmp:
-      case Op::kIcall:
-      case Op::kEicall: {
-        const bool extended = d.op == Op::kEijmp || d.op == Op::kEicall;
-        const bool call = d.op == Op::kIcall || d.op == Op::kEicall;
-        std::uint32_t z = word_at(R_ZL);
-        if (extended) z |= std::uint32_t(data[avr->eind]) << 16;
-        if (call) push_pc(next);
-        next = jump_target(extended ? (call ? "eicall" : "eijmp") : (call ? "icall" : "ijmp"), z << 1);
-        cycle = call ? 4 : 2;
-        impure = true;
-      } break;
-      case Op::kReti:
-        avr_sreg_set(avr, S_I, 1);
-        avr_interrupt_reti(avr);
-        next = jump_target("reti", pop_pc());
-        cycle = 5;
-        impure = true;
-        break;
-      case Op::kRet:
-        next = jump_target("ret", pop_pc());
-        cycle = 5;
-        impure = true;
-        break;
-      case Op::kSleep:
-        if (!avr_has_pending_interrupts(avr) || !sreg[S_I]) avr->state = cpu_Sleeping;
-        impure = true;
-        break;
-      case Op::kWdr:
-        avr_ioctl(avr, AVR_IOCTL_WATCHDOG_RESET, 0);
-        impure = true;
-        break;
-      case Op::kSpm:
-        avr_ioctl(avr, AVR_IOCTL_FLASH_SPM, 0);
-        Invalidate();  // a page erase or write: every decode may be stale
-        impure = true;
-        break;
-    }
-    avr->cycle += avr_cycle_count_t(cycle);
-    // The interpreter's own condition to go on; state changes only when an
-    // instruction called out.
-    if ((impure && avr->state != cpu_Running) || avr->run_cycle_count <= avr_cycle_count_t(cycle) ||
-        avr->interrupt_state != 0) {
-      return next;
-    }
-    avr->run_cycle_count -= avr_cycle_count_t(cycle);
-    avr->pc = next;
-  }
+  static constexpr const void* kHandlers[] = {
+#define COSIM_FAST_CORE_OP_LABEL(name) &&L_##name,
+      COSIM_FAST_CORE_OPS(COSIM_FAST_CORE_OP_LABEL)
+#undef COSIM_FAST_CORE_OP_LABEL
+  };
+  static_assert(std::size(kHandlers) == std::size_t(Op::kCount));
+
+  // No bounds check: past the flash the table's guard entries delegate, and
+  // every jump target is inside it (fast_core_decode.h).
+#define DISPATCH()                       \
+  do {                                   \
+    d = &table[pc >> 1];                 \
+    goto* kHandlers[std::size_t(d->op)]; \
+  } while (0)
+  // The end of an instruction that called nothing: only the count can end
+  // the batch.
+#define END_AT(cycles, target)                             \
+  do {                                                     \
+    next = (target);                                       \
+    if (count <= avr_cycle_count_t(cycles)) {              \
+      last_cycles = (cycles);                              \
+      goto done;                                           \
+    }                                                      \
+    count -= avr_cycle_count_t(cycles);                    \
+    pc = next;                                             \
+    DISPATCH();                                            \
+  } while (0)
+#define END(cycles) END_AT(cycles, pc + 2)
+  // The end of an instruction that may have called out.
+#define END_CHECKED_AT(cycles, target)                                                       \
+  do {                                                                                       \
+    next = (target);                                                                         \
+    if (avr->state != cpu_Running || count <= avr_cycle_count_t(cycles) || avr->interrupt_state != 0) { \
+      last_cycles = (cycles);                                                                \
+      goto done;                                                                             \
+    }                                                                                        \
+    count -= avr_cycle_count_t(cycles);                                                      \
+    pc = next;                                                                               \
+    DISPATCH();                                                                              \
+  } while (0)
+#define END_CHECKED(cycles) END_CHECKED_AT(cycles, pc + 2)
+#define VD data[d->a]
+#define VR data[d->b]
+
+  DISPATCH();
+
+L_kUndecoded:
+  *d = fast_core::Decode({avr->flash, flashend}, pc);
+  goto* kHandlers[std::size_t(d->op)];
+L_kDelegate:
+  sync();
+  return avr_run_one(avr);  // the fetch fault and the rare forms, as it reports them
+L_kNop:
+  END(1);
+L_kAdd : {
+  const std::uint8_t vd = VD, vr = VR;
+  const auto res = std::uint8_t(vd + vr);
+  VD = res;
+  f.AddZns(res, vd, vr);
+  END(1);
 }
+L_kAdc : {
+  const std::uint8_t vd = VD, vr = VR;
+  const auto res = std::uint8_t(vd + vr + sreg[S_C]);
+  VD = res;
+  f.AddZns(res, vd, vr);
+  END(1);
+}
+L_kSub : {
+  const std::uint8_t vd = VD, vr = VR;
+  const auto res = std::uint8_t(vd - vr);
+  VD = res;
+  f.SubZns(res, vd, vr);
+  END(1);
+}
+L_kSbc : {
+  const std::uint8_t vd = VD, vr = VR;
+  const auto res = std::uint8_t(vd - vr - sreg[S_C]);
+  VD = res;
+  f.SubRzns(res, vd, vr);
+  END(1);
+}
+L_kCp : {
+  const std::uint8_t vd = VD, vr = VR;
+  f.SubZns(std::uint8_t(vd - vr), vd, vr);
+  END(1);
+}
+L_kCpc : {
+  const std::uint8_t vd = VD, vr = VR;
+  f.SubRzns(std::uint8_t(vd - vr - sreg[S_C]), vd, vr);
+  END(1);
+}
+L_kAnd : {
+  const auto res = std::uint8_t(VD & VR);
+  VD = res;
+  f.Znv0s(res);
+  END(1);
+}
+L_kEor : {
+  const auto res = std::uint8_t(VD ^ VR);
+  VD = res;
+  f.Znv0s(res);
+  END(1);
+}
+L_kOr : {
+  const auto res = std::uint8_t(VD | VR);
+  VD = res;
+  f.Znv0s(res);
+  END(1);
+}
+L_kMov:
+  VD = VR;
+  END(1);
+L_kMovw:
+  data[d->a] = data[d->b];
+  data[d->a + 1] = data[d->b + 1];
+  END(1);
+L_kMuls:
+L_kMulsu:
+L_kFmul:
+L_kFmuls:
+L_kFmulsu:
+L_kMul : {
+  const std::uint8_t vd = VD, vr = VR;
+  std::int16_t res = 0;
+  switch (d->op) {
+    case Op::kMuls:
+    case Op::kFmuls: res = std::int16_t(std::int8_t(vr) * std::int8_t(vd)); break;
+    case Op::kMulsu:
+    case Op::kFmulsu: res = std::int16_t(vr * std::int8_t(vd)); break;
+    default: res = std::int16_t(std::uint16_t(vr * vd)); break;
+  }
+  const auto c = std::uint8_t((std::uint16_t(res) >> 15) & 1);
+  if (d->op == Op::kFmul || d->op == Op::kFmuls || d->op == Op::kFmulsu) {
+    res = std::int16_t(std::uint16_t(std::uint16_t(res) << 1));
+  }
+  data[0] = std::uint8_t(res);
+  data[1] = std::uint8_t(std::uint16_t(res) >> 8);
+  sreg[S_C] = c;
+  sreg[S_Z] = res == 0;
+  END(2);
+}
+L_kCpse : {
+  const int cycles = skip(VD == VR);
+  END_AT(cycles, next);
+}
+L_kCpi : {
+  const std::uint8_t vd = VD;
+  f.SubZns(std::uint8_t(vd - d->b), vd, d->b);
+  END(1);
+}
+L_kSbci : {
+  const std::uint8_t vd = VD;
+  const auto res = std::uint8_t(vd - d->b - sreg[S_C]);
+  VD = res;
+  f.SubRzns(res, vd, d->b);
+  END(1);
+}
+L_kSubi : {
+  const std::uint8_t vd = VD;
+  const auto res = std::uint8_t(vd - d->b);
+  VD = res;
+  f.SubZns(res, vd, d->b);
+  END(1);
+}
+L_kOri : {
+  const auto res = std::uint8_t(VD | d->b);
+  VD = res;
+  f.Znv0s(res);
+  END(1);
+}
+L_kAndi : {
+  const auto res = std::uint8_t(VD & d->b);
+  VD = res;
+  f.Znv0s(res);
+  END(1);
+}
+L_kLdi:
+  VD = d->b;
+  END(1);
+L_kCom : {
+  const auto res = std::uint8_t(0xff - VD);
+  VD = res;
+  f.Znv0s(res);
+  sreg[S_C] = 1;
+  END(1);
+}
+L_kNeg : {
+  const std::uint8_t vd = VD;
+  const auto res = std::uint8_t(0x00 - vd);
+  VD = res;
+  sreg[S_H] = ((res >> 3) | (vd >> 3)) & 1;
+  sreg[S_V] = res == 0x80;
+  sreg[S_C] = res != 0;
+  f.Zns(res);
+  END(1);
+}
+L_kSwap : {
+  const std::uint8_t vd = VD;
+  VD = std::uint8_t((vd >> 4) | (vd << 4));
+  END(1);
+}
+L_kInc : {
+  const auto res = std::uint8_t(VD + 1);
+  VD = res;
+  sreg[S_V] = res == 0x80;
+  f.Zns(res);
+  END(1);
+}
+L_kDec : {
+  const auto res = std::uint8_t(VD - 1);
+  VD = res;
+  sreg[S_V] = res == 0x7f;
+  f.Zns(res);
+  END(1);
+}
+L_kAsr : {
+  const std::uint8_t vd = VD;
+  const auto res = std::uint8_t((vd >> 1) | (vd & 0x80));
+  VD = res;
+  f.Zcnvs(res, vd);
+  END(1);
+}
+L_kLsr : {
+  const std::uint8_t vd = VD;
+  const auto res = std::uint8_t(vd >> 1);
+  VD = res;
+  sreg[S_N] = 0;
+  f.Zcvs(res, vd);
+  END(1);
+}
+L_kRor : {
+  const std::uint8_t vd = VD;
+  const auto res = std::uint8_t((sreg[S_C] ? 0x80 : 0) | vd >> 1);
+  VD = res;
+  f.Zcnvs(res, vd);
+  END(1);
+}
+L_kPush:
+  push8(VD);
+  END_CHECKED(2);
+L_kPop : {
+  const std::uint8_t v = pop8();
+  VD = v;
+  END_CHECKED(2);
+}
+L_kAdiw:
+L_kSbiw : {
+  const std::uint16_t vp = word_at(d->a);
+  const bool add = d->op == Op::kAdiw;
+  const std::uint16_t res = add ? std::uint16_t(vp + d->b) : std::uint16_t(vp - d->b);
+  data[d->a + 1] = std::uint8_t(res >> 8);
+  data[d->a] = std::uint8_t(res);
+  if (add) {
+    sreg[S_V] = ((~vp & res) >> 15) & 1;
+    sreg[S_C] = ((~res & vp) >> 15) & 1;
+  } else {
+    sreg[S_V] = ((vp & ~res) >> 15) & 1;
+    sreg[S_C] = ((res & ~vp) >> 15) & 1;
+  }
+  f.Zns16(res);
+  END(2);
+}
+L_kLddY:
+L_kLddZ : {
+  const std::uint16_t base = word_at(d->op == Op::kLddY ? R_YL : R_ZL);
+  const std::uint8_t v = load(std::uint16_t(base + d->b));
+  VD = v;
+  END_CHECKED(2);
+}
+L_kStdY:
+L_kStdZ : {
+  const std::uint16_t base = word_at(d->op == Op::kStdY ? R_YL : R_ZL);
+  store(std::uint16_t(base + d->b), VD);
+  END_CHECKED(2);
+}
+L_kLdX:
+L_kLdXInc:
+L_kLdXDec:
+L_kLdYInc:
+L_kLdYDec:
+L_kLdZInc:
+L_kLdZDec : {
+  const Op op = d->op;
+  const unsigned pointer = (op <= Op::kLdXDec) ? R_XL : (op <= Op::kLdYDec ? R_YL : R_ZL);
+  std::uint16_t p = word_at(pointer);
+  if (op == Op::kLdXDec || op == Op::kLdYDec || op == Op::kLdZDec) --p;
+  const std::uint8_t v = load(p);
+  if (op == Op::kLdXInc || op == Op::kLdYInc || op == Op::kLdZInc) ++p;
+  data[pointer + 1] = std::uint8_t(p >> 8);
+  data[pointer] = std::uint8_t(p);
+  VD = v;
+  END_CHECKED(2);
+}
+L_kStX:
+L_kStXInc:
+L_kStXDec:
+L_kStYInc:
+L_kStYDec:
+L_kStZInc:
+L_kStZDec : {
+  const Op op = d->op;
+  const unsigned pointer = (op <= Op::kStXDec) ? R_XL : (op <= Op::kStYDec ? R_YL : R_ZL);
+  const std::uint8_t vd = VD;
+  std::uint16_t p = word_at(pointer);
+  if (op == Op::kStXDec || op == Op::kStYDec || op == Op::kStZDec) --p;
+  store(p, vd);
+  if (op == Op::kStXInc || op == Op::kStYInc || op == Op::kStZInc) ++p;
+  data[pointer + 1] = std::uint8_t(p >> 8);
+  data[pointer] = std::uint8_t(p);
+  END_CHECKED(2);
+}
+L_kLds : {
+  const std::uint8_t v = load(std::uint16_t(d->k));
+  VD = v;
+  END_CHECKED_AT(2, pc + 4);
+}
+L_kSts:
+  store(std::uint16_t(d->k), VD);
+  END_CHECKED_AT(2, pc + 4);
+L_kLpmR0:
+L_kLpm:
+L_kLpmInc:
+L_kElpmR0:
+L_kElpm:
+L_kElpmInc : {
+  const Op op = d->op;
+  const bool extended = op >= Op::kElpmR0;
+  std::uint32_t z = word_at(R_ZL);
+  if (extended) z |= std::uint32_t(data[avr->rampz]) << 16;
+  std::uint8_t v = 0;
+  if (z <= flashend) {
+    v = avr->flash[z];
+  } else {
+    sync();
+    v = avr_core_flash_read8(avr, z);  // refused: the fault, and 0
+    reload();
+  }
+  data[(op == Op::kLpmR0 || op == Op::kElpmR0) ? 0 : d->a] = v;
+  if (op == Op::kLpmInc || op == Op::kElpmInc) {
+    ++z;
+    if (extended) set_ram(avr->rampz, std::uint8_t(z >> 16));
+    data[R_ZH] = std::uint8_t(z >> 8);
+    data[R_ZL] = std::uint8_t(z);
+  }
+  END_CHECKED(3);
+}
+L_kIn : {
+  const std::uint8_t v = get_ram(std::uint16_t(d->k));
+  VD = v;
+  END_CHECKED(1);
+}
+L_kOut:
+  set_ram(std::uint16_t(d->k), VD);
+  END_CHECKED(1);
+L_kCbi:
+L_kSbi : {
+  const std::uint8_t v = get_ram(d->a);
+  set_ram(d->a, d->op == Op::kSbi ? std::uint8_t(v | d->b) : std::uint8_t(v & ~d->b));
+  END_CHECKED(2);
+}
+L_kSbic:
+L_kSbis : {
+  const bool set = (get_ram(d->a) & d->b) != 0;
+  const int cycles = skip(set == (d->op == Op::kSbis));
+  END_CHECKED_AT(cycles, next);
+}
+L_kBld:
+  VD = std::uint8_t((VD & ~d->b) | (sreg[S_T] ? d->b : 0));
+  END(1);
+L_kBst:
+  sreg[S_T] = (VD >> d->b) & 1;
+  END(1);
+L_kSbrc:
+L_kSbrs : {
+  const int cycles = skip(((VD & d->b) != 0) == (d->op == Op::kSbrs));
+  END_AT(cycles, next);
+}
+L_kBset:
+  if (d->a != S_I) {
+    sreg[d->a] = d->b;
+    END(1);
+  }
+  sync();
+  avr_sreg_set(avr, S_I, d->b);
+  reload();
+  END_CHECKED(1);
+L_kBrbs:
+  if (sreg[d->a] != 0) END_AT(2, d->k);
+  END(1);
+L_kBrbc:
+  if (sreg[d->a] == 0) END_AT(2, d->k);
+  END(1);
+L_kRjmp:
+  END_AT(2, d->k);
+L_kRcall:
+  push_pc(pc + 2);
+  END_CHECKED_AT(4, d->k);
+L_kJmp:
+  END_CHECKED_AT(3, jump_target("jmp", d->k));
+L_kCall:
+  push_pc(pc + 4);
+  END_CHECKED_AT(5, jump_target("call", d->k));
+L_kIjmp:
+  END_CHECKED_AT(2, jump_target("ijmp", avr_flashaddr_t(word_at(R_ZL)) << 1));
+L_kEijmp:
+  END_CHECKED_AT(2, jump_target("eijmp", (avr_flashaddr_t(word_at(R_ZL)) | (avr_flashaddr_t(data[avr->eind]) << 16))
+                                              << 1));
+L_kIcall : {
+  const avr_flashaddr_t z = word_at(R_ZL);
+  push_pc(pc + 2);
+  END_CHECKED_AT(4, jump_target("icall", z << 1));
+}
+L_kEicall : {
+  const avr_flashaddr_t z = word_at(R_ZL) | (avr_flashaddr_t(data[avr->eind]) << 16);
+  push_pc(pc + 2);
+  END_CHECKED_AT(4, jump_target("eicall", z << 1));
+}
+L_kRet:
+  END_CHECKED_AT(5, jump_target("ret", pop_pc()));
+L_kReti:
+  sync();
+  avr_sreg_set(avr, S_I, 1);
+  avr_interrupt_reti(avr);
+  reload();
+  END_CHECKED_AT(5, jump_target("reti", pop_pc()));
+L_kSleep:
+  sync();
+  if (!avr_has_pending_interrupts(avr) || !sreg[S_I]) avr->state = cpu_Sleeping;
+  END_CHECKED(1);
+L_kWdr:
+  sync();
+  avr_ioctl(avr, AVR_IOCTL_WATCHDOG_RESET, 0);
+  reload();
+  END_CHECKED(1);
+L_kSpm:
+  sync();
+  avr_ioctl(avr, AVR_IOCTL_FLASH_SPM, 0);
+  reload();
+  Invalidate();  // a page erase or write: any decode may be stale
+  END_CHECKED(1);
+
+done:
+  avr->pc = pc;
+  avr->cycle = cycle_base + (count_base - count) + avr_cycle_count_t(last_cycles);
+  avr->run_cycle_count = count;
+  return next;
+#undef DISPATCH
+#undef END_AT
+#undef END
+#undef END_CHECKED_AT
+#undef END_CHECKED
+#undef VD
+#undef VR
+}
+#undef COSIM_ALWAYS_INLINE
+#pragma GCC diagnostic pop
 
 }  // namespace cosim

@@ -171,6 +171,9 @@ Decoded DecodeF(std::uint32_t o, const FlashView& flash, std::uint32_t pc) noexc
       const int offset = std::int16_t(std::uint16_t(o << 6)) >> 9;
       // unsigned, as the interpreter's new_pc + o * 2: a branch below 0 wraps
       const std::uint32_t target = pc + 2 + std::uint32_t(offset * 2);
+      // A branch out of the flash (below 0, or past the end) is the
+      // interpreter's: the fast core's dispatch has no bounds check.
+      if (target >= flash.flashend) return Make(Op::kDelegate);
       return Make((o & 0x0400) == 0 ? Op::kBrbs : Op::kBrbc, std::uint8_t(o & 7), 0, target);
     }
     case 0xf800: return Make(Op::kBld, D5(o), std::uint8_t(1u << (o & 7)));

@@ -47,10 +47,13 @@ class FastCore {
  private:
   static avr_flashaddr_t RunThunk(avr_t* avr) noexcept;
   avr_flashaddr_t Run() noexcept;
-  const fast_core::Decoded& At(avr_flashaddr_t pc) noexcept;
+
+  // Entries past the flash for the furthest a straight run can go beyond it
+  // (a skip over a 2-word instruction at the last word): they delegate.
+  static constexpr std::size_t kGuardEntries = 4;
 
   avr_t* avr_;
-  std::vector<fast_core::Decoded> decoded_;  // one per flash word
+  std::vector<fast_core::Decoded> decoded_;  // one per flash word, then the guard
 };
 
 }  // namespace cosim
