@@ -44,6 +44,7 @@ struct RunOptions {
   std::string out_dir;  // default: cosim-out/<scenario stem>
   std::optional<std::uint64_t> seed;
   std::optional<double> duration_s;
+  std::string core;  // --core: overrides the scenario's `core`
   bool vcd = false;
   bool realtime = false;
   bool stop_on_fall = false;
@@ -91,6 +92,10 @@ void PrintSummary(const Scenario& s, const RunResult& r) {
   }
   std::printf("simulated       %.6f s (%" PRIu64 " cycles)\n", r.simulated_s, r.simulated.count);
   std::printf("wall            %.3f s (%.2fx real time)\n", r.wall_s, r.realtime_factor);
+  if (s.controller == Scenario::Controller::kFirmware) {
+    std::printf("core            %s%s%s\n", ExecutionCoreName(r.core), r.core_note.empty() ? "" : ": ",
+                r.core_note.c_str());
+  }
   std::printf("max |angle|     %.2f deg (free pendulum, after the last release)\n", r.max_abs_theta_deg);
   if (r.fell_at_s) std::printf("fell            at t = %.3f s\n", *r.fell_at_s);
   std::printf("final           cart %.4f m, angle %.2f deg, %" PRIu64 " end-stop hits\n", r.final_cart_position_m,
@@ -155,6 +160,7 @@ std::optional<Scenario> LoadForRun(const RunOptions& options) {
     }
     if (options.seed) scenario.seed = *options.seed;
     if (options.duration_s) scenario.duration_s = *options.duration_s;
+    if (!options.core.empty()) scenario.core = *ParseExecutionCore(options.core);
     return scenario;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "cosim: %s\n", e.what());
@@ -548,6 +554,10 @@ void AddRunCommand(CLI::App& app, CommandResult& result) {
   run->add_option("--out", options->out_dir, "directory for the CSV, VCD and serial log (default cosim-out/<name>)")
       ->check(Utf8Path());
   run->add_option("--seed", options->seed, "random seed (overrides the scenario's)")->check(SeedValidator());
+  run->add_option("--core", options->core,
+                  "what executes the firmware: fast (the default) or reference (simavr's interpreter); the same "
+                  "run either way (overrides the scenario's `core`)")
+      ->check(CLI::IsMember({"fast", "reference"}));
   run->add_option("--duration", options->duration_s, "simulated seconds (overrides the scenario's)")
       ->check(DurationValidator());
   AddOutputOptions(run, *options);

@@ -163,9 +163,8 @@ avr_flashaddr_t FastCore::Run() noexcept {
     count_base = count = avr->run_cycle_count;
   };
   auto word_at = [data](unsigned r) COSIM_ALWAYS_INLINE { return std::uint16_t(data[r] | (data[r + 1] << 8)); };
-  auto sram = [&](std::uint32_t first, std::uint32_t last) COSIM_ALWAYS_INLINE {
-    return first >= kFirstDirectAddress && last <= ramend && direct;
-  };
+  auto sram = [&](std::uint32_t first, std::uint32_t last)
+                  COSIM_ALWAYS_INLINE { return first >= kFirstDirectAddress && last <= ramend && direct; };
   auto get_ram = [&](std::uint16_t address) COSIM_ALWAYS_INLINE -> std::uint8_t {
     sync();
     const std::uint8_t v = avr_core_get_ram(avr, address);
@@ -243,8 +242,8 @@ avr_flashaddr_t FastCore::Run() noexcept {
   auto pop_pc = [&]() COSIM_ALWAYS_INLINE -> avr_flashaddr_t {
     const std::uint16_t sp = word_at(R_SPL);
     if (sram(std::uint32_t(sp) + 1, std::uint32_t(sp) + 3)) {
-      const avr_flashaddr_t word = (avr_flashaddr_t(data[sp + 1]) << 16) | avr_flashaddr_t(data[sp + 2] << 8) |
-                                   data[sp + 3];
+      const avr_flashaddr_t word =
+          (avr_flashaddr_t(data[sp + 1]) << 16) | avr_flashaddr_t(data[sp + 2] << 8) | data[sp + 3];
       set_sp(std::uint16_t(sp + 3));
       return word << 1;
     }
@@ -282,29 +281,29 @@ avr_flashaddr_t FastCore::Run() noexcept {
   } while (0)
   // The end of an instruction that called nothing: only the count can end
   // the batch.
-#define END_AT(cycles, target)                             \
-  do {                                                     \
-    next = (target);                                       \
-    if (count <= avr_cycle_count_t(cycles)) {              \
-      last_cycles = (cycles);                              \
-      goto done;                                           \
-    }                                                      \
-    count -= avr_cycle_count_t(cycles);                    \
-    pc = next;                                             \
-    DISPATCH();                                            \
+#define END_AT(cycles, target)                \
+  do {                                        \
+    next = (target);                          \
+    if (count <= avr_cycle_count_t(cycles)) { \
+      last_cycles = (cycles);                 \
+      goto done;                              \
+    }                                         \
+    count -= avr_cycle_count_t(cycles);       \
+    pc = next;                                \
+    DISPATCH();                               \
   } while (0)
 #define END(cycles) END_AT(cycles, pc + 2)
   // The end of an instruction that may have called out.
-#define END_CHECKED_AT(cycles, target)                                                       \
-  do {                                                                                       \
-    next = (target);                                                                         \
+#define END_CHECKED_AT(cycles, target)                                                                  \
+  do {                                                                                                  \
+    next = (target);                                                                                    \
     if (avr->state != cpu_Running || count <= avr_cycle_count_t(cycles) || avr->interrupt_state != 0) { \
-      last_cycles = (cycles);                                                                \
-      goto done;                                                                             \
-    }                                                                                        \
-    count -= avr_cycle_count_t(cycles);                                                      \
-    pc = next;                                                                               \
-    DISPATCH();                                                                              \
+      last_cycles = (cycles);                                                                           \
+      goto done;                                                                                        \
+    }                                                                                                   \
+    count -= avr_cycle_count_t(cycles);                                                                 \
+    pc = next;                                                                                          \
+    DISPATCH();                                                                                         \
   } while (0)
 #define END_CHECKED(cycles) END_CHECKED_AT(cycles, pc + 2)
 #define VD data[d->a]
@@ -393,10 +392,16 @@ L_kMul : {
   std::int16_t res = 0;
   switch (d->op) {
     case Op::kMuls:
-    case Op::kFmuls: res = std::int16_t(std::int8_t(vr) * std::int8_t(vd)); break;
+    case Op::kFmuls:
+      res = std::int16_t(std::int8_t(vr) * std::int8_t(vd));
+      break;
     case Op::kMulsu:
-    case Op::kFmulsu: res = std::int16_t(vr * std::int8_t(vd)); break;
-    default: res = std::int16_t(std::uint16_t(vr * vd)); break;
+    case Op::kFmulsu:
+      res = std::int16_t(vr * std::int8_t(vd));
+      break;
+    default:
+      res = std::int16_t(std::uint16_t(vr * vd));
+      break;
   }
   const auto c = std::uint8_t((std::uint16_t(res) >> 15) & 1);
   if (d->op == Op::kFmul || d->op == Op::kFmuls || d->op == Op::kFmulsu) {
@@ -672,8 +677,8 @@ L_kCall:
 L_kIjmp:
   END_CHECKED_AT(2, jump_target("ijmp", avr_flashaddr_t(word_at(R_ZL)) << 1));
 L_kEijmp:
-  END_CHECKED_AT(2, jump_target("eijmp", (avr_flashaddr_t(word_at(R_ZL)) | (avr_flashaddr_t(data[avr->eind]) << 16))
-                                              << 1));
+  END_CHECKED_AT(
+      2, jump_target("eijmp", (avr_flashaddr_t(word_at(R_ZL)) | (avr_flashaddr_t(data[avr->eind]) << 16)) << 1));
 L_kIcall : {
   const avr_flashaddr_t z = word_at(R_ZL);
   push_pc(pc + 2);

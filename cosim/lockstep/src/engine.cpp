@@ -141,6 +141,11 @@ RunResult Engine::Run() {
   StartTimers();
   // The GDB stub checks breakpoints between avr_runs: one instruction each.
   const avr_cycle_count_t batch_cycles = options_.batch_instructions && avr->gdb == nullptr ? kMaxBatchCycles : 1;
+  // simavr's GDB run calls its interpreter itself, whatever core is installed.
+  result_.core = avr->gdb == nullptr ? avr_->core() : ExecutionCore::kReference;
+  if (avr->gdb != nullptr && avr_->core() == ExecutionCore::kFast) {
+    result_.core_note = "not the fast core: simavr's GDB stub runs its own interpreter";
+  }
   const auto wall_start = std::chrono::steady_clock::now();
   double last_progress_s = 0.0;
   while (!stop_) {

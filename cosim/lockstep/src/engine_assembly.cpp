@@ -120,7 +120,9 @@ Engine::Engine(const Scenario& scenario, EngineOptions options) : scenario_(scen
   if (!(scenario_.duration_s > 0.0)) throw std::invalid_argument("duration_s must be > 0");
   if (!(scenario_.recording.sample_period_s > 0.0)) throw std::invalid_argument("sample_period_s must be > 0");
 
-  avr_ = std::make_unique<Avr>(scenario_.firmware);
+  AvrOptions avr_options;
+  avr_options.core = scenario_.core;
+  avr_ = std::make_unique<Avr>(scenario_.firmware, avr_options);
   LoadInitialEeprom(scenario_.eeprom, *avr_, "atmega2560");
   if (CheckFirmwareFile(scenario_.firmware, "atmega2560") == FirmwareFormat::kElf) {
     symbols_ = ElfSymbols::Read(scenario_.firmware);

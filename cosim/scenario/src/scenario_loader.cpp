@@ -819,8 +819,12 @@ void ReadControllerAndWiring(const YamlContext& ctx, const MapReader& top, const
   }
 }
 
-// `quantum`, `seed`, `wall_clock_limit` and `hang_timeout`.
+// `quantum`, `seed`, `wall_clock_limit`, `hang_timeout` and `core`.
 void ReadTiming(const YamlContext& ctx, const MapReader& top, Scenario& s) {
+  if (top.Has("core")) {
+    const std::string core = detail::ReadChoice(ctx, top.Get("core"), "core", {"fast", "reference"});
+    s.core = *ParseExecutionCore(core);
+  }
   if (top.Has("quantum")) {
     const YAML::Node q = top.Get("quantum");
     const double quantum_s = detail::ReadQuantity(ctx, q, "quantum", Dimension::kTime);
@@ -882,10 +886,10 @@ Scenario ReadScenario(const YAML::Node& root, const std::filesystem::path& file,
     ctx.Fail(YAML::Mark(), "expected a map of scenario fields (name, duration, ...), got an empty file");
   }
   if (!root.IsMap()) ctx.Expected(root, "a map of scenario fields (name, duration, ...)");
-  const MapReader top(
-      ctx, root, "", {"name",         "description", "controller", "firmware", "model",   "wiring",  "plant",
-                      "sensors",      "initial",     "eeprom",     "duration", "quantum", "seed",    "wall_clock_limit",
-                      "hang_timeout", "recording",   "steps",      "expect",   "sweep",   "compare", "monte_carlo"});
+  const MapReader top(ctx, root, "", {"name",  "description",      "controller",   "firmware",  "model",    "wiring",
+                                      "plant", "sensors",          "initial",      "eeprom",    "duration", "quantum",
+                                      "seed",  "wall_clock_limit", "hang_timeout", "recording", "steps",    "expect",
+                                      "sweep", "compare",          "monte_carlo",  "core"});
   Scenario s;
   s.source_file = file;
   s.name = detail::ReadString(ctx, top.Require("name", "a short name for reports"), "name");

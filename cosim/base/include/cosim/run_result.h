@@ -9,6 +9,7 @@
 #include <string_view>
 #include <vector>
 
+#include "cosim/execution_core.h"
 #include "cosim/cycles.h"
 #include "cosim/end_stop_hit.h"
 #include "cosim/sample.h"
@@ -88,6 +89,11 @@ struct RunResult {
   double simulated_s = 0.0;
   double wall_s = 0.0;
   double realtime_factor = 0.0;  // simulated s per wall s
+  // What executed the firmware (the summary's line; no report carries it:
+  // both cores give the same files). core_note says why it is not the
+  // scenario's choice.
+  ExecutionCore core = ExecutionCore::kFast;
+  std::string core_note;
 
   // The plant.
   double max_abs_theta_deg = 0.0;  // the free pendulum once up, since the last release (a hold keeps it)

@@ -12,6 +12,7 @@
 #include <variant>
 #include <vector>
 
+#include "cosim/execution_core.h"
 #include "cosim/compare_config.h"
 #include "cosim/compare_op_kind.h"
 #include "cosim/monte_carlo_config.h"
@@ -325,6 +326,9 @@ struct Scenario {
 
   double duration_s = 10.0;
   std::uint32_t quantum_cycles = 160;
+  // `core: fast | reference`: what executes the firmware (execution_core.h);
+  // both give the same run, byte for byte.
+  ExecutionCore core = ExecutionCore::kFast;
   std::uint64_t seed = 1;
   double wall_clock_limit_s = 600.0;
   double hang_timeout_s = 0.5;  // nothing observable this long: hung (fault_monitor.h)
