@@ -1,5 +1,6 @@
 #include "cosim/fast_core.h"
 
+#include <algorithm>
 #include <stdexcept>
 
 extern "C" {
@@ -33,6 +34,13 @@ void FastCore::Invalidate() noexcept {
   std::fill(decoded_.begin(), decoded_.end() - kGuardEntries, Decoded{});
   // Past the flash: the interpreter's fetch fault.
   std::fill(decoded_.end() - kGuardEntries, decoded_.end(), Decoded{Op::kDelegate, 0, 0, 2, 0});
+}
+
+void FastCore::Invalidate(avr_flashaddr_t first, avr_flashaddr_t last) noexcept {
+  const std::size_t words = decoded_.size() - kGuardEntries;
+  const std::size_t from = first >= 4 ? (first - 4) / 2 : 0;
+  const std::size_t to = std::min<std::size_t>(last / 2 + 1, words);
+  for (std::size_t i = from; i < to; ++i) decoded_[i] = Decoded{};
 }
 
 avr_flashaddr_t FastCore::RunThunk(avr_t* avr) noexcept { return static_cast<FastCore*>(avr->run_one_param)->Run(); }

@@ -43,6 +43,10 @@ class FastCore {
 
   // Forgets every decoded instruction (flash was written from outside).
   void Invalidate() noexcept;
+  // Forgets the instructions that read flash bytes [first, last]: those
+  // words and the two before them (a 2-word instruction's second word, a
+  // skip's look at the next instruction).
+  void Invalidate(avr_flashaddr_t first, avr_flashaddr_t last) noexcept;
 
  private:
   static avr_flashaddr_t RunThunk(avr_t* avr) noexcept;
