@@ -1,3 +1,4 @@
+# ci-args: --duration 2 --mc-run 3
 # The paper firmware (position kd raised by serial command, as
 # release_damped_position_loop.yaml) caught, released at 2 s and left to
 # balance, 1000 times: each run with its own seed (sensor noise), cart mass

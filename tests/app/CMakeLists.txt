@@ -521,3 +521,25 @@ add_test(NAME cli.sweep_seeds_refuse_seed_option
                  -DOUT=${_out}/seed_option -DEXPECT_RC=2 "-DARGS=--seed\\;3"
                  "-DEXPECT_OUTPUT=--seed: expected none for ${_data}/model_seed_sweep.yaml, whose sweep varies the seed, got 3"
                  -P ${_check})
+
+# Every scenario in scenarios/ gives the same exit code and byte-identical
+# outputs with either execution core (the fast core and simavr's
+# interpreter), with its "# ci-args" as above.
+file(GLOB _every_scenario CONFIGURE_DEPENDS "${_scenarios}/*/*.yaml")
+list(FILTER _every_scenario EXCLUDE REGEX "/rigs/")
+foreach(file IN LISTS _every_scenario)
+  get_filename_component(set "${file}" DIRECTORY)
+  get_filename_component(set "${set}" NAME)
+  get_filename_component(stem "${file}" NAME_WE)
+  file(STRINGS "${file}" _ci REGEX "^# ci-args: ")
+  string(REPLACE "# ci-args: " "" _ci "${_ci}")
+  separate_arguments(_ci UNIX_COMMAND "${_ci}")
+  if(_ci STREQUAL "")
+    set(_ci --duration 2)  # long firmware runs: the first 2 s is a full comparison too
+  endif()
+  add_test(NAME cores_identical.${set}.${stem}
+           COMMAND ${CMAKE_COMMAND} -DCOSIM=$<TARGET_FILE:cosim> -DSCENARIO=${file}
+                   -DOUT=${_out}/cores/${set}/${stem} "-DARGS=${_ci}" -P
+                   ${CMAKE_CURRENT_SOURCE_DIR}/check_core_identity.cmake)
+  set_tests_properties(cores_identical.${set}.${stem} PROPERTIES LABELS cores TIMEOUT 900)
+endforeach()

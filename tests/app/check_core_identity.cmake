@@ -1,0 +1,36 @@
+# One scenario run twice, `--core reference` and `--core fast`, with its VCD:
+# the same exit code and byte-identical files (CSV, VCD, serial log, JUnit,
+# JSON...) once each run's own output directory is replaced by <out>.
+#   cmake -DCOSIM=... -DSCENARIO=... -DOUT=... [-DARGS=...] -P check_core_identity.cmake
+foreach(core reference fast)
+  file(REMOVE_RECURSE "${OUT}/${core}")
+  execute_process(COMMAND "${COSIM}" run "${SCENARIO}" --out "${OUT}/${core}" --quiet --vcd --core ${core} ${ARGS}
+                  RESULT_VARIABLE rc_${core} OUTPUT_VARIABLE stdout_${core} ERROR_VARIABLE stderr_${core})
+endforeach()
+if(rc_reference EQUAL 2)  # every file in scenarios/ is valid: no comparison of two refusals
+  message(FATAL_ERROR "the scenario was refused (exit 2): ${stderr_reference}")
+endif()
+if(NOT rc_reference STREQUAL rc_fast)
+  message(FATAL_ERROR "exit codes differ: reference ${rc_reference}, fast ${rc_fast}\n${stderr_fast}")
+endif()
+file(GLOB_RECURSE ref_files RELATIVE "${OUT}/reference" "${OUT}/reference/*")
+file(GLOB_RECURSE fast_files RELATIVE "${OUT}/fast" "${OUT}/fast/*")
+list(SORT ref_files)
+list(SORT fast_files)
+if(NOT ref_files STREQUAL fast_files)
+  message(FATAL_ERROR "the runs wrote different files:\n reference: ${ref_files}\n fast: ${fast_files}")
+endif()
+if(ref_files STREQUAL "" AND rc_reference EQUAL 0)
+  message(FATAL_ERROR "the runs wrote no files")
+endif()
+foreach(f IN LISTS ref_files)
+  file(READ "${OUT}/reference/${f}" a)
+  file(READ "${OUT}/fast/${f}" b)
+  string(REPLACE "${OUT}/reference" "<out>" a "${a}")
+  string(REPLACE "${OUT}/fast" "<out>" b "${b}")
+  if(NOT a STREQUAL b)
+    message(FATAL_ERROR "${f} differs between the reference and the fast core")
+  endif()
+endforeach()
+list(LENGTH ref_files n)
+message(STATUS "exit ${rc_fast}, ${n} files identical")
