@@ -539,11 +539,17 @@ TEST(CosimRunGdb, BreakReadAGlobalContinueWithTimeFrozen) {
   EXPECT_NE(gdb_out.find("$3 = 1\n"), std::string::npos) << "the next tick, before its increment\n" << gdb_out;
   ASSERT_EQ(run.Wait(kRunTimeout), 0) << run.out() << run.err();
   EXPECT_NE(run.out().find("outcome         completed"), std::string::npos) << run.out();
+  // simavr's GDB run calls its interpreter itself: the summary says so.
+  EXPECT_NE(run.out().find("core            reference: not the fast core: simavr's GDB stub runs its own interpreter"),
+            std::string::npos)
+      << run.out();
 
-  // Halting moved nothing: the same run without a debugger writes the same
-  // serial log (every line stamped with its cycle) and the same samples.
+  // Halting moved nothing: the same run without a debugger (so on the fast
+  // core) writes the same serial log (every line stamped with its cycle) and
+  // the same samples.
   ChildProcess plain(Cosim(scenario, dir / "plain", {}), dir / "plain");
   ASSERT_EQ(plain.Wait(kRunTimeout), 0) << plain.err();
+  EXPECT_NE(plain.out().find("core            fast\n"), std::string::npos) << plain.out();
   const std::string halted_log = ReadFile(dir / "halted" / "gdb.serial.log");
   EXPECT_NE(halted_log.find(" fw> 40\n"), std::string::npos) << halted_log;
   EXPECT_EQ(halted_log, ReadFile(dir / "plain" / "gdb.serial.log"));

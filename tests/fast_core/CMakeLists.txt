@@ -1,7 +1,7 @@
 # The fast core (cosim/emulator fast_core.h) proven against simavr's
 # interpreter: every opcode (opcode_oracle), every fixture and the paper's
 # firmware in lockstep (firmware_oracle_test), and a broken core caught.
-add_executable(fast_core_opcode_tests opcode_oracle.cpp opcode_oracle_test.cpp)
+add_executable(fast_core_opcode_tests opcode_oracle.cpp opcode_oracle_test.cpp spm_test.cpp)
 target_link_libraries(fast_core_opcode_tests PRIVATE cosim::emulator GTest::gtest_main)
 gtest_discover_tests(fast_core_opcode_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
 
