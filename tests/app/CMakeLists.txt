@@ -543,3 +543,22 @@ foreach(file IN LISTS _every_scenario)
                    ${CMAKE_CURRENT_SOURCE_DIR}/check_core_identity.cmake)
   set_tests_properties(cores_identical.${set}.${stem} PROPERTIES LABELS cores TIMEOUT 900)
 endforeach()
+
+# What watches the firmware closely, on both cores, the same files: the ISR
+# profiler, on the paper firmware and on a firmware unlike ours (foreign_rig:
+# its loop in a timer ISR, main() asleep); the control loop timed by
+# function (--profile-loop: a cycle timer after every instruction); a
+# watchdog boot loop; a firmware that crashes.
+foreach(_case "fig08_profile|${_scenarios}/paper/fig08_release.yaml|--duration;2.5;--profile"
+              "fig08_profile_loop|${_scenarios}/paper/fig08_release.yaml|--duration;2.5;--profile-loop;serialEventRun"
+              "foreign_rig_profile|${_data}/foreign_rig_monte_carlo.yaml|--mc-run;2;--profile"
+              "watchdog|${_data}/watchdog_expected.yaml|--profile"
+              "crash|${_data}/crashing_firmware.yaml|--profile")
+  string(REPLACE "|" ";" _case "${_case}")
+  list(POP_FRONT _case _name _file)
+  add_test(NAME cores_identical.watching.${_name}
+           COMMAND ${CMAKE_COMMAND} -DCOSIM=$<TARGET_FILE:cosim> -DSCENARIO=${_file}
+                   -DOUT=${_out}/cores/watching/${_name} "-DARGS=${_case}" -P
+                   ${CMAKE_CURRENT_SOURCE_DIR}/check_core_identity.cmake)
+  set_tests_properties(cores_identical.watching.${_name} PROPERTIES LABELS cores TIMEOUT 900)
+endforeach()
