@@ -27,5 +27,16 @@ TEST(FastCoreMutant, TheOpcodeFuzzerCatchesABrokenHalfCarry) {
   EXPECT_TRUE(named) << "no mismatch names SREG.H";
 }
 
+TEST(FastCoreMutant, TheExhaustiveArithmeticCatchesItToo) {
+  const OpcodeFuzzReport report = ExhaustiveAlu(4);
+  ASSERT_GT(report.mismatching_cases, 0u);
+  // SBC r16, r17 (0x0b01), CPC (0x0701), SBCI r16, K (0x4...) and nothing else
+  for (const std::string& m : report.first_mismatches) {
+    const bool sbc_family =
+        m.rfind("opcode 0x0b01", 0) == 0 || m.rfind("opcode 0x0701", 0) == 0 || m.rfind("opcode 0x4", 0) == 0;
+    EXPECT_TRUE(sbc_family) << m;
+  }
+}
+
 }  // namespace
 }  // namespace cosim::test

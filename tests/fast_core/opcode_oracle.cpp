@@ -4,6 +4,7 @@
 #include <cinttypes>
 #include <cstdio>
 #include <cstring>
+#include <initializer_list>
 #include <memory>
 #include <random>
 #include <stdexcept>
@@ -187,6 +188,118 @@ OpcodeFuzzReport FuzzEveryOpcode(unsigned states, std::uint64_t seed, std::size_
         report.first_mismatches.push_back(head + diff);
       }
     }
+  }
+  return report;
+}
+
+namespace {
+
+// Two bare MCUs, one per core, set up alike for one-instruction cases with
+// no reset in between (only registers and SREG change).
+class AluBench {
+ public:
+  AluBench() : ref_(MakeMcu()), fast_(MakeMcu()), core_(fast_.get()) {}
+
+  // One instruction `opcode` from r16 = a, r17 = b, r24:r25 = w, SREG = sreg.
+  void Case(std::uint16_t opcode, std::uint8_t a, std::uint8_t b, std::uint16_t w, std::uint8_t sreg,
+            OpcodeFuzzReport& report, std::size_t max_reported) {
+    if (opcode != opcode_) {
+      for (avr_t* avr : {ref_.get(), fast_.get()}) {
+        avr->flash[kPc] = std::uint8_t(opcode);
+        avr->flash[kPc + 1] = std::uint8_t(opcode >> 8);
+      }
+      core_.Invalidate(kPc, kPc + 1);
+      opcode_ = opcode;
+    }
+    avr_flashaddr_t next[2];
+    avr_t* avrs[2] = {ref_.get(), fast_.get()};
+    for (int i = 0; i < 2; ++i) {
+      avr_t* avr = avrs[i];
+      avr->data[16] = a;
+      avr->data[17] = b;
+      avr->data[24] = std::uint8_t(w);
+      avr->data[25] = std::uint8_t(w >> 8);
+      for (int bit = 0; bit < 7; ++bit) avr->sreg[bit] = (sreg >> bit) & 1;  // I stays clear
+      avr->pc = kPc;
+      avr->cycle = 1000;
+      avr->run_cycle_count = 1;
+      avr->state = cpu_Running;
+      next[i] = i == 0 ? avr_run_one(avr) : avr->run_one(avr);
+    }
+    ++report.cases;
+    const avr_t* r = ref_.get();
+    const avr_t* f = fast_.get();
+    const bool same = next[0] == next[1] && r->cycle == f->cycle && r->pc == f->pc &&
+                      std::memcmp(r->data, f->data, 32) == 0 && std::memcmp(r->sreg, f->sreg, 8) == 0;
+    if (same) return;
+    ++report.mismatching_cases;
+    if (report.first_mismatches.size() < max_reported) {
+      char line[160];
+      std::snprintf(line, sizeof line, "opcode 0x%04x, r16 0x%02x, r17 0x%02x, r25:r24 0x%04x, SREG 0x%02x", opcode, a,
+                    b, w, sreg);
+      report.first_mismatches.push_back(line);
+    }
+  }
+
+ private:
+  RawAvr ref_, fast_;
+  FastCore core_;
+  std::uint32_t opcode_ = 0x10000;
+};
+
+constexpr std::uint16_t TwoRegisters(std::uint16_t base) {  // Rd = r16, Rr = r17
+  return std::uint16_t(base | (1u << 9) | (16u << 4) | 1u);
+}
+constexpr std::uint16_t Immediate(std::uint16_t base, unsigned k) {  // Rd = r16
+  return std::uint16_t(base | ((k & 0xF0) << 4) | (k & 0x0F));
+}
+
+}  // namespace
+
+OpcodeFuzzReport ExhaustiveAlu(std::size_t max_reported) {
+  avr_global_logger_set(&Quiet);
+  AluBench bench;
+  OpcodeFuzzReport report;
+  // C and Z in, and the other flags in a fixed mix (S, V, N, H, T feed no
+  // result but must come out right).
+  const std::uint8_t flags_in[4] = {0x00, 0x01, 0x02, 0x5f};
+  for (const std::uint16_t base : std::initializer_list<std::uint16_t>{0x0c00, 0x1c00, 0x1800, 0x0800, 0x1400, 0x0400,
+                                                                       0x2000, 0x2800, 0x2400, 0x2c00}) {
+    const std::uint16_t opcode = TwoRegisters(base);
+    for (unsigned a = 0; a < 256; ++a)
+      for (unsigned b = 0; b < 256; ++b)
+        for (std::uint8_t sreg : flags_in)
+          bench.Case(opcode, std::uint8_t(a), std::uint8_t(b), 0, sreg, report, max_reported);
+  }
+  for (const std::uint16_t base :
+       std::initializer_list<std::uint16_t>{0x3000, 0x5000, 0x4000, 0x7000, 0x6000, 0xe000}) {
+    for (unsigned k = 0; k < 256; ++k)
+      for (unsigned a = 0; a < 256; ++a)
+        for (std::uint8_t sreg : flags_in)
+          bench.Case(Immediate(base, k), std::uint8_t(a), 0, 0, sreg, report, max_reported);
+  }
+  // COM NEG SWAP INC ASR LSR ROR DEC on r16 (1001 010d dddd 0xxx / 1010)
+  for (const std::uint16_t low : std::initializer_list<std::uint16_t>{0x0, 0x1, 0x2, 0x3, 0x5, 0x6, 0x7, 0xa}) {
+    const auto opcode = std::uint16_t(0x9400 | (16u << 4) | low);
+    for (unsigned a = 0; a < 256; ++a)
+      for (std::uint8_t sreg : flags_in) bench.Case(opcode, std::uint8_t(a), 0, 0, sreg, report, max_reported);
+  }
+  // ADIW / SBIW r24, K
+  for (const std::uint16_t base : std::initializer_list<std::uint16_t>{0x9600, 0x9700}) {
+    for (unsigned k = 0; k < 64; ++k) {
+      const auto opcode = std::uint16_t(base | ((k & 0x30) << 2) | (k & 0x0F));
+      for (unsigned w = 0; w < 65536; w += 16)
+        for (std::uint8_t sreg : flags_in)
+          bench.Case(opcode, 0, 0, std::uint16_t(w | (k & 15)), sreg, report, max_reported);
+    }
+  }
+  // MUL r16, r17; MULS r16, r17; MULSU, FMUL, FMULS, FMULSU r16, r17
+  for (std::uint16_t opcode :
+       {std::uint16_t(0x9c00 | (1u << 9) | (16u << 4) | 1u), std::uint16_t(0x0201), std::uint16_t(0x0301),
+        std::uint16_t(0x0309), std::uint16_t(0x0381), std::uint16_t(0x0389)}) {
+    for (unsigned a = 0; a < 256; ++a)
+      for (unsigned b = 0; b < 256; ++b)
+        bench.Case(opcode, std::uint8_t(a), std::uint8_t(b), 0, 0x5f, report, max_reported);
   }
   return report;
 }

@@ -20,4 +20,12 @@ struct OpcodeFuzzReport {
 // too), from `seed`.
 OpcodeFuzzReport FuzzEveryOpcode(unsigned states, std::uint64_t seed, std::size_t max_reported = 8);
 
+// The arithmetic and logic instructions over every operand value: ADD, ADC,
+// SUB, SBC, CP, CPC, AND, OR, EOR, MOV (r16, r17) for every pair of values
+// and every carry and zero flag in; CPI, SUBI, SBCI, ANDI, ORI, LDI for every
+// K and value; COM, NEG, SWAP, INC, DEC, ASR, LSR, ROR for every value and
+// carry; ADIW and SBIW for every K and 4096 words; the multiplications for
+// every pair. Registers, SREG, cycle and PC compared after each.
+OpcodeFuzzReport ExhaustiveAlu(std::size_t max_reported = 8);
+
 }  // namespace cosim::test

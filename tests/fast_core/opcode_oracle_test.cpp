@@ -15,5 +15,12 @@ TEST(FastCoreOpcodes, EveryOpcodeFromRandomStatesMatchesTheInterpreter) {
   for (const std::string& m : report.first_mismatches) ADD_FAILURE() << m;
 }
 
+TEST(FastCoreOpcodes, ArithmeticOverEveryOperandMatchesTheInterpreter) {
+  const OpcodeFuzzReport report = ExhaustiveAlu();
+  EXPECT_GT(report.cases, 4'000'000u);
+  EXPECT_EQ(report.mismatching_cases, 0u);
+  for (const std::string& m : report.first_mismatches) ADD_FAILURE() << m;
+}
+
 }  // namespace
 }  // namespace cosim::test

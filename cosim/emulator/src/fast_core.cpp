@@ -51,70 +51,83 @@ namespace {
 // (MAX_IOs + 31); SRAM starts here.
 constexpr std::uint32_t kFirstDirectAddress = MAX_IOs + 31;
 
-// The flag rules of sim_core.c, one for one.
+// The flag rules of sim_core.c. The carry, borrow and overflow terms are
+// the interpreter's, factored ((a & b) | (b & ~r) | (~r & a) is
+// (a & b) | ((a | b) & ~r); its overflow term is (a ^ r) & (b ^ r) in bit 7),
+// and S comes from the N and V just computed, not read back.
 struct Flags {
   std::uint8_t* s;
 
   void Zns(std::uint8_t res) const noexcept {
+    const auto n = std::uint8_t(res >> 7);
     s[S_Z] = res == 0;
-    s[S_N] = (res >> 7) & 1;
-    s[S_S] = s[S_N] ^ s[S_V];
+    s[S_N] = n;
+    s[S_S] = n ^ s[S_V];
   }
   void Zns16(std::uint16_t res) const noexcept {
+    const auto n = std::uint8_t(res >> 15);
     s[S_Z] = res == 0;
-    s[S_N] = std::uint8_t((res >> 15) & 1);
-    s[S_S] = s[S_N] ^ s[S_V];
+    s[S_N] = n;
+    s[S_S] = n ^ s[S_V];
+  }
+  void Nzvs(std::uint8_t res, std::uint8_t v) const noexcept {
+    const auto n = std::uint8_t(res >> 7);
+    s[S_V] = v;
+    s[S_Z] = res == 0;
+    s[S_N] = n;
+    s[S_S] = n ^ v;
   }
   void AddZns(std::uint8_t res, std::uint8_t rd, std::uint8_t rr) const noexcept {
-    const std::uint8_t carry = std::uint8_t((rd & rr) | (rr & ~res) | (~res & rd));
+    const unsigned carry = (rd & rr) | ((rd | rr) & ~unsigned(res));
     s[S_H] = (carry >> 3) & 1;
     s[S_C] = (carry >> 7) & 1;
-    s[S_V] = (((rd & rr & ~res) | (~rd & ~rr & res)) >> 7) & 1;
-    Zns(res);
+    Nzvs(res, std::uint8_t((((rd ^ res) & (rr ^ res)) >> 7) & 1));
   }
-  void SubHcv(std::uint8_t res, std::uint8_t rd, std::uint8_t rr) const noexcept {
-    const std::uint8_t borrow = std::uint8_t((~rd & rr) | (rr & res) | (res & ~rd));
+  // H and C; the overflow.
+  std::uint8_t SubHc(std::uint8_t res, std::uint8_t rd, std::uint8_t rr) const noexcept {
+    const unsigned borrow = (~unsigned(rd) & rr) | (res & (~unsigned(rd) | rr));
     s[S_H] = (borrow >> 3) & 1;
     s[S_C] = (borrow >> 7) & 1;
-    s[S_V] = (((rd & ~rr & ~res) | (~rd & rr & res)) >> 7) & 1;
+    return std::uint8_t((((rd ^ rr) & (rd ^ res)) >> 7) & 1);
   }
-  void SubZns(std::uint8_t res, std::uint8_t rd, std::uint8_t rr) const noexcept {
-    SubHcv(res, rd, rr);
-    Zns(res);
-  }
+  void SubZns(std::uint8_t res, std::uint8_t rd, std::uint8_t rr) const noexcept { Nzvs(res, SubHc(res, rd, rr)); }
   // With carry in: Z only ever cleared (a multi-byte compare).
   void SubRzns(std::uint8_t res, std::uint8_t rd, std::uint8_t rr) const noexcept {
 #ifdef COSIM_FAST_CORE_MUTANT
     // The deliberately broken handler of the oracle's own test: the half
     // carry of SBC/SBCI/CPC taken from bit 4 instead of bit 3.
-    const std::uint8_t borrow = std::uint8_t((~rd & rr) | (rr & res) | (res & ~rd));
+    const unsigned borrow = (~unsigned(rd) & rr) | (res & (~unsigned(rd) | rr));
     s[S_H] = (borrow >> 4) & 1;
     s[S_C] = (borrow >> 7) & 1;
-    s[S_V] = (((rd & ~rr & ~res) | (~rd & rr & res)) >> 7) & 1;
+    const auto v = std::uint8_t((((rd ^ rr) & (rd ^ res)) >> 7) & 1);
 #else
-    SubHcv(res, rd, rr);
+    const std::uint8_t v = SubHc(res, rd, rr);
 #endif
+    const auto n = std::uint8_t(res >> 7);
     if (res) s[S_Z] = 0;
-    s[S_N] = (res >> 7) & 1;
-    s[S_S] = s[S_N] ^ s[S_V];
+    s[S_V] = v;
+    s[S_N] = n;
+    s[S_S] = n ^ v;
   }
   void Zcvs(std::uint8_t res, std::uint8_t vr) const noexcept {
+    const auto c = std::uint8_t(vr & 1);
+    const auto v = std::uint8_t(s[S_N] ^ c);
     s[S_Z] = res == 0;
-    s[S_C] = vr & 1;
-    s[S_V] = s[S_N] ^ s[S_C];
-    s[S_S] = s[S_N] ^ s[S_V];
+    s[S_C] = c;
+    s[S_V] = v;
+    s[S_S] = s[S_N] ^ v;
   }
   void Zcnvs(std::uint8_t res, std::uint8_t vr) const noexcept {
+    const auto c = std::uint8_t(vr & 1);
+    const auto n = std::uint8_t(res >> 7);
+    const auto v = std::uint8_t(n ^ c);
     s[S_Z] = res == 0;
-    s[S_C] = vr & 1;
-    s[S_N] = res >> 7;
-    s[S_V] = s[S_N] ^ s[S_C];
-    s[S_S] = s[S_N] ^ s[S_V];
+    s[S_C] = c;
+    s[S_N] = n;
+    s[S_V] = v;
+    s[S_S] = n ^ v;
   }
-  void Znv0s(std::uint8_t res) const noexcept {
-    s[S_V] = 0;
-    Zns(res);
-  }
+  void Znv0s(std::uint8_t res) const noexcept { Nzvs(res, 0); }
 };
 
 }  // namespace
@@ -151,18 +164,20 @@ avr_flashaddr_t FastCore::Run() noexcept {
   // GDB's run never calls us, but a stub may be attached without running.
   const bool direct = avr->gdb == nullptr;
 
-  avr_flashaddr_t pc = avr->pc;
-  avr_flashaddr_t next = pc;
+  // The instruction executing and the one after it, as entries of the table:
+  // the PC is where d is (here()), so it is not one more register to keep.
+  Decoded* d = table + (avr->pc >> 1);
+  Decoded* next_d = d;
   // The cycle an instruction starts at is cycle_base + (count_base - count):
   // one counter to keep per instruction, not two.
   avr_cycle_count_t cycle_base = avr->cycle;
   avr_cycle_count_t count_base = avr->run_cycle_count;
   avr_cycle_count_t count = count_base;
   int last_cycles = 0;  // the cycles of the instruction that ended the batch
-  Decoded* d = nullptr;
 
+  auto here = [&]() COSIM_ALWAYS_INLINE { return avr_flashaddr_t(d - table) * 2; };
   auto sync = [&]() COSIM_ALWAYS_INLINE {
-    avr->pc = pc;
+    avr->pc = here();
     avr->cycle = cycle_base + (count_base - count);
     avr->run_cycle_count = count;
   };
@@ -268,8 +283,8 @@ avr_flashaddr_t FastCore::Run() noexcept {
     return checked;
   };
   auto skip = [&](bool taken) COSIM_ALWAYS_INLINE {
-    next = pc + 2;
-    if (taken) next += d->k;
+    next_d = d + 1;
+    if (taken) next_d += d->k / 2;
     return taken ? 1 + int(d->k / 2) : 1;
   };
 
@@ -282,45 +297,46 @@ avr_flashaddr_t FastCore::Run() noexcept {
 
   // No bounds check: past the flash the table's guard entries delegate, and
   // every jump target is inside it (fast_core_decode.h).
-#define DISPATCH()                       \
-  do {                                   \
-    d = &table[pc >> 1];                 \
-    goto* kHandlers[std::size_t(d->op)]; \
-  } while (0)
+#define DISPATCH() goto* kHandlers[std::size_t(d->op)]
+  // The ends take the entry of the next instruction.
   // The end of an instruction that called nothing: only the count can end
   // the batch.
 #define END_AT(cycles, target)                \
   do {                                        \
-    next = (target);                          \
+    next_d = (target);                        \
     if (count <= avr_cycle_count_t(cycles)) { \
       last_cycles = (cycles);                 \
       goto done;                              \
     }                                         \
     count -= avr_cycle_count_t(cycles);       \
-    pc = next;                                \
+    d = next_d;                               \
     DISPATCH();                               \
   } while (0)
-#define END(cycles) END_AT(cycles, pc + 2)
+#define END(cycles) END_AT(cycles, d + 1)
   // The end of an instruction that may have called out.
 #define END_CHECKED_AT(cycles, target)                                                                  \
   do {                                                                                                  \
-    next = (target);                                                                                    \
+    next_d = (target);                                                                                  \
     if (avr->state != cpu_Running || count <= avr_cycle_count_t(cycles) || avr->interrupt_state != 0) { \
       last_cycles = (cycles);                                                                           \
       goto done;                                                                                        \
     }                                                                                                   \
     count -= avr_cycle_count_t(cycles);                                                                 \
-    pc = next;                                                                                          \
+    d = next_d;                                                                                         \
     DISPATCH();                                                                                         \
   } while (0)
-#define END_CHECKED(cycles) END_CHECKED_AT(cycles, pc + 2)
+#define END_CHECKED(cycles) END_CHECKED_AT(cycles, d + 1)
+  // The entry of a byte address in the flash; of a jump's target once checked
+  // (a refused one is the jumping instruction itself).
+#define AT(address) (table + ((address) >> 1))
+#define AT_CHECKED(what, target) AT(jump_target(what, target))
 #define VD data[d->a]
 #define VR data[d->b]
 
   DISPATCH();
 
 L_kUndecoded:
-  *d = fast_core::Decode({avr->flash, flashend}, pc);
+  *d = fast_core::Decode({avr->flash, flashend}, here());
   goto* kHandlers[std::size_t(d->op)];
 L_kDelegate:
   sync();
@@ -423,7 +439,7 @@ L_kMul : {
 }
 L_kCpse : {
   const int cycles = skip(VD == VR);
-  END_AT(cycles, next);
+  END_AT(cycles, next_d);
 }
 L_kCpi : {
   const std::uint8_t vd = VD;
@@ -484,15 +500,13 @@ L_kSwap : {
 L_kInc : {
   const auto res = std::uint8_t(VD + 1);
   VD = res;
-  sreg[S_V] = res == 0x80;
-  f.Zns(res);
+  f.Nzvs(res, res == 0x80);
   END(1);
 }
 L_kDec : {
   const auto res = std::uint8_t(VD - 1);
   VD = res;
-  sreg[S_V] = res == 0x7f;
-  f.Zns(res);
+  f.Nzvs(res, res == 0x7f);
   END(1);
 }
 L_kAsr : {
@@ -594,11 +608,11 @@ L_kStZDec : {
 L_kLds : {
   const std::uint8_t v = load(std::uint16_t(d->k));
   VD = v;
-  END_CHECKED_AT(2, pc + 4);
+  END_CHECKED_AT(2, d + 2);
 }
 L_kSts:
   store(std::uint16_t(d->k), VD);
-  END_CHECKED_AT(2, pc + 4);
+  END_CHECKED_AT(2, d + 2);
 L_kLpmR0:
 L_kLpm:
 L_kLpmInc:
@@ -644,7 +658,7 @@ L_kSbic:
 L_kSbis : {
   const bool set = (get_ram(d->a) & d->b) != 0;
   const int cycles = skip(set == (d->op == Op::kSbis));
-  END_CHECKED_AT(cycles, next);
+  END_CHECKED_AT(cycles, next_d);
 }
 L_kBld:
   VD = std::uint8_t((VD & ~d->b) | (sreg[S_T] ? d->b : 0));
@@ -655,7 +669,7 @@ L_kBst:
 L_kSbrc:
 L_kSbrs : {
   const int cycles = skip(((VD & d->b) != 0) == (d->op == Op::kSbrs));
-  END_AT(cycles, next);
+  END_AT(cycles, next_d);
 }
 L_kBset:
   if (d->a != S_I) {
@@ -667,44 +681,44 @@ L_kBset:
   reload();
   END_CHECKED(1);
 L_kBrbs:
-  if (sreg[d->a] != 0) END_AT(2, d->k);
+  if (sreg[d->a] != 0) END_AT(2, AT(d->k));
   END(1);
 L_kBrbc:
-  if (sreg[d->a] == 0) END_AT(2, d->k);
+  if (sreg[d->a] == 0) END_AT(2, AT(d->k));
   END(1);
 L_kRjmp:
-  END_AT(2, d->k);
+  END_AT(2, AT(d->k));
 L_kRcall:
-  push_pc(pc + 2);
-  END_CHECKED_AT(4, d->k);
+  push_pc(here() + 2);
+  END_CHECKED_AT(4, AT(d->k));
 L_kJmp:
-  END_CHECKED_AT(3, jump_target("jmp", d->k));
+  END_CHECKED_AT(3, AT_CHECKED("jmp", d->k));
 L_kCall:
-  push_pc(pc + 4);
-  END_CHECKED_AT(5, jump_target("call", d->k));
+  push_pc(here() + 4);
+  END_CHECKED_AT(5, AT_CHECKED("call", d->k));
 L_kIjmp:
-  END_CHECKED_AT(2, jump_target("ijmp", avr_flashaddr_t(word_at(R_ZL)) << 1));
+  END_CHECKED_AT(2, AT_CHECKED("ijmp", avr_flashaddr_t(word_at(R_ZL)) << 1));
 L_kEijmp:
-  END_CHECKED_AT(
-      2, jump_target("eijmp", (avr_flashaddr_t(word_at(R_ZL)) | (avr_flashaddr_t(data[avr->eind]) << 16)) << 1));
+  END_CHECKED_AT(2,
+                 AT_CHECKED("eijmp", (avr_flashaddr_t(word_at(R_ZL)) | (avr_flashaddr_t(data[avr->eind]) << 16)) << 1));
 L_kIcall : {
   const avr_flashaddr_t z = word_at(R_ZL);
-  push_pc(pc + 2);
-  END_CHECKED_AT(4, jump_target("icall", z << 1));
+  push_pc(here() + 2);
+  END_CHECKED_AT(4, AT_CHECKED("icall", z << 1));
 }
 L_kEicall : {
   const avr_flashaddr_t z = word_at(R_ZL) | (avr_flashaddr_t(data[avr->eind]) << 16);
-  push_pc(pc + 2);
-  END_CHECKED_AT(4, jump_target("eicall", z << 1));
+  push_pc(here() + 2);
+  END_CHECKED_AT(4, AT_CHECKED("eicall", z << 1));
 }
 L_kRet:
-  END_CHECKED_AT(5, jump_target("ret", pop_pc()));
+  END_CHECKED_AT(5, AT_CHECKED("ret", pop_pc()));
 L_kReti:
   sync();
   avr_sreg_set(avr, S_I, 1);
   avr_interrupt_reti(avr);
   reload();
-  END_CHECKED_AT(5, jump_target("reti", pop_pc()));
+  END_CHECKED_AT(5, AT_CHECKED("reti", pop_pc()));
 L_kSleep:
   sync();
   if (!avr_has_pending_interrupts(avr) || !sreg[S_I]) avr->state = cpu_Sleeping;
@@ -722,11 +736,13 @@ L_kSpm:
   END_CHECKED(1);
 
 done:
-  avr->pc = pc;
+  avr->pc = here();
   avr->cycle = cycle_base + (count_base - count) + avr_cycle_count_t(last_cycles);
   avr->run_cycle_count = count;
-  return next;
+  return avr_flashaddr_t(next_d - table) * 2;
 #undef DISPATCH
+#undef AT
+#undef AT_CHECKED
 #undef END_AT
 #undef END
 #undef END_CHECKED_AT
