@@ -40,6 +40,9 @@ quantum: 10 us
 seed: 7
 wall_clock_limit: 10 min
 hang_timeout: 500 ms
+# What executes the firmware: fast (the default) or reference (simavr's own
+# interpreter); the outputs are byte-identical (`--core` overrides it).
+core: fast
 recording:
   sample_period: 1 ms
   csv: true

@@ -10,6 +10,7 @@ initial: {theta: 180 deg, cart_position: 0 cm}           # 0 deg = upright, 180 
 duration: 6 s
 quantum: 10 us                                           # lockstep quantum (whole CPU cycles)
 seed: 1                                                  # same seed = byte-identical outputs
+core: fast                                               # or reference: simavr's interpreter, same outputs
 recording: {sample_period: 1 ms, csv: true, vcd: false}
 steps:                                                   # `at:` absolute, `after:` since the previous step ended
   - {at: 0 s, hold: -10 deg}                             # a hand holds the pendulum
