@@ -25,9 +25,6 @@ cosim_room(image LINKS cosim::base PkgConfig::LIBELF)
 cosim_room(record LINKS cosim::base)
 add_subdirectory(steps)
 cosim_room(emulator LINKS cosim::image cosim::base simavr::patched)
-# Threaded dispatch (fast_core.cpp) stays threaded only if GCC does not merge
-# the handlers' identical tails into one shared jump, nor hoist them.
-set_source_files_properties(emulator/src/fast_core.cpp PROPERTIES COMPILE_OPTIONS "-fno-gcse;-fno-crossjumping;-fira-algorithm=priority")
 cosim_room(parts LINKS cosim::emulator cosim::base cosim::plant)
 cosim_room(profile LINKS cosim::emulator cosim::image cosim::base)
 cosim_room(lockstep LINKS cosim::parts cosim::emulator cosim::image cosim::record cosim::steps cosim::base cosim::plant)

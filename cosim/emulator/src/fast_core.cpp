@@ -144,11 +144,11 @@ struct Flags {
 // with an interrupt to look at is the interpreter's (it is one instruction
 // long unless that instruction clears it).
 //
-// Dispatch is threaded (labels as values, a GCC and Clang extension): each
-// handler jumps to the next one itself, which the host predicts far better
-// than one shared indirect jump.
-#pragma GCC diagnostic push
-#pragma GCC diagnostic ignored "-Wpedantic"
+// Dispatch is one switch that every handler goes back to. Threaded dispatch
+// (labels as values, each handler jumping on by itself) measured slower
+// here: its edges are abnormal to GCC, which then keeps the entry and the
+// count in memory at every handler instead of in registers.
+//
 // The helpers below must inline, or the PC, cycle and count they touch live
 // on the stack instead of in registers.
 #define COSIM_ALWAYS_INLINE __attribute__((always_inline))
@@ -288,16 +288,9 @@ avr_flashaddr_t FastCore::Run() noexcept {
     return taken ? 1 + int(d->k / 2) : 1;
   };
 
-  static constexpr const void* kHandlers[] = {
-#define COSIM_FAST_CORE_OP_LABEL(name) &&L_##name,
-      COSIM_FAST_CORE_OPS(COSIM_FAST_CORE_OP_LABEL)
-#undef COSIM_FAST_CORE_OP_LABEL
-  };
-  static_assert(std::size(kHandlers) == std::size_t(Op::kCount));
-
   // No bounds check: past the flash the table's guard entries delegate, and
   // every jump target is inside it (fast_core_decode.h).
-#define DISPATCH() goto* kHandlers[std::size_t(d->op)]
+#define DISPATCH() goto dispatch
   // The ends take the entry of the next instruction.
   // The end of an instruction that called nothing: only the count can end
   // the batch.
@@ -335,9 +328,20 @@ avr_flashaddr_t FastCore::Run() noexcept {
 
   DISPATCH();
 
+dispatch:
+  switch (d->op) {
+#define COSIM_FAST_CORE_OP_CASE(name) \
+  case Op::name:                      \
+    goto L_##name;
+    COSIM_FAST_CORE_OPS(COSIM_FAST_CORE_OP_CASE)
+#undef COSIM_FAST_CORE_OP_CASE
+    case Op::kCount:
+      goto L_kDelegate;
+  }
+
 L_kUndecoded:
   *d = fast_core::Decode({avr->flash, flashend}, here());
-  goto* kHandlers[std::size_t(d->op)];
+  goto dispatch;
 L_kDelegate:
   sync();
   return avr_run_one(avr);  // the fetch fault and the rare forms, as it reports them
@@ -751,6 +755,5 @@ done:
 #undef VR
 }
 #undef COSIM_ALWAYS_INLINE
-#pragma GCC diagnostic pop
 
 }  // namespace cosim
