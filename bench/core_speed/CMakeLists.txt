@@ -14,6 +14,7 @@ target_include_directories(core_speed_stock PRIVATE "${CMAKE_SOURCE_DIR}/tests/s
 
 add_executable(core_speed_cosim core_speed_cosim.cpp)
 target_link_libraries(core_speed_cosim PRIVATE cosim::lockstep)
+target_include_directories(core_speed_cosim PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/..")  # paper_release_steps.h
 
 foreach(_exe core_speed_stock core_speed_cosim)
   add_dependencies(${_exe} pendulum_firmware fixture_busy_sketch)

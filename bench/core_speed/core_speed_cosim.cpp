@@ -21,10 +21,9 @@
 #include "cosim/avr.h"
 #include "cosim/engine.h"
 #include "cosim/scenario.h"
+#include "paper_release_steps.h"
 
 namespace {
-
-constexpr double kDegToRad = 3.14159265358979323846 / 180.0;
 
 void RunBare(const core_speed::Args& a, cosim::ExecutionCore core) {
   cosim::AvrOptions options;
@@ -45,21 +44,7 @@ cosim::Scenario BenchScenario(const core_speed::Args& a, cosim::ExecutionCore co
   s.core = core;
   s.recording.serial_log = false;
   s.wall_clock_limit_s = 3600;  // a slow core on a loaded machine is a figure, not a failure
-  if (a.scenario == "release") {
-    // As engine_speed_bench (scenarios/firmware/release_table3_gains.yaml): the rig, lifted
-    // from hanging, held on the side from which the firmware's loops engage, let go at 2 s.
-    s.plant_preset = "rig";
-    s.seed = 1;
-    const auto at = [&](double time_s, cosim::StepAction action) {
-      cosim::TimedStep step;
-      step.time_s = time_s;
-      step.action = std::move(action);
-      s.steps.push_back(std::move(step));
-    };
-    at(0.0, cosim::HoldStep{-10.0 * kDegToRad});
-    at(1.75, cosim::HoldStep{-3.0 * kDegToRad});
-    at(2.0, cosim::ReleaseStep{});
-  }
+  if (a.scenario == "release") cosim::bench::AddPaperReleaseSteps(s);
   return s;
 }
 

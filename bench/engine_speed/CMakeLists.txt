@@ -3,6 +3,7 @@
 #   cmake --build <build> --target engine_speed
 add_executable(engine_speed_bench engine_speed_bench.cpp)
 target_link_libraries(engine_speed_bench PRIVATE cosim::lockstep cosim::profile)
+target_include_directories(engine_speed_bench PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/..")  # paper_release_steps.h
 target_compile_definitions(engine_speed_bench PRIVATE
   ENGINE_SPEED_ELF="${CMAKE_BINARY_DIR}/firmware/pendulum/pendulum_firmware.elf")
 # --sample names functions with dladdr: export the executable's symbols

@@ -37,6 +37,7 @@
 #include "cosim/avr.h"
 #include "cosim/engine.h"
 #include "cosim/scenario.h"
+#include "paper_release_steps.h"
 #include "pc_sampler.h"
 #include "plant/encoder.h"
 #include "plant/plant.h"
@@ -49,7 +50,6 @@ extern "C" {
 namespace {
 
 constexpr double kFcpuHz = 16e6;
-constexpr double kDegToRad = 3.14159265358979323846 / 180.0;
 
 double ProcessCpuSeconds() {
   timespec t{};
@@ -83,19 +83,7 @@ cosim::Scenario PendulumScenario(const Options& o) {
   s.wall_clock_limit_s = 3600;
   s.quantum_cycles = o.quantum_cycles;
   if (o.max_substep_us > 0.0) s.plant_overrides["integrator.max_substep_s"] = o.max_substep_us * 1e-6;
-  // As scenarios/firmware/release_table3_gains.yaml: the rig, lifted from
-  // hanging, held on the side from which the firmware's loops engage, let go.
-  s.plant_preset = "rig";
-  s.seed = 1;
-  const auto at = [&](double time_s, cosim::StepAction action) {
-    cosim::TimedStep step;
-    step.time_s = time_s;
-    step.action = std::move(action);
-    s.steps.push_back(std::move(step));
-  };
-  at(0.0, cosim::HoldStep{-10.0 * kDegToRad});
-  at(1.75, cosim::HoldStep{-3.0 * kDegToRad});
-  if (!o.held) at(2.0, cosim::ReleaseStep{});
+  cosim::bench::AddPaperReleaseSteps(s, o.held);
   return s;
 }
 

@@ -291,9 +291,8 @@ avr_flashaddr_t FastCore::Run() noexcept {
   // No bounds check: past the flash the table's guard entries delegate, and
   // every jump target is inside it (fast_core_decode.h).
 #define DISPATCH() goto dispatch
-  // The ends take the entry of the next instruction.
-  // The end of an instruction that called nothing: only the count can end
-  // the batch.
+  // The ends take the entry of the next instruction. The end of an
+  // instruction that called nothing: only the count can end the batch.
 #define END_AT(cycles, target)                \
   do {                                        \
     next_d = (target);                        \
@@ -306,17 +305,17 @@ avr_flashaddr_t FastCore::Run() noexcept {
     DISPATCH();                               \
   } while (0)
 #define END(cycles) END_AT(cycles, d + 1)
-  // The end of an instruction that may have called out.
-#define END_CHECKED_AT(cycles, target)                                                                  \
-  do {                                                                                                  \
-    next_d = (target);                                                                                  \
-    if (avr->state != cpu_Running || count <= avr_cycle_count_t(cycles) || avr->interrupt_state != 0) { \
-      last_cycles = (cycles);                                                                           \
-      goto done;                                                                                        \
-    }                                                                                                   \
-    count -= avr_cycle_count_t(cycles);                                                                 \
-    d = next_d;                                                                                         \
-    DISPATCH();                                                                                         \
+  // The end of an instruction that may have called out: the CPU state and
+  // the interrupt state may end the batch too. (`target` is evaluated once:
+  // it may be a checked jump.)
+#define END_CHECKED_AT(cycles, target)                            \
+  do {                                                            \
+    next_d = (target);                                            \
+    if (avr->state != cpu_Running || avr->interrupt_state != 0) { \
+      last_cycles = (cycles);                                     \
+      goto done;                                                  \
+    }                                                             \
+    END_AT(cycles, next_d);                                       \
   } while (0)
 #define END_CHECKED(cycles) END_CHECKED_AT(cycles, d + 1)
   // The entry of a byte address in the flash; of a jump's target once checked
