@@ -82,6 +82,17 @@ TEST(MisbehavingFirmware, PushThroughAGarbageStackPointerIsRefused) {
   EXPECT_EQ(c.result.site->symbol, "garbage_push+0x0");
 }
 
+// SP one below SRAM is a full stack, not an overflow: only the push after
+// it writes outside (found by a stranger's firmware, which was stopped one
+// push early).
+TEST(MisbehavingFirmware, AStackFullToTheFirstSramByteRunsOnAndThePushPastItCrashes) {
+  const Crash c = RunFixture("stack_to_the_floor");
+  ExpectEarlyCrash(c);
+  EXPECT_EQ(c.result.detail, "stack pointer outside SRAM");
+  EXPECT_EQ(c.result.site->symbol, "push_past_floor+0x0");
+  EXPECT_EQ(c.portb & 0x01, 0x01) << "the CPU ran past the push that filled the stack";
+}
+
 TEST(MisbehavingFirmware, CallThroughAGarbageStackPointerIsRefusedAtTheCall) {
   const Crash c = RunFixture("sp_garbage_call");
   ExpectEarlyCrash(c);

@@ -30,14 +30,19 @@ void FaultMonitor::ArmStackFloor(StackAlarm alarm, void* context) noexcept {
   if (alarm_ == nullptr) avr_irq_register_notify(&avr_->stack_floor_irq, &FaultMonitor::OnStackFloor, this);
   alarm_ = alarm;
   alarm_context_ = context;
-  avr_->stack_floor = config_.static_data_end > config_.sram_start ? config_.static_data_end : config_.sram_start;
+  // SP points at the next free byte: a stack that fills SRAM down to the
+  // floor's byte leaves SP one below it, and only the push after that writes
+  // outside (a real Mega's full stack, not an overflow).
+  const std::uint32_t floor =
+      config_.static_data_end > config_.sram_start ? config_.static_data_end : config_.sram_start;
+  avr_->stack_floor = std::uint16_t(floor - 1);
 }
 
 void FaultMonitor::OnStackFloor(avr_irq_t*, std::uint32_t sp, void* self) noexcept {
   auto* monitor = static_cast<FaultMonitor*>(self);
   monitor->avr_->stack_floor = 0;  // once is enough
   const bool into_data =
-      monitor->config_.static_data_end > monitor->config_.sram_start && sp >= monitor->config_.sram_start;
+      monitor->config_.static_data_end > monitor->config_.sram_start && sp + 1u >= monitor->config_.sram_start;
   const DetectedFault fault{
       Outcome::kCrashed,
       into_data ? "stack overflowed into the static data (.data/.bss)" : "stack pointer outside SRAM",
@@ -56,10 +61,11 @@ std::optional<DetectedFault> FaultMonitor::Check(Cycles now) noexcept {
     return DetectedFault{Outcome::kCrashed, "program counter outside the firmware's code", pc, now};
   }
   const std::uint16_t sp = std::uint16_t(avr_->data[R_SPL] | (avr_->data[R_SPH] << 8));
-  if (sp > avr_->ramend || sp < config_.sram_start) {
+  // As for the floor: SP one below SRAM (or the static data) is a full stack.
+  if (sp > avr_->ramend || sp + 1u < config_.sram_start) {
     return DetectedFault{Outcome::kCrashed, "stack pointer outside SRAM", pc, now};
   }
-  if (config_.static_data_end != 0 && sp < config_.static_data_end) {
+  if (config_.static_data_end != 0 && sp + 1u < config_.static_data_end) {
     return DetectedFault{Outcome::kCrashed, "stack overflowed into the static data (.data/.bss)", pc, now};
   }
   return CheckHang(now);
