@@ -107,7 +107,8 @@ function(_avr_archive name dir_list out_var)
 endfunction()
 
 function(add_avr_firmware target)
-  cmake_parse_arguments(FW "NO_ARDUINO_CORE" "OUTPUT_DIR;MCU;VARIANT" "SOURCES;INCLUDE_DIRS;LIBRARIES;DEFINITIONS" ${ARGN})
+  cmake_parse_arguments(FW "NO_ARDUINO_CORE" "OUTPUT_DIR;MCU;VARIANT" "SOURCES;INCLUDE_DIRS;LIBRARIES;DEFINITIONS;LINK_OPTIONS"
+                        ${ARGN})
   if(NOT FW_MCU)
     set(FW_MCU ${AVR_MCU})
     set(FW_VARIANT mega)
@@ -166,7 +167,7 @@ function(add_avr_firmware target)
   set(_hex "${FW_OUTPUT_DIR}/${target}.hex")
   add_custom_command(OUTPUT "${_elf}" "${_hex}"
     COMMAND ${AVR_GCC} -mmcu=${FW_MCU} -Os -g -flto -fuse-linker-plugin -Wl,--gc-sections
-            -Wl,-Map=${FW_OUTPUT_DIR}/${target}.map
+            -Wl,-Map=${FW_OUTPUT_DIR}/${target}.map ${FW_LINK_OPTIONS}
             -o "${_elf}" ${_objs} ${_libs} ${_core_lib} -lm
     COMMAND ${AVR_OBJCOPY} -O ihex -R .eeprom "${_elf}" "${_hex}"
     COMMAND ${CMAKE_COMMAND} -DELF=${_elf} -DAVR_SIZE=${AVR_SIZE} -DNAME=${target} -DMCU=${FW_MCU}

@@ -149,10 +149,11 @@ TEST_F(LoaderTest, UnknownKey) {
 }
 
 TEST_F(LoaderTest, UnknownTopLevelKey) {
-  EXPECT_EQ(ErrorOf("name: t\nduraton: 1 s\n"),
-            "s.yaml:2:1: expected one of the keys name, description, controller, firmware, model, wiring, plant, "
-            "sensors, initial, eeprom, duration, quantum, seed, wall_clock_limit, hang_timeout, recording, steps, "
-            "expect, sweep, compare, monte_carlo in the scenario, got `duraton`");
+  EXPECT_EQ(
+      ErrorOf("name: t\nduraton: 1 s\n"),
+      "s.yaml:2:1: expected one of the keys name, description, controller, firmware, model, wiring, plant, "
+      "sensors, initial, eeprom, duration, quantum, seed, wall_clock_limit, hang_timeout, core, recording, steps, "
+      "expect, sweep, compare, monte_carlo in the scenario, got `duraton`");
 }
 
 TEST_F(LoaderTest, DuplicateKey) {

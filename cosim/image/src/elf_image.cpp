@@ -64,6 +64,51 @@ void CheckFits(const std::filesystem::path& path, const char* what, std::size_t 
   }
 }
 
+struct FlashSection {
+  std::string name;
+  std::uint32_t address;
+  std::vector<std::uint8_t> bytes;
+  bool code;
+};
+
+// Widens the image to hold `others` at their addresses (erased flash, 0xFF,
+// in between), refusing one that overlaps .text + .data or another, or
+// leaves the flash; code sections move the end of the code (a jump there is
+// not outside it).
+void PlaceOtherSections(const std::filesystem::path& path, std::vector<FlashSection>& others, const ElfLimits& limits,
+                        ElfImage& image) {
+  if (others.empty()) return;
+  std::sort(others.begin(), others.end(), [](const auto& a, const auto& b) { return a.address < b.address; });
+  std::uint64_t first = image.flash_base, end = image.flash_base + image.flash.size();
+  for (const FlashSection& s : others) {
+    const std::uint64_t s_end = std::uint64_t(s.address) + s.bytes.size();
+    if (s_end > limits.flash_bytes) {
+      Fail(path, "ELF section " + s.name + " ends past the flash (" + std::to_string(limits.flash_bytes) + " bytes)");
+    }
+    first = std::min<std::uint64_t>(first, s.address);
+    end = std::max(end, s_end);
+  }
+  std::vector<std::uint8_t> flash(std::size_t(end - first), 0xFF);
+  std::vector<bool> used(flash.size(), false);
+  auto place = [&](const std::string& name, std::uint64_t address, const std::vector<std::uint8_t>& bytes) {
+    for (std::size_t i = 0; i < bytes.size(); ++i) {
+      const std::size_t at = std::size_t(address - first) + i;
+      if (used[at]) Fail(path, "ELF section " + name + " overlaps other code or data in the flash");
+      used[at] = true;
+      flash[at] = bytes[i];
+    }
+  };
+  place(".text and .data", image.flash_base, image.flash);
+  for (const FlashSection& s : others) {
+    place(s.name, s.address, s.bytes);
+    image.flash_bytes_used += std::uint32_t(s.bytes.size());
+    if (s.code)
+      image.code_end_byte = std::max<std::uint32_t>(image.code_end_byte, s.address + std::uint32_t(s.bytes.size()));
+  }
+  image.flash_base = std::uint32_t(first);
+  image.flash = std::move(flash);
+}
+
 }  // namespace
 
 ElfImage ReadElfImage(const std::filesystem::path& path, const ElfLimits& limits) {
@@ -86,6 +131,7 @@ ElfImage ReadElfImage(const std::filesystem::path& path, const ElfLimits& limits
 
   ElfImage image;
   std::vector<std::uint8_t> text, data;
+  std::vector<FlashSection> others;  // other sections in the flash: a bootloader's, a far table's
   bool have_text = false;
   std::uint64_t ram_bytes = 0;
   Elf_Scn* scn = nullptr;
@@ -112,6 +158,12 @@ ElfImage ReadElfImage(const std::filesystem::path& path, const ElfLimits& limits
       if (!lock.empty()) image.lockbits = lock.front();
     } else if (section == ".mmcu") {
       image.mmcu = MmcuName(SectionBytes(path, scn, shdr, name));
+    } else if ((shdr.sh_flags & SHF_ALLOC) != 0 && shdr.sh_type == SHT_PROGBITS && shdr.sh_size > 0 &&
+               shdr.sh_addr < limits.flash_bytes) {
+      // Placed in the flash by the link (--section-start, a linker script),
+      // as avr-objcopy puts it in a HEX: loaded where it says.
+      others.push_back({section, std::uint32_t(shdr.sh_addr), SectionBytes(path, scn, shdr, name),
+                        (shdr.sh_flags & SHF_EXECINSTR) != 0});
     }
   }
   if (!have_text || text.empty()) Fail(path, "ELF has no code (.text)");
@@ -123,6 +175,8 @@ ElfImage ReadElfImage(const std::filesystem::path& path, const ElfLimits& limits
   image.code_end_byte = image.flash_base + std::uint32_t(text.size());
   image.flash = std::move(text);
   image.flash.insert(image.flash.end(), data.begin(), data.end());
+  image.flash_bytes_used = std::uint32_t(image.flash.size());
+  PlaceOtherSections(path, others, limits, image);
   return image;
 }
 

@@ -73,7 +73,7 @@ void ReadFirmwareSize(const std::filesystem::path& firmware, RunReport& r) {
       r.flash_bytes = flash;
     } else {
       const ElfImage image = ReadElfImage(firmware, {kFlashBytes, kEepromBytes, kFuseBytes});
-      r.flash_bytes = image.flash.size();
+      r.flash_bytes = image.flash_bytes_used;
       r.ram_bytes = image.ram_bytes;
     }
   } catch (const std::exception&) {

@@ -886,10 +886,11 @@ Scenario ReadScenario(const YAML::Node& root, const std::filesystem::path& file,
     ctx.Fail(YAML::Mark(), "expected a map of scenario fields (name, duration, ...), got an empty file");
   }
   if (!root.IsMap()) ctx.Expected(root, "a map of scenario fields (name, duration, ...)");
-  const MapReader top(ctx, root, "", {"name",  "description",      "controller",   "firmware",  "model",    "wiring",
-                                      "plant", "sensors",          "initial",      "eeprom",    "duration", "quantum",
-                                      "seed",  "wall_clock_limit", "hang_timeout", "recording", "steps",    "expect",
-                                      "sweep", "compare",          "monte_carlo",  "core"});
+  const MapReader top(
+      ctx, root, "",
+      {"name",      "description", "controller", "firmware", "model",   "wiring",           "plant",        "sensors",
+       "initial",   "eeprom",      "duration",   "quantum",  "seed",    "wall_clock_limit", "hang_timeout", "core",
+       "recording", "steps",       "expect",     "sweep",    "compare", "monte_carlo"});
   Scenario s;
   s.source_file = file;
   s.name = detail::ReadString(ctx, top.Require("name", "a short name for reports"), "name");

@@ -14,9 +14,13 @@
 namespace cosim {
 
 struct ElfImage {
-  std::uint32_t flash_base = 0;          // byte address of .text
-  std::vector<std::uint8_t> flash;       // .text, then .data's initial values
-  std::uint32_t code_end_byte = 0;       // first byte past .text
+  // From flash_base: .text, then .data's initial values, and every other
+  // section the link placed in the flash (a bootloader's, a far table: at
+  // its address, erased flash 0xFF in the gaps), as avr-objcopy's HEX has it.
+  std::uint32_t flash_base = 0;
+  std::vector<std::uint8_t> flash;
+  std::uint32_t code_end_byte = 0;       // first byte past the last code (.text or another executable section)
+  std::uint32_t flash_bytes_used = 0;    // the sections' bytes, without the gaps between them
   std::vector<std::uint8_t> eeprom;      // .eeprom (empty: none)
   std::vector<std::uint8_t> fuses;       // .fuse (empty: none)
   std::optional<std::uint8_t> lockbits;  // .lock
