@@ -87,8 +87,12 @@ void PrintSummary(const Scenario& s, const RunResult& r) {
   std::printf("scenario        %s (%s)\n", s.name.c_str(), s.source_file.string().c_str());
   std::printf("outcome         %s: %s\n", std::string(OutcomeName(r.outcome)).c_str(), r.detail.c_str());
   if (r.site) {
-    std::printf("  where         cycle %" PRIu64 " (t = %.6f s), PC 0x%05x %s\n", r.site->cycle.count,
-                ToSeconds(r.site->cycle, kMegaCpuHz), r.site->pc_byte_address, r.site->symbol.c_str());
+    // With no symbol there (a HEX) the symbol is the PC again: said once.
+    char pc[16];
+    std::snprintf(pc, sizeof pc, "0x%05x", r.site->pc_byte_address);
+    const bool named = r.site->symbol != pc;
+    std::printf("  where         cycle %" PRIu64 " (t = %.6f s), PC %s%s%s\n", r.site->cycle.count,
+                ToSeconds(r.site->cycle, kMegaCpuHz), pc, named ? " " : "", named ? r.site->symbol.c_str() : "");
   }
   std::printf("simulated       %.6f s (%" PRIu64 " cycles)\n", r.simulated_s, r.simulated.count);
   std::printf("wall            %.3f s (%.2fx real time)\n", r.wall_s, r.realtime_factor);

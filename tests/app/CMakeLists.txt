@@ -72,6 +72,13 @@ add_test(NAME cli.crashing_firmware_exits_3
                  -DEXPECT_FILE=${_out}/crashing_firmware/crashing_firmware.junit.xml
                  "-DEXPECT_IN_FILE=<error type=\"crashed\"" -P ${_check})
 
+# The same crash from the HEX, which has no symbols: the summary gives the
+# PC once (it said "PC 0x007fc 0x007fc").
+add_test(NAME cli.crash_in_a_hex_names_its_pc_once
+         COMMAND ${CMAKE_COMMAND} -DCOSIM=$<TARGET_FILE:cosim> -DSCENARIO=${_data}/crashing_hex.yaml
+                 -DOUT=${_out}/crashing_hex -DEXPECT_RC=3
+                 "-DEXPECT_OUTPUT=(t = 0.200783 s), PC 0x007fc\n" -P ${_check})
+
 # A watchdog reset the scenario does not expect breaks the run: exit 3 and a
 # JUnit error; expected (`outcome: watchdog_reset`), the expectations decide.
 add_test(NAME cli.unexpected_watchdog_reset_exits_3
