@@ -57,37 +57,39 @@ constexpr std::uint32_t kFirstDirectAddress = MAX_IOs + 31;
 // and S comes from the N and V just computed, not read back.
 struct Flags {
   std::uint8_t* s;
+  std::uint8_t& c_flag;  // SREG.C and SREG.Z: the executor's registers (FastCore::Run)
+  std::uint8_t& z_flag;
 
   void Zns(std::uint8_t res) const noexcept {
     const auto n = std::uint8_t(res >> 7);
-    s[S_Z] = res == 0;
+    z_flag = res == 0;
     s[S_N] = n;
     s[S_S] = n ^ s[S_V];
   }
   void Zns16(std::uint16_t res) const noexcept {
     const auto n = std::uint8_t(res >> 15);
-    s[S_Z] = res == 0;
+    z_flag = res == 0;
     s[S_N] = n;
     s[S_S] = n ^ s[S_V];
   }
   void Nzvs(std::uint8_t res, std::uint8_t v) const noexcept {
     const auto n = std::uint8_t(res >> 7);
     s[S_V] = v;
-    s[S_Z] = res == 0;
+    z_flag = res == 0;
     s[S_N] = n;
     s[S_S] = n ^ v;
   }
   void AddZns(std::uint8_t res, std::uint8_t rd, std::uint8_t rr) const noexcept {
     const unsigned carry = (rd & rr) | ((rd | rr) & ~unsigned(res));
     s[S_H] = (carry >> 3) & 1;
-    s[S_C] = (carry >> 7) & 1;
+    c_flag = (carry >> 7) & 1;
     Nzvs(res, std::uint8_t((((rd ^ res) & (rr ^ res)) >> 7) & 1));
   }
   // H and C; the overflow.
   std::uint8_t SubHc(std::uint8_t res, std::uint8_t rd, std::uint8_t rr) const noexcept {
     const unsigned borrow = (~unsigned(rd) & rr) | (res & (~unsigned(rd) | rr));
     s[S_H] = (borrow >> 3) & 1;
-    s[S_C] = (borrow >> 7) & 1;
+    c_flag = (borrow >> 7) & 1;
     return std::uint8_t((((rd ^ rr) & (rd ^ res)) >> 7) & 1);
   }
   void SubZns(std::uint8_t res, std::uint8_t rd, std::uint8_t rr) const noexcept { Nzvs(res, SubHc(res, rd, rr)); }
@@ -98,13 +100,13 @@ struct Flags {
     // carry of SBC/SBCI/CPC taken from bit 4 instead of bit 3.
     const unsigned borrow = (~unsigned(rd) & rr) | (res & (~unsigned(rd) | rr));
     s[S_H] = (borrow >> 4) & 1;
-    s[S_C] = (borrow >> 7) & 1;
+    c_flag = (borrow >> 7) & 1;
     const auto v = std::uint8_t((((rd ^ rr) & (rd ^ res)) >> 7) & 1);
 #else
     const std::uint8_t v = SubHc(res, rd, rr);
 #endif
     const auto n = std::uint8_t(res >> 7);
-    if (res) s[S_Z] = 0;
+    if (res) z_flag = 0;
     s[S_V] = v;
     s[S_N] = n;
     s[S_S] = n ^ v;
@@ -112,8 +114,8 @@ struct Flags {
   void Zcvs(std::uint8_t res, std::uint8_t vr) const noexcept {
     const auto c = std::uint8_t(vr & 1);
     const auto v = std::uint8_t(s[S_N] ^ c);
-    s[S_Z] = res == 0;
-    s[S_C] = c;
+    z_flag = res == 0;
+    c_flag = c;
     s[S_V] = v;
     s[S_S] = s[S_N] ^ v;
   }
@@ -121,8 +123,8 @@ struct Flags {
     const auto c = std::uint8_t(vr & 1);
     const auto n = std::uint8_t(res >> 7);
     const auto v = std::uint8_t(n ^ c);
-    s[S_Z] = res == 0;
-    s[S_C] = c;
+    z_flag = res == 0;
+    c_flag = c;
     s[S_N] = n;
     s[S_V] = v;
     s[S_S] = n ^ v;
@@ -157,7 +159,12 @@ avr_flashaddr_t FastCore::Run() noexcept {
   if ((avr->pc & 1) != 0 || avr->pc >= avr->flashend || avr->interrupt_state != 0) return avr_run_one(avr);
   std::uint8_t* const data = avr->data;
   std::uint8_t* const sreg = avr->sreg;
-  const Flags f{sreg};
+  // C and Z live in registers through the batch (ADC, SBC, CPC and the
+  // branches read them instruction after instruction) and are in
+  // avr->sreg whenever anything outside can look: sync() writes them back.
+  std::uint8_t c_flag = sreg[S_C];
+  std::uint8_t z_flag = sreg[S_Z];
+  const Flags f{sreg, c_flag, z_flag};
   Decoded* const table = decoded_.data();
   const std::uint32_t ramend = avr->ramend;
   const std::uint32_t flashend = avr->flashend;
@@ -177,13 +184,31 @@ avr_flashaddr_t FastCore::Run() noexcept {
 
   auto here = [&]() COSIM_ALWAYS_INLINE { return avr_flashaddr_t(d - table) * 2; };
   auto sync = [&]() COSIM_ALWAYS_INLINE {
+    sreg[S_C] = c_flag;
+    sreg[S_Z] = z_flag;
     avr->pc = here();
     avr->cycle = cycle_base + (count_base - count);
     avr->run_cycle_count = count;
   };
   auto reload = [&]() COSIM_ALWAYS_INLINE {
+    c_flag = sreg[S_C];
+    z_flag = sreg[S_Z];
     cycle_base = avr->cycle;
     count_base = count = avr->run_cycle_count;
+  };
+  // An SREG bit by number, where it lives now (by value: a reference to
+  // c_flag or z_flag would keep them in memory).
+  auto flag = [&](unsigned bit) COSIM_ALWAYS_INLINE -> std::uint8_t {
+    return bit == S_C ? c_flag : bit == S_Z ? z_flag : sreg[bit];
+  };
+  auto set_flag = [&](unsigned bit, std::uint8_t v) COSIM_ALWAYS_INLINE {
+    if (bit == S_C) {
+      c_flag = v;
+    } else if (bit == S_Z) {
+      z_flag = v;
+    } else {
+      sreg[bit] = v;
+    }
   };
   auto word_at = [data](unsigned r) COSIM_ALWAYS_INLINE { return std::uint16_t(data[r] | (data[r + 1] << 8)); };
   auto sram = [&](std::uint32_t first, std::uint32_t last)
@@ -355,7 +380,7 @@ L_kAdd : {
 }
 L_kAdc : {
   const std::uint8_t vd = VD, vr = VR;
-  const auto res = std::uint8_t(vd + vr + sreg[S_C]);
+  const auto res = std::uint8_t(vd + vr + c_flag);
   VD = res;
   f.AddZns(res, vd, vr);
   END(1);
@@ -369,7 +394,7 @@ L_kSub : {
 }
 L_kSbc : {
   const std::uint8_t vd = VD, vr = VR;
-  const auto res = std::uint8_t(vd - vr - sreg[S_C]);
+  const auto res = std::uint8_t(vd - vr - c_flag);
   VD = res;
   f.SubRzns(res, vd, vr);
   END(1);
@@ -381,7 +406,7 @@ L_kCp : {
 }
 L_kCpc : {
   const std::uint8_t vd = VD, vr = VR;
-  f.SubRzns(std::uint8_t(vd - vr - sreg[S_C]), vd, vr);
+  f.SubRzns(std::uint8_t(vd - vr - c_flag), vd, vr);
   END(1);
 }
 L_kAnd : {
@@ -436,8 +461,8 @@ L_kMul : {
   }
   data[0] = std::uint8_t(res);
   data[1] = std::uint8_t(std::uint16_t(res) >> 8);
-  sreg[S_C] = c;
-  sreg[S_Z] = res == 0;
+  c_flag = c;
+  z_flag = res == 0;
   END(2);
 }
 L_kCpse : {
@@ -451,7 +476,7 @@ L_kCpi : {
 }
 L_kSbci : {
   const std::uint8_t vd = VD;
-  const auto res = std::uint8_t(vd - d->b - sreg[S_C]);
+  const auto res = std::uint8_t(vd - d->b - c_flag);
   VD = res;
   f.SubRzns(res, vd, d->b);
   END(1);
@@ -482,7 +507,7 @@ L_kCom : {
   const auto res = std::uint8_t(0xff - VD);
   VD = res;
   f.Znv0s(res);
-  sreg[S_C] = 1;
+  c_flag = 1;
   END(1);
 }
 L_kNeg : {
@@ -491,7 +516,7 @@ L_kNeg : {
   VD = res;
   sreg[S_H] = ((res >> 3) | (vd >> 3)) & 1;
   sreg[S_V] = res == 0x80;
-  sreg[S_C] = res != 0;
+  c_flag = res != 0;
   f.Zns(res);
   END(1);
 }
@@ -529,7 +554,7 @@ L_kLsr : {
 }
 L_kRor : {
   const std::uint8_t vd = VD;
-  const auto res = std::uint8_t((sreg[S_C] ? 0x80 : 0) | vd >> 1);
+  const auto res = std::uint8_t((c_flag ? 0x80 : 0) | vd >> 1);
   VD = res;
   f.Zcnvs(res, vd);
   END(1);
@@ -551,10 +576,10 @@ L_kSbiw : {
   data[d->a] = std::uint8_t(res);
   if (add) {
     sreg[S_V] = ((~vp & res) >> 15) & 1;
-    sreg[S_C] = ((~res & vp) >> 15) & 1;
+    c_flag = ((~res & vp) >> 15) & 1;
   } else {
     sreg[S_V] = ((vp & ~res) >> 15) & 1;
-    sreg[S_C] = ((res & ~vp) >> 15) & 1;
+    c_flag = ((res & ~vp) >> 15) & 1;
   }
   f.Zns16(res);
   END(2);
@@ -676,7 +701,7 @@ L_kSbrs : {
 }
 L_kBset:
   if (d->a != S_I) {
-    sreg[d->a] = d->b;
+    set_flag(d->a, d->b);
     END(1);
   }
   sync();
@@ -684,10 +709,10 @@ L_kBset:
   reload();
   END_CHECKED(1);
 L_kBrbs:
-  if (sreg[d->a] != 0) END_AT(2, AT(d->k));
+  if (flag(d->a) != 0) END_AT(2, AT(d->k));
   END(1);
 L_kBrbc:
-  if (sreg[d->a] == 0) END_AT(2, AT(d->k));
+  if (flag(d->a) == 0) END_AT(2, AT(d->k));
   END(1);
 L_kRjmp:
   END_AT(2, AT(d->k));
@@ -739,6 +764,8 @@ L_kSpm:
   END_CHECKED(1);
 
 done:
+  sreg[S_C] = c_flag;
+  sreg[S_Z] = z_flag;
   avr->pc = here();
   avr->cycle = cycle_base + (count_base - count) + avr_cycle_count_t(last_cycles);
   avr->run_cycle_count = count;
