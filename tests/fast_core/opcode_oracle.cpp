@@ -278,6 +278,13 @@ OpcodeFuzzReport ExhaustiveAlu(std::size_t max_reported) {
         for (std::uint8_t sreg : flags_in)
           bench.Case(Immediate(base, k), std::uint8_t(a), 0, 0, sreg, report, max_reported);
   }
+  // The same with Rd = Rr = r16 (LSL, ROL, CLR, TST...: decoded apart)
+  for (const std::uint16_t base : std::initializer_list<std::uint16_t>{0x0c00, 0x1c00, 0x1800, 0x0800, 0x1400, 0x0400,
+                                                                       0x2000, 0x2800, 0x2400, 0x2c00}) {
+    for (unsigned a = 0; a < 256; ++a)
+      for (std::uint8_t sreg : flags_in)
+        bench.Case(std::uint16_t(base | 0x0300), std::uint8_t(a), 0, 0, sreg, report, max_reported);
+  }
   // COM NEG SWAP INC ASR LSR ROR DEC on r16 (1001 010d dddd 0xxx / 1010)
   for (const std::uint16_t low : std::initializer_list<std::uint16_t>{0x0, 0x1, 0x2, 0x3, 0x5, 0x6, 0x7, 0xa}) {
     const auto opcode = std::uint16_t(0x9400 | (16u << 4) | low);

@@ -22,7 +22,7 @@ OpcodeFuzzReport FuzzEveryOpcode(unsigned states, std::uint64_t seed, std::size_
 
 // The arithmetic and logic instructions over every operand value: ADD, ADC,
 // SUB, SBC, CP, CPC, AND, OR, EOR, MOV (r16, r17) for every pair of values
-// and every carry and zero flag in; CPI, SUBI, SBCI, ANDI, ORI, LDI for every
+// and every carry and zero flag in, and with r16 as both operands (LSL, ROL); CPI, SUBI, SBCI, ANDI, ORI, LDI for every
 // K and value; COM, NEG, SWAP, INC, DEC, ASR, LSR, ROR for every value and
 // carry; ADIW and SBIW for every K and 4096 words; the multiplications for
 // every pair. Registers, SREG, cycle and PC compared after each.

@@ -385,6 +385,18 @@ L_kAdc : {
   f.AddZns(res, vd, vr);
   END(1);
 }
+// ADD/ADC Rd, Rd: the carry terms of AddZns with rd == rr reduce to rd
+// itself (H = bit 3, C = bit 7), the overflow to (rd ^ res) in bit 7.
+L_kLsl:
+L_kRol : {
+  const std::uint8_t vd = VD;
+  const auto res = std::uint8_t((vd << 1) | (d->op == Op::kRol ? c_flag : 0));
+  VD = res;
+  sreg[S_H] = (vd >> 3) & 1;
+  c_flag = vd >> 7;
+  f.Nzvs(res, std::uint8_t((vd ^ res) >> 7));
+  END(1);
+}
 L_kSub : {
   const std::uint8_t vd = VD, vr = VR;
   const auto res = std::uint8_t(vd - vr);

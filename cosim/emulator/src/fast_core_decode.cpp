@@ -39,7 +39,8 @@ Decoded Decode0(std::uint32_t o) noexcept {
     case 0x0400:
       return Make(Op::kCpc, D5(o), R5(o));
     case 0x0c00:
-      return Make(Op::kAdd, D5(o), R5(o));
+      // LSL is ADD Rd, Rd: its flags are far simpler (the shift ROL/LSL chains of division loops)
+      return Make(D5(o) == R5(o) ? Op::kLsl : Op::kAdd, D5(o), R5(o));
     case 0x0800:
       return Make(Op::kSbc, D5(o), R5(o));
     default:
@@ -77,7 +78,7 @@ Decoded Decode1(std::uint32_t o, const FlashView& flash, std::uint32_t pc) noexc
     case 0x1400:
       return Make(Op::kCp, D5(o), R5(o));
     default:
-      return Make(Op::kAdc, D5(o), R5(o));
+      return Make(D5(o) == R5(o) ? Op::kRol : Op::kAdc, D5(o), R5(o));
   }
 }
 

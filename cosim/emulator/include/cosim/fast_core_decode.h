@@ -18,6 +18,8 @@ namespace cosim::fast_core {
   /* two registers: a = d, b = r */                                                \
   X(kAdd)                                                                          \
   X(kAdc)                                                                          \
+  X(kLsl) /* ADD Rd, Rd: a = d */                                                  \
+  X(kRol) /* ADC Rd, Rd: a = d */                                                  \
   X(kSub)                                                                          \
   X(kSbc)                                                                          \
   X(kCp)                                                                           \
