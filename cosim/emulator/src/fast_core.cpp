@@ -681,13 +681,42 @@ L_kElpmInc : {
   END_CHECKED(3);
 }
 L_kIn : {
+  if (d->k == R_SREG) {
+    // _avr_get_ram's SREG: the byte rebuilt from the bits (no I/O callback
+    // or IRQ is ever called for it), kept in data[R_SREG] too.
+    std::uint8_t v = std::uint8_t(c_flag | (z_flag << 1));
+    for (unsigned bit = S_N; bit <= S_I; ++bit) v = std::uint8_t(v | (sreg[bit] << bit));
+    data[R_SREG] = v;
+    VD = v;
+    END(1);
+  }
   const std::uint8_t v = get_ram(std::uint16_t(d->k));
   VD = v;
   END_CHECKED(1);
 }
-L_kOut:
+L_kOut : {
+  const auto& sreg_io = avr->io[AVR_DATA_TO_IO(R_SREG)];
+  if (d->k == R_SREG && sreg_io.w.c == nullptr && sreg_io.irq == nullptr) {
+    // _avr_set_r's SREG: every bit set as avr_sreg_set sets it; only a
+    // change of I is seen outside (its IRQ), so only that calls out.
+    const std::uint8_t v = VD;
+    data[R_SREG] = v;
+    c_flag = v & 1;
+    z_flag = (v >> 1) & 1;
+    for (unsigned bit = S_N; bit < S_I; ++bit) sreg[bit] = (v >> bit) & 1;
+    const auto i = std::uint8_t(v >> 7);
+    if (i == sreg[S_I]) {
+      if (i == 0) avr->interrupt_state = 0;
+      END_CHECKED(1);
+    }
+    sync();
+    avr_sreg_set(avr, S_I, i);
+    reload();
+    END_CHECKED(1);
+  }
   set_ram(std::uint16_t(d->k), VD);
   END_CHECKED(1);
+}
 L_kCbi:
 L_kSbi : {
   const std::uint8_t v = get_ram(d->a);
@@ -715,6 +744,10 @@ L_kBset:
   if (d->a != S_I) {
     set_flag(d->a, d->b);
     END(1);
+  }
+  if (sreg[S_I] == d->b) {  // avr_sreg_set with no change of I: no IRQ, only CLI's interrupt state
+    if (d->b == 0) avr->interrupt_state = 0;
+    END_CHECKED(1);
   }
   sync();
   avr_sreg_set(avr, S_I, d->b);
