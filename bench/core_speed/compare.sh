@@ -16,9 +16,9 @@
 set -euo pipefail
 (( $# == 4 )) || { echo "usage: $0 STOCK_EXE COSIM_EXE PAPER_ELF BUSY_ELF" >&2; exit 2; }
 stock_exe=$1 cosim_exe=$2 paper_elf=$3 busy_elf=$4
-rounds=${ROUNDS:-5}
-paper_s=${PAPER_S:-10}  # the whole release scenario: held, let go at 2 s, balanced, falls at about 8 s
-busy_s=${BUSY_S:-5}
+rounds=${ROUNDS:-21}  # short runs, many rounds: a ratio pairs runs close in time
+paper_s=${PAPER_S:-3}  # the release scenario: held, let go at 2 s, balancing
+busy_s=${BUSY_S:-2}
 
 firmware=(paper busy_sketch)
 declare -A elf=([paper]=$paper_elf [busy_sketch]=$busy_elf)
