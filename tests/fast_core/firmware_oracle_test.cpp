@@ -248,6 +248,8 @@ TEST_P(PaperFirmware, RunsIdenticallyOnBothCores) {
   ExpectIdentical(l);
   EXPECT_GT(l.points, 20000u);
   EXPECT_GT(l.interrupts, 1000u) << "the paper's firmware runs timer and encoder interrupts";
+  RecordProperty("points", int(l.points));
+  RecordProperty("interrupt_entries", int(l.interrupts));
 }
 
 INSTANTIATE_TEST_SUITE_P(Scenarios, PaperFirmware,
