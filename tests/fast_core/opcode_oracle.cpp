@@ -19,6 +19,8 @@ extern "C" {
 namespace cosim::test {
 namespace {
 
+// Not cosim::AvrPtr: this file is also built into the mutant test, which
+// links simavr and the core's two sources but not the emulator room.
 struct AvrFree {
   void operator()(avr_t* avr) const noexcept {
     avr_terminate(avr);

@@ -6,10 +6,10 @@
 
 #include <algorithm>
 #include <cstdint>
-#include <cstdlib>
 #include <memory>
 #include <vector>
 
+#include "cosim/avr.h"
 #include "cosim/fast_core.h"
 #include "cosim/instruction_batch.h"
 
@@ -49,10 +49,7 @@ std::vector<std::uint16_t> Program() {
 }
 
 struct Machine {
-  std::unique_ptr<avr_t, void (*)(avr_t*)> avr{nullptr, [](avr_t* a) {
-                                                 avr_terminate(a);
-                                                 std::free(a);
-                                               }};
+  AvrPtr avr;
   std::unique_ptr<FastCore> fast;
 };
 
