@@ -51,6 +51,9 @@ namespace {
 // (MAX_IOs + 31); SRAM starts here.
 constexpr std::uint32_t kFirstDirectAddress = MAX_IOs + 31;
 
+// LD/ST through X, Y, Z: Decoded::k (the opcode's low two bits).
+constexpr std::uint32_t kPostIncrement = 1, kPreDecrement = 2;
+
 // The flag rules of sim_core.c. The carry, borrow and overflow terms are
 // the interpreter's, factored ((a & b) | (b & ~r) | (~r & a) is
 // (a & b) | ((a | b) & ~r); its overflow term is (a ^ r) & (b ^ r) in bit 7),
@@ -616,14 +619,12 @@ L_kLdYInc:
 L_kLdYDec:
 L_kLdZInc:
 L_kLdZDec : {
-  const Op op = d->op;
-  const unsigned pointer = (op <= Op::kLdXDec) ? R_XL : (op <= Op::kLdYDec ? R_YL : R_ZL);
-  std::uint16_t p = word_at(pointer);
-  if (op == Op::kLdXDec || op == Op::kLdYDec || op == Op::kLdZDec) --p;
+  std::uint16_t p = word_at(d->b);
+  if (d->k == kPreDecrement) --p;
   const std::uint8_t v = load(p);
-  if (op == Op::kLdXInc || op == Op::kLdYInc || op == Op::kLdZInc) ++p;
-  data[pointer + 1] = std::uint8_t(p >> 8);
-  data[pointer] = std::uint8_t(p);
+  if (d->k == kPostIncrement) ++p;
+  data[d->b + 1] = std::uint8_t(p >> 8);
+  data[d->b] = std::uint8_t(p);
   VD = v;
   END_CHECKED(2);
 }
@@ -634,15 +635,13 @@ L_kStYInc:
 L_kStYDec:
 L_kStZInc:
 L_kStZDec : {
-  const Op op = d->op;
-  const unsigned pointer = (op <= Op::kStXDec) ? R_XL : (op <= Op::kStYDec ? R_YL : R_ZL);
   const std::uint8_t vd = VD;
-  std::uint16_t p = word_at(pointer);
-  if (op == Op::kStXDec || op == Op::kStYDec || op == Op::kStZDec) --p;
+  std::uint16_t p = word_at(d->b);
+  if (d->k == kPreDecrement) --p;
   store(p, vd);
-  if (op == Op::kStXInc || op == Op::kStYInc || op == Op::kStZInc) ++p;
-  data[pointer + 1] = std::uint8_t(p >> 8);
-  data[pointer] = std::uint8_t(p);
+  if (d->k == kPostIncrement) ++p;
+  data[d->b + 1] = std::uint8_t(p >> 8);
+  data[d->b] = std::uint8_t(p);
   END_CHECKED(2);
 }
 L_kLds : {

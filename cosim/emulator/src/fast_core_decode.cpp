@@ -116,35 +116,35 @@ Decoded Decode9LoadStore(std::uint32_t o, const FlashView& flash, std::uint32_t 
     case 0x9007:
       return Make(Op::kElpmInc, d);
     case 0x900c:
-      return Make(Op::kLdX, d);
+      return Make(Op::kLdX, d, 26, o & 3);
     case 0x900d:
-      return Make(Op::kLdXInc, d);
+      return Make(Op::kLdXInc, d, 26, o & 3);
     case 0x900e:
-      return Make(Op::kLdXDec, d);
+      return Make(Op::kLdXDec, d, 26, o & 3);
     case 0x920c:
-      return Make(Op::kStX, d);
+      return Make(Op::kStX, d, 26, o & 3);
     case 0x920d:
-      return Make(Op::kStXInc, d);
+      return Make(Op::kStXInc, d, 26, o & 3);
     case 0x920e:
-      return Make(Op::kStXDec, d);
+      return Make(Op::kStXDec, d, 26, o & 3);
     case 0x9009:
-      return Make(Op::kLdYInc, d);
+      return Make(Op::kLdYInc, d, 28, o & 3);
     case 0x900a:
-      return Make(Op::kLdYDec, d);
+      return Make(Op::kLdYDec, d, 28, o & 3);
     case 0x9209:
-      return Make(Op::kStYInc, d);
+      return Make(Op::kStYInc, d, 28, o & 3);
     case 0x920a:
-      return Make(Op::kStYDec, d);
+      return Make(Op::kStYDec, d, 28, o & 3);
     case 0x9200:
       return Make(Op::kSts, d, 0, Word(flash, pc + 2), 4);
     case 0x9001:
-      return Make(Op::kLdZInc, d);
+      return Make(Op::kLdZInc, d, 30, o & 3);
     case 0x9002:
-      return Make(Op::kLdZDec, d);
+      return Make(Op::kLdZDec, d, 30, o & 3);
     case 0x9201:
-      return Make(Op::kStZInc, d);
+      return Make(Op::kStZInc, d, 30, o & 3);
     case 0x9202:
-      return Make(Op::kStZDec, d);
+      return Make(Op::kStZDec, d, 30, o & 3);
     case 0x900f:
       return Make(Op::kPop, d);
     case 0x920f:

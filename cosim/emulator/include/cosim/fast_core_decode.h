@@ -57,7 +57,8 @@ namespace cosim::fast_core {
   /* register pairs with K: a = p (24, 26, 28, 30), b = K */                       \
   X(kAdiw)                                                                         \
   X(kSbiw)                                                                         \
-  /* loads and stores: a = d, b = q (LDD/STD) */                                   \
+  /* loads and stores: a = d; b = q (LDD/STD), or the pointer's low register */    \
+  /* (LD/ST through X, Y, Z) with k = 1 post-increment, 2 pre-decrement */         \
   X(kLddY)                                                                         \
   X(kStdY)                                                                         \
   X(kLddZ)                                                                         \
